@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.16)
+project(Submap_2 VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(SUBMAP_2_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SUBMAP_2_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(SUBMAP_2_BUILD_EXAMPLES "Build the examples" ON)
+
+find_package(CGAL 5.5 REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${CGAL_MODULES_DIR})
+find_package(GLPK REQUIRED)
+include(CGAL_GLPK_support)
+
+# The package: header-only.
+add_library(Submap_2 INTERFACE)
+add_library(Submap_2::Submap_2 ALIAS Submap_2)
+target_include_directories(Submap_2 INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
+target_link_libraries(Submap_2 INTERFACE CGAL::CGAL CGAL::GLPK_support)
+target_compile_features(Submap_2 INTERFACE cxx_std_17)
+
+# The command-line tool.
+add_executable(submap src/submap.cpp)
+target_link_libraries(submap PRIVATE Submap_2)
+
+if(SUBMAP_2_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(SUBMAP_2_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test)
+endif()
+if(SUBMAP_2_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark)
+endif()
+
+# Installation: headers, the CLI and a CMake package, for find_package(Submap_2).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS Submap_2 EXPORT Submap_2Targets)
+install(TARGETS submap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(EXPORT Submap_2Targets NAMESPACE Submap_2:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Submap_2)
+configure_package_config_file(cmake/Submap_2Config.cmake.in ${CMAKE_BINARY_DIR}/Submap_2Config.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Submap_2)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/Submap_2ConfigVersion.cmake COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/Submap_2Config.cmake ${CMAKE_BINARY_DIR}/Submap_2ConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Submap_2)

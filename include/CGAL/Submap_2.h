@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2: structured quad meshing of planar faces by submapping. Umbrella header and the
+// one-call entry point that runs the stages in order.
+#ifndef CGAL_SUBMAP_2_H
+#define CGAL_SUBMAP_2_H
+
+#include <CGAL/Submap_2/Quad_mesh_2.h>
+#include <CGAL/Submap_2/Submap_boundary_2.h>
+#include <CGAL/Submap_2/Submap_error.h>
+#include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/Submap_traits_2.h>
+#include <CGAL/Submap_2/Vertex_type.h>
+
+#include <CGAL/Submap_2/validate_polygon.h>
+#include <CGAL/Submap_2/classify_vertices.h>
+#include <CGAL/Submap_2/assign_corners.h>
+#include <CGAL/Submap_2/parameterize_sides.h>
+#include <CGAL/Submap_2/assign_intervals.h>
+#include <CGAL/Submap_2/discretize_boundary.h>
+#include <CGAL/Submap_2/fill_interior.h>
+#include <CGAL/Submap_2/untangle_mesh.h>
+#include <CGAL/Submap_2/smooth_mesh.h>
+#include <CGAL/Submap_2/measure_quality.h>
+#include <CGAL/Submap_2/check_mesh.h>
+#include <CGAL/Submap_2/build_surface_mesh.h>
+
+#include <CGAL/GLPK_mixed_integer_program_traits.h>
+
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Submap_2 {
+
+/// \ingroup PkgSubmap2Ref
+/// Everything the pipeline produced and measured.
+template <class K>
+struct Submap_result_2
+{
+  Submap_boundary_2<K> boundary;
+  std::size_t number_of_sides = 0;
+  Quad_mesh_2<K> mesh;
+  Corner_assignment_report corners;
+  Interval_assignment_report intervals;
+  Untangling_report untangling;
+  Smoothing_report smoothing;
+  Quality_report quality;
+  Mesh_check check;
+  std::vector<std::string> warnings;
+  /// Wall time of every stage, in pipeline order, in seconds.
+  std::vector<std::pair<std::string, double>> seconds;
+
+  double meshing_seconds() const
+  {
+    double total = 0;
+    for(const auto& s : seconds) total += s.second;
+    return total;
+  }
+};
+
+namespace internal {
+
+class Stage_timer
+{
+public:
+  explicit Stage_timer(std::vector<std::pair<std::string, double>>& out) : m_out(out) {}
+  template <class F>
+  auto operator()(const char* stage, F&& f)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    struct Record {
+      Stage_timer* t; const char* s; std::chrono::steady_clock::time_point start;
+      ~Record() { t->m_out.emplace_back(s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()); }
+    } record{this, stage, start};
+    return f();
+  }
+private:
+  std::vector<std::pair<std::string, double>>& m_out;
+};
+
+inline void check_parameters(const Submap_parameters& p)
+{
+  if(!std::isfinite(p.size) || p.size <= 0)
+    throw Invalid_input("the element size must be a finite positive number, got " + std::to_string(p.size));
+  if(!std::isfinite(p.eps_deg) || p.eps_deg < 0 || p.eps_deg >= 90)
+    throw Invalid_input("eps must be in [0, 90) degrees, got " + std::to_string(p.eps_deg));
+  if(p.smoothing_iterations < 0)
+    throw Invalid_input("the number of smoothing iterations must not be negative");
+}
+
+} // namespace internal
+
+/// \ingroup PkgSubmap2Ref
+/// Meshes a polygon with holes by submapping: validate, classify the vertices, assign corners
+/// (MIP), parameterize the sides, assign intervals (MIP), discretize the boundary, fill,
+/// smooth, measure and check. The returned mesh has passed `check_mesh()`.
+///
+/// \tparam MIPTraits a model of `MixedIntegerProgramTraits`; GLPK by default.
+/// \throws Invalid_input for a bad polygon or bad parameters, Not_submappable for a valid
+///         polygon that cannot be submapped (the message says why). Never returns a mesh that
+///         failed the self-check.
+template <class MIPTraits = CGAL::GLPK_mixed_integer_program_traits<double>, class K, class Container>
+Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& polygon,
+                            const Submap_parameters& parameters = Submap_parameters())
+{
+  internal::check_parameters(parameters);
+  Submap_result_2<K> r;
+  internal::Stage_timer time(r.seconds);
+  r.boundary = time("validate", [&] { return validate_polygon(polygon, r.warnings); });
+  if(r.boundary.number_of_holes() > 0)
+    throw Not_submappable("holes are not supported yet: the face has " + std::to_string(r.boundary.number_of_holes()) +
+                          " hole(s)");
+  {
+    // Refuse sizes that would make an unreasonably large mesh before any work is done.
+    double area = 0;
+    for(std::size_t v = 0; v < r.boundary.vertices.size(); ++v) {
+      const auto& p = r.boundary.vertices[v].point; const auto& q = r.boundary.vertices[r.boundary.next(v)].point;
+      area += 0.5 * (CGAL::to_double(p.x()) * CGAL::to_double(q.y()) - CGAL::to_double(q.x()) * CGAL::to_double(p.y()));
+    }
+    const double estimate = area / (parameters.size * parameters.size);
+    if(estimate > 2e8)
+      throw Invalid_input("the element size " + std::to_string(parameters.size) + " would give about " +
+                          std::to_string(static_cast<long long>(estimate)) + " quads; the limit is 2e8");
+  }
+  time("classify", [&] { classify_vertices(r.boundary, parameters); });
+  r.corners = time("assign_corners", [&] { return assign_corners<MIPTraits>(r.boundary, parameters); });
+  r.number_of_sides = time("parameterize_sides", [&] { return parameterize_sides(r.boundary); });
+  r.intervals = time("assign_intervals", [&] { return assign_intervals<MIPTraits>(r.boundary, parameters); });
+  const auto nodes = time("discretize", [&] { return discretize_boundary(r.boundary); });
+  r.mesh = time("fill", [&] { return fill_interior(nodes); });
+  r.untangling = time("untangle", [&] { return untangle_mesh(r.mesh); });
+  if(parameters.smooth) r.smoothing = time("smooth", [&] { return smooth_mesh(r.mesh, parameters); });
+  r.quality = time("measure_quality", [&] { return measure_quality(r.mesh); });
+  r.check = time("check", [&] { return check_mesh(r.mesh, r.boundary); });
+  if(!r.check.valid())
+    throw Not_submappable("the structured mesh failed the self-check (" + r.check.failures() +
+                          "); the corner and interval assignment admit no valid mesh with this fill");
+  return r;
+}
+
+/// \ingroup PkgSubmap2Ref
+/// Same for a polygon without holes.
+template <class MIPTraits = CGAL::GLPK_mixed_integer_program_traits<double>, class K, class Container>
+Submap_result_2<K> submap_2(const CGAL::Polygon_2<K, Container>& polygon,
+                            const Submap_parameters& parameters = Submap_parameters())
+{
+  return submap_2<MIPTraits>(CGAL::Polygon_with_holes_2<K, Container>(polygon), parameters);
+}
+
+/// \ingroup PkgSubmap2Ref
+/// Convenience: meshes `polygon` straight into a `Surface_mesh` (see `build_surface_mesh()`
+/// for its property maps) and returns the rest of the result.
+template <class MIPTraits = CGAL::GLPK_mixed_integer_program_traits<double>, class Polygon, class Point_3>
+auto submap_2(const Polygon& polygon, CGAL::Surface_mesh<Point_3>& sm,
+              const Submap_parameters& parameters = Submap_parameters())
+{
+  auto r = submap_2<MIPTraits>(polygon, parameters);
+  build_surface_mesh(r.mesh, r.boundary, sm);
+  return r;
+}
+
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_H

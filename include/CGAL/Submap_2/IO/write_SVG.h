@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2: an SVG picture of the mesh, the vertex types and a legend.
+#ifndef CGAL_SUBMAP_2_IO_WRITE_SVG_H
+#define CGAL_SUBMAP_2_IO_WRITE_SVG_H
+
+#include <CGAL/Submap_2/Quad_mesh_2.h>
+#include <CGAL/Submap_2/Submap_boundary_2.h>
+
+#include <algorithm>
+#include <ostream>
+#include <string>
+
+namespace CGAL {
+namespace Submap_2 {
+namespace IO {
+
+/// \ingroup PkgSubmap2IO
+/// Draws the quads (all of them up to `max_quads`, then only the boundary), the polygon, and
+/// its vertices coloured by type: END red, SIDE grey, CORNER blue, REVERSAL purple; virtual
+/// vertices hollow. `title` goes above the legend.
+template <class K>
+bool write_SVG(std::ostream& out, const Submap_boundary_2<K>& boundary, const Quad_mesh_2<K>& mesh,
+               const std::string& title, std::size_t max_quads = 200000)
+{
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for(const auto& v : boundary.vertices) {
+    const double x = CGAL::to_double(v.point.x()), y = CGAL::to_double(v.point.y());
+    xmin = std::min(xmin, x); xmax = std::max(xmax, x); ymin = std::min(ymin, y); ymax = std::max(ymax, y);
+  }
+  const double size = 800, margin = 20, legend = 150;
+  const double scale = (size - 2 * margin) / std::max({xmax - xmin, ymax - ymin, 1e-300});
+  const double w = (xmax - xmin) * scale + 2 * margin + legend, h = std::max((ymax - ymin) * scale + 2 * margin, 160.0);
+  const auto X = [&](const typename K::Point_2& p) { return margin + (CGAL::to_double(p.x()) - xmin) * scale; };
+  const auto Y = [&](const typename K::Point_2& p) { return h - margin - (CGAL::to_double(p.y()) - ymin) * scale; };
+  out.precision(6);
+  out << std::fixed;
+  out << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << w << "\" height=\"" << h << "\" viewBox=\"0 0 " << w << ' '
+      << h << "\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  if(mesh.number_of_quads() <= max_quads) {
+    out << "<path fill=\"#dbe9f6\" stroke=\"#36618e\" stroke-width=\"0.6\" d=\"";
+    for(const auto& q : mesh.quads) {
+      out << 'M' << X(mesh.points[q[0]]) << ',' << Y(mesh.points[q[0]]);
+      for(int c = 1; c < 4; ++c) out << 'L' << X(mesh.points[q[c]]) << ',' << Y(mesh.points[q[c]]);
+      out << 'Z';
+    }
+    out << "\"/>\n";
+  }
+  out << "<path fill=\"none\" stroke=\"black\" stroke-width=\"1.6\" d=\"";
+  for(std::size_t l = 0; l < boundary.number_of_loops(); ++l) {
+    for(std::size_t v = boundary.loop_begin[l]; v < boundary.loop_begin[l + 1]; ++v)
+      out << (v == boundary.loop_begin[l] ? 'M' : 'L') << X(boundary.vertices[v].point) << ',' << Y(boundary.vertices[v].point);
+    out << 'Z';
+  }
+  out << "\"/>\n";
+  const char* colour[] = {"#7b2cbf", "#1f5fd1", "#8a8a8a", "#d62828"}; // alpha + 2
+  for(const auto& v : boundary.vertices) {
+    const char* c = colour[std::max(-2, std::min(1, v.type)) + 2];
+    out << "<circle cx=\"" << X(v.point) << "\" cy=\"" << Y(v.point) << "\" r=\"5\" stroke=\"" << c << "\" stroke-width=\"2\" fill=\""
+        << (v.is_virtual ? "white" : c) << "\"/>\n";
+  }
+  const double lx = w - legend + 10;
+  out << "<g font-family=\"sans-serif\" font-size=\"13\">\n<text x=\"" << lx << "\" y=\"24\" font-weight=\"bold\">" << title << "</text>\n";
+  const char* names[] = {"REVERSAL", "CORNER", "SIDE", "END"};
+  for(int t = 3, row = 0; t >= 0; --t, ++row) {
+    const double y = 50 + 22 * row;
+    out << "<circle cx=\"" << lx + 6 << "\" cy=\"" << y - 4 << "\" r=\"5\" fill=\"" << colour[t] << "\"/><text x=\"" << lx + 18
+        << "\" y=\"" << y << "\">" << names[t] << "</text>\n";
+  }
+  out << "<circle cx=\"" << lx + 6 << "\" cy=\"" << 50 + 22 * 4 - 4 << "\" r=\"5\" fill=\"white\" stroke=\"black\" stroke-width=\"2\"/><text x=\""
+      << lx + 18 << "\" y=\"" << 50 + 22 * 4 << "\">virtual</text>\n";
+  out << "<text x=\"" << lx << "\" y=\"" << 50 + 22 * 5 << "\">" << mesh.number_of_quads() << " quads</text>\n</g>\n</svg>\n";
+  return static_cast<bool>(out);
+}
+
+} // namespace IO
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_IO_WRITE_SVG_H

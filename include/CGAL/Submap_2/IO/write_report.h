@@ -1,0 +1,92 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2: the JSON report of a run (schema in doc/cli.md).
+#ifndef CGAL_SUBMAP_2_IO_WRITE_REPORT_H
+#define CGAL_SUBMAP_2_IO_WRITE_REPORT_H
+
+#include <CGAL/Submap_2.h>
+
+#include <cmath>
+#include <ostream>
+#include <string>
+
+namespace CGAL {
+namespace Submap_2 {
+namespace IO {
+
+inline std::string json_string(const std::string& s)
+{
+  std::string out = "\"";
+  for(char c : s) {
+    if(c == '"' || c == '\\') { out += '\\'; out += c; }
+    else if(static_cast<unsigned char>(c) < 0x20) { char buf[8]; std::snprintf(buf, sizeof buf, "\\u%04x", c); out += buf; }
+    else out += c;
+  }
+  return out + "\"";
+}
+
+inline std::string json_number(double x)
+{
+  if(!std::isfinite(x)) return "null";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+/// \ingroup PkgSubmap2IO
+/// Writes the report of a successful run. `extra_seconds` (file reading and writing) are
+/// reported beside the stages; `meshing_total` counts the stages only.
+template <class K>
+void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Submap_parameters& p,
+                       const std::vector<std::pair<std::string, double>>& extra_seconds = {})
+{
+  const auto& b = r.boundary;
+  int type_sum = 0;
+  out << "{\n  \"status\": \"ok\",\n  \"size\": " << json_number(p.size) << ",\n  \"eps_deg\": " << json_number(p.eps_deg)
+      << ",\n  \"classifier\": " << json_string(r.corners.classifier) << ",\n  \"holes\": " << b.number_of_holes()
+      << ",\n  \"vertices\": [\n";
+  for(std::size_t v = 0; v < b.vertices.size(); ++v) {
+    const auto& x = b.vertices[v];
+    type_sum += x.type;
+    out << "    {\"loop\": " << x.loop << ", \"index\": " << x.input_index << ", \"x\": " << json_number(CGAL::to_double(x.point.x()))
+        << ", \"y\": " << json_number(CGAL::to_double(x.point.y())) << ", \"angle_deg\": " << json_number(x.angle_deg)
+        << ", \"type\": " << json_string(vertex_type_name(x.vertex_type())) << ", \"alpha\": " << x.type
+        << ", \"angle_type\": " << x.angle_type << ", \"deviation_deg\": " << json_number(angle_deviation_deg(x.angle_deg, x.type))
+        << ", \"virtual\": " << (x.is_virtual ? "true" : "false") << ", \"fixed\": " << (x.user_fixed ? "true" : "false")
+        << ", \"logical\": [" << b.edges[v].logical_source[0] << ", " << b.edges[v].logical_source[1] << "]}"
+        << (v + 1 < b.vertices.size() ? "," : "") << "\n";
+  }
+  out << "  ],\n  \"type_sum\": " << type_sum << ",\n  \"max_angle_deviation_deg\": " << json_number(r.corners.max_deviation_deg)
+      << ",\n  \"sum_angle_deviation_deg\": " << json_number(r.corners.sum_deviation_deg)
+      << ",\n  \"corner_solver\": {\"status\": " << json_string(r.corners.status) << ", \"seconds\": " << json_number(r.corners.seconds)
+      << ", \"solver_calls\": " << r.corners.solver_calls << "},\n  \"sides\": " << r.number_of_sides << ",\n  \"intervals\": {\n    \"status\": "
+      << json_string(r.intervals.status) << ", \"seconds\": " << json_number(r.intervals.seconds) << ", \"solver_calls\": "
+      << r.intervals.solver_calls << ", \"rounds\": " << r.intervals.rounds << ", \"embedding_constraints\": "
+      << r.intervals.embedding_constraints << ",\n    \"max_relative_deviation\": " << json_number(r.intervals.max_relative_deviation)
+      << ", \"total\": " << r.intervals.total_intervals << ",\n    \"edges\": [\n";
+  for(std::size_t e = 0; e < b.edges.size(); ++e) {
+    const auto& x = b.edges[e];
+    out << "      {\"loop\": " << b.vertices[e].loop << ", \"from\": " << b.vertices[e].input_index << ", \"direction\": "
+        << json_string(direction_name(x.direction)) << ", \"side\": " << x.side << ", \"length\": " << json_number(x.length)
+        << ", \"goal\": " << json_number(x.goal) << ", \"intervals\": " << x.intervals << ", \"fixed\": " << (x.user_fixed ? "true" : "false")
+        << "}" << (e + 1 < b.edges.size() ? "," : "") << "\n";
+  }
+  out << "    ]\n  },\n  \"nodes\": " << r.mesh.number_of_nodes() << ",\n  \"quads\": " << r.mesh.number_of_quads()
+      << ",\n  \"smoothing\": {\"enabled\": " << (p.smooth ? "true" : "false") << ", \"sweeps\": " << r.smoothing.sweeps
+      << ", \"moves_rejected\": " << r.smoothing.moves_rejected << "},\n  \"quality\": {\n    \"scaled_jacobian\": {\"min\": "
+      << json_number(r.quality.min) << ", \"mean\": " << json_number(r.quality.mean) << ", \"histogram_0_to_1\": [";
+  for(std::size_t i = 0; i < r.quality.histogram.size(); ++i) out << (i ? ", " : "") << r.quality.histogram[i];
+  out << "]},\n    \"structured\": " << (r.check.structured() ? "true" : "false") << ",\n    \"inverted\": " << r.check.inverted
+      << ",\n    \"valid\": " << (r.check.valid() ? "true" : "false") << ",\n    \"area_relative_error\": "
+      << json_number(r.check.area_relative_error) << "\n  },\n  \"warnings\": [";
+  for(std::size_t i = 0; i < r.warnings.size(); ++i) out << (i ? ", " : "") << json_string(r.warnings[i]);
+  out << "],\n  \"seconds\": {";
+  for(const auto& [stage, s] : r.seconds) out << json_string(stage) << ": " << json_number(s) << ", ";
+  for(const auto& [stage, s] : extra_seconds) out << json_string(stage) << ": " << json_number(s) << ", ";
+  out << "\"meshing_total\": " << json_number(r.meshing_seconds()) << "}\n}\n";
+}
+
+} // namespace IO
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_IO_WRITE_REPORT_H

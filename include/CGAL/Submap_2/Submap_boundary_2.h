@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2: the boundary description that flows through the stages of the pipeline.
+#ifndef CGAL_SUBMAP_2_SUBMAP_BOUNDARY_2_H
+#define CGAL_SUBMAP_2_SUBMAP_BOUNDARY_2_H
+
+#include <CGAL/Submap_2/Vertex_type.h>
+
+#include <array>
+#include <cstddef>
+#include <vector>
+
+namespace CGAL {
+namespace Submap_2 {
+
+/// \ingroup PkgSubmap2Ref
+/// One boundary vertex. Each stage fills in its own fields, in the order they are declared.
+template <class Traits>
+struct Boundary_vertex_2
+{
+  typename Traits::Point_2 point;
+  std::size_t loop = 0;        ///< 0 = outer boundary, h = hole h
+  std::size_t input_index = 0; ///< index in the input ring (virtual vertices: of the vertex before)
+  bool is_virtual = false;     ///< inserted by a feature template, not an input vertex
+
+  // classify_vertices()
+  double angle_deg = 0;        ///< interior angle, in [0, 360)
+  int angle_type = 0;          ///< Eq. 1, ties toward SIDE (see doc/pipeline.md)
+  int min_type = -2;           ///< admissible types (Eqs. 6-8, or the user's fixed type)
+  int max_type = 1;
+  bool user_fixed = false;
+
+  // assign_corners()
+  int type = 0;                ///< the final alpha
+
+  Vertex_type vertex_type() const { return vertex_type_from_alpha(type); }
+};
+
+/// \ingroup PkgSubmap2Ref
+/// The boundary edge that leaves vertex `v` of the same index.
+struct Boundary_edge_2
+{
+  // parameterize_sides()
+  Logical_direction direction = Logical_direction::PLUS_I;
+  std::size_t side = 0;          ///< logical side (maximal run of edges joined by SIDE vertices)
+  // assign_intervals()
+  double length = 0;
+  double goal = 0;               ///< length / size, at least 1
+  int intervals = 0;
+  bool user_fixed = false;
+  std::array<int, 2> logical_source{{0, 0}}; ///< (i,k) of the source vertex
+};
+
+/// \ingroup PkgSubmap2Ref
+/// Every boundary loop of the face, counter-clockwise for the outer boundary and clockwise for
+/// holes, so that the face is always on the left. Loop `l` holds the vertices
+/// `[loop_begin[l], loop_begin[l+1])`; edge `e` joins vertex `e` to `next(e)`.
+template <class Traits>
+struct Submap_boundary_2
+{
+  std::vector<Boundary_vertex_2<Traits>> vertices;
+  std::vector<Boundary_edge_2> edges;
+  std::vector<std::size_t> loop_begin{0};
+
+  std::size_t number_of_loops() const { return loop_begin.size() - 1; }
+  std::size_t number_of_holes() const { return number_of_loops() - 1; }
+  std::size_t loop_of(std::size_t v) const { return vertices[v].loop; }
+  std::size_t next(std::size_t v) const
+  {
+    const std::size_t l = vertices[v].loop;
+    return v + 1 == loop_begin[l + 1] ? loop_begin[l] : v + 1;
+  }
+  std::size_t prev(std::size_t v) const
+  {
+    const std::size_t l = vertices[v].loop;
+    return v == loop_begin[l] ? loop_begin[l + 1] - 1 : v - 1;
+  }
+  /// Sum of the vertex types that the face needs: 4 - 4g (Eq. 9).
+  int required_type_sum() const { return 4 - 4 * static_cast<int>(number_of_holes()); }
+};
+
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_SUBMAP_BOUNDARY_2_H

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2: the knobs of the pipeline. CGAL 5.5 cannot take new named parameters, so the
+// package-specific ones live in this plain struct (see STYLE.md).
+#ifndef CGAL_SUBMAP_2_SUBMAP_PARAMETERS_H
+#define CGAL_SUBMAP_2_SUBMAP_PARAMETERS_H
+
+#include <CGAL/Submap_2/Vertex_type.h>
+
+#include <cstddef>
+#include <map>
+#include <utility>
+
+namespace CGAL {
+namespace Submap_2 {
+
+/// \ingroup PkgSubmap2Ref
+/// How vertex types are decided from the angle-based classification.
+enum class Corner_classifier {
+  OPTIMAL,    ///< the paper's MIP: minimise the largest angle deviation (Eqs. 19-30)
+  ANGLE,      ///< angle only (Whiteley et al.): Eq. 1, fails when the types do not sum to 4 - 4g
+  RESTRICTED  ///< the same MIP with every type within one of Eq. 1 (Ruiz-Girones et al.)
+};
+
+/// A boundary vertex or edge named by its ring (0 = outer boundary, h = hole h) and its index
+/// in that ring as given in the input (the closing duplicate of WKT not counted).
+using Loop_index = std::pair<std::size_t, std::size_t>;
+
+/// \ingroup PkgSubmap2Ref
+struct Submap_parameters
+{
+  /// Target element size, in the units of the input. Must be finite and positive.
+  double size = 1.0;
+  /// Angle tolerance of Eqs. 6-7, in degrees: a vertex of at least `180 - eps_deg` cannot be
+  /// END, one of at least `360 - eps_deg` cannot be SIDE either.
+  double eps_deg = 10.0;
+  Corner_classifier classifier = Corner_classifier::OPTIMAL;
+  /// Vertex types fixed by the user; they override the classification.
+  std::map<Loop_index, Vertex_type> fixed_types;
+  /// Interval counts fixed by the user, for the edge that leaves the named vertex.
+  std::map<Loop_index, int> fixed_intervals;
+  /// Smooth the interior nodes after the fill (never inverting an element).
+  bool smooth = true;
+  /// Upper bound of smoothing sweeps; smoothing stops earlier when nodes move less than
+  /// `1e-4 * size`.
+  int smoothing_iterations = 200;
+  /// Upper bound of solve / add-embedding-constraint rounds of the interval assignment.
+  int max_embedding_rounds = 50;
+};
+
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_SUBMAP_PARAMETERS_H

@@ -1,0 +1,189 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2 stage 3: the corner assignment mixed-integer program (paper, Eqs. 19-30).
+#ifndef CGAL_SUBMAP_2_ASSIGN_CORNERS_H
+#define CGAL_SUBMAP_2_ASSIGN_CORNERS_H
+
+#include <CGAL/Submap_2/Submap_boundary_2.h>
+#include <CGAL/Submap_2/Submap_error.h>
+#include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/internal/solve_program.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Submap_2 {
+
+/// \ingroup PkgSubmap2Ref
+/// What the corner assignment did.
+struct Corner_assignment_report
+{
+  std::string classifier;         ///< "optimal", "angle" or "restricted"
+  std::string status = "not run"; ///< "optimal", "angle-based types are valid", ...
+  double seconds = 0;             ///< time spent in the MIP solver
+  int solver_calls = 0;
+  double max_deviation_deg = 0;   ///< beta: the largest |theta - (180 - 90 alpha)|
+  double sum_deviation_deg = 0;
+};
+
+/// Deviation of the angle `theta` from the ideal angle of type `alpha`.
+inline double angle_deviation_deg(double theta, int alpha) { return std::abs(theta - (180.0 - 90.0 * alpha)); }
+
+namespace internal {
+
+inline const char* classifier_name(Corner_classifier c)
+{
+  return c == Corner_classifier::OPTIMAL ? "optimal" : c == Corner_classifier::ANGLE ? "angle" : "restricted";
+}
+
+// Eqs. 19-30 with the angles as data: the conditional constraints (Eqs. 23-26) are bounds on
+// each type, and for a given beta the types within beta of a vertex's angle form an interval
+// (the deviation is convex in alpha). So the smallest feasible beta is a threshold: the least
+// candidate deviation at which sum(lo) <= target <= sum(hi). Searching it directly is exact
+// and O(N log N); as a MIP (Eq. 19's min beta) its LP relaxation is 0 on symmetric faces and
+// GLPK's branch and bound ran past 60 s on a 32-gon disk (doc/pipeline.md).
+inline double smallest_feasible_beta(const std::vector<double>& theta, const std::vector<int>& lo,
+                                     const std::vector<int>& hi, int target)
+{
+  std::vector<double> candidates;
+  for(std::size_t i = 0; i < theta.size(); ++i)
+    for(int a = lo[i]; a <= hi[i]; ++a) candidates.push_back(angle_deviation_deg(theta[i], a));
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  const auto feasible = [&](double beta) {
+    long sum_lo = 0, sum_hi = 0;
+    for(std::size_t i = 0; i < theta.size(); ++i) {
+      int l = hi[i] + 1, h = lo[i] - 1;
+      for(int a = lo[i]; a <= hi[i]; ++a)
+        if(angle_deviation_deg(theta[i], a) <= beta) { l = std::min(l, a); h = std::max(h, a); }
+      if(l > h) return false;
+      sum_lo += l; sum_hi += h;
+    }
+    return sum_lo <= target && target <= sum_hi;
+  };
+  std::size_t first = 0, last = candidates.size(); // answer in [first, last)
+  while(first + 1 < last) {
+    const std::size_t mid = (first + last) / 2;
+    if(feasible(candidates[mid - 1])) last = mid; else first = mid;
+  }
+  return candidates[first];
+}
+
+// Among the assignments of largest deviation beta, the one with the least sum of deviations:
+// a MIP with one binary per vertex and admissible type (Eq. 27's d_i), one type per vertex and
+// Eq. 9's sum. A single coupling row makes its LP relaxation almost integral.
+template <class MIPTraits, class K>
+void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>& lo, const std::vector<int>& hi,
+                          Corner_assignment_report& report)
+{
+  using Variable = typename MIPTraits::Variable;
+  const std::size_t n = boundary.vertices.size();
+  std::vector<double> theta(n);
+  for(std::size_t i = 0; i < n; ++i) theta[i] = boundary.vertices[i].angle_deg;
+  const double beta = smallest_feasible_beta(theta, lo, hi, boundary.required_type_sum());
+
+  MIPTraits program;
+  auto* objective = program.create_objective(MIPTraits::Linear_objective::MINIMIZE);
+  auto* sum = program.create_constraint(boundary.required_type_sum(), boundary.required_type_sum(), "type_sum");
+  std::vector<std::vector<std::pair<int, Variable*>>> choice(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    auto* one = program.create_constraint(1, 1, "one_type_" + std::to_string(i));
+    for(int a = lo[i]; a <= hi[i]; ++a) {
+      const double dev = angle_deviation_deg(theta[i], a);
+      if(dev > beta) continue;
+      Variable* y = program.create_variable(Variable::BINARY, 0, 1, "y" + std::to_string(i) + "_" + std::to_string(a + 2));
+      choice[i].emplace_back(a, y);
+      one->add_coefficient(y, 1.0);
+      sum->add_coefficient(y, a);
+      objective->add_coefficient(y, dev);
+    }
+  }
+  std::string message;
+  ++report.solver_calls;
+  if(!solve_program(program, report.seconds, message))
+    throw Not_submappable("corner assignment: the MIP solver failed (" + message + ")");
+  for(std::size_t i = 0; i < n; ++i)
+    for(const auto& [a, y] : choice[i])
+      if(integer_value(y) == 1) boundary.vertices[i].type = a;
+  report.status = "optimal";
+}
+
+} // namespace internal
+
+/// \ingroup PkgSubmap2Stages
+/// Decides the type of every vertex (`Boundary_vertex_2::type`) with the classifier of
+/// `parameters`:
+/// - `OPTIMAL`: minimise beta, the largest angle deviation, over the admissible types of
+///   `classify_vertices()`, subject to sum of types = 4 - 4g; among the optimal assignments, the
+///   one with the smallest sum of deviations (solved by `MIPTraits`).
+/// - `RESTRICTED`: the same program with every type within one of its angle-based type.
+/// - `ANGLE`: the angle-based types as they are.
+///
+/// \tparam MIPTraits a model of `MixedIntegerProgramTraits`, e.g.
+///         `CGAL::GLPK_mixed_integer_program_traits<double>`.
+/// \throws Not_submappable when no admissible assignment sums to 4 - 4g, saying which bound fails.
+template <class MIPTraits, class K>
+Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters)
+{
+  Corner_assignment_report report;
+  report.classifier = internal::classifier_name(parameters.classifier);
+  const std::size_t n = boundary.vertices.size();
+  const int target = boundary.required_type_sum();
+  const std::string need = "a face with " + std::to_string(boundary.number_of_holes()) + " hole(s) needs " +
+                           std::to_string(target);
+
+  std::vector<int> lo(n), hi(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    const auto& v = boundary.vertices[i];
+    lo[i] = v.min_type;
+    hi[i] = v.max_type;
+    if(parameters.classifier == Corner_classifier::ANGLE && !v.user_fixed) lo[i] = hi[i] = v.angle_type;
+    if(parameters.classifier == Corner_classifier::RESTRICTED && !v.user_fixed) {
+      lo[i] = std::max(lo[i], v.angle_type - 1);
+      hi[i] = std::min(hi[i], v.angle_type + 1);
+      if(lo[i] > hi[i]) lo[i] = hi[i] = v.max_type; // Eq. 1 type itself not admissible
+    }
+  }
+  int sum_lo = 0, sum_hi = 0;
+  for(std::size_t i = 0; i < n; ++i) { sum_lo += lo[i]; sum_hi += hi[i]; }
+
+  if(parameters.classifier == Corner_classifier::ANGLE) {
+    if(sum_lo != target)
+      throw Not_submappable("corner assignment (angle): the angle-based vertex types sum to " +
+                            std::to_string(sum_lo) + ", but " + need +
+                            "; the optimal classifier (--classifier optimal) can repair this");
+    for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = lo[i];
+    report.status = "angle-based types are valid";
+  } else {
+    if(sum_hi < target || sum_lo > target) {
+      const std::string what = parameters.classifier == Corner_classifier::RESTRICTED
+                                 ? "types within one of the angle-based type"
+                                 : "admissible types (Eqs. 6-8, eps = " + std::to_string(parameters.eps_deg) + " deg)";
+      throw Not_submappable("corner assignment (" + report.classifier + "): the " + what + " can sum to " +
+                            (sum_hi < target ? "at most " + std::to_string(sum_hi) : "no less than " + std::to_string(sum_lo)) +
+                            " over " + std::to_string(n) + " vertices, but " + need +
+                            (sum_hi < target ? " (a vertex is at most END, +1; a feature template or a virtual vertex would add one)"
+                                             : ""));
+    }
+    internal::solve_corner_program<MIPTraits>(boundary, lo, hi, report);
+  }
+
+  int sum = 0;
+  for(std::size_t i = 0; i < n; ++i) {
+    const auto& v = boundary.vertices[i];
+    sum += v.type;
+    const double dev = angle_deviation_deg(v.angle_deg, v.type);
+    report.max_deviation_deg = std::max(report.max_deviation_deg, dev);
+    report.sum_deviation_deg += dev;
+  }
+  if(sum != target)
+    throw Not_submappable("corner assignment: the solver returned types that sum to " + std::to_string(sum) + ", but " + need);
+  return report;
+}
+
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_ASSIGN_CORNERS_H

@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2 stage 4b: interval assignment, an integer program with lazily added embedding
+// constraints.
+#ifndef CGAL_SUBMAP_2_ASSIGN_INTERVALS_H
+#define CGAL_SUBMAP_2_ASSIGN_INTERVALS_H
+
+#include <CGAL/Submap_2/Submap_boundary_2.h>
+#include <CGAL/Submap_2/Submap_error.h>
+#include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/internal/solve_program.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Submap_2 {
+
+/// \ingroup PkgSubmap2Ref
+struct Interval_assignment_report
+{
+  std::string status = "not run";
+  double seconds = 0;
+  int solver_calls = 0;
+  int rounds = 0;                    ///< solve / check-embedding rounds
+  int embedding_constraints = 0;     ///< constraints added because the logical polygon overlapped
+  double max_relative_deviation = 0; ///< max |n_e - g_e| / g_e
+  int total_intervals = 0;
+};
+
+namespace internal {
+
+// "coordinate `axis` of vertex a minus that of vertex b >= 1", as coefficients on the edges.
+struct Separation
+{
+  std::size_t a, b;
+  int axis;
+  bool operator==(const Separation& o) const { return a == o.a && b == o.b && axis == o.axis; }
+};
+
+template <class K>
+std::vector<std::array<int, 2>> logical_coordinates(const Submap_boundary_2<K>& boundary)
+{
+  std::vector<std::array<int, 2>> ik(boundary.vertices.size());
+  for(std::size_t l = 0; l < boundary.number_of_loops(); ++l) {
+    std::array<int, 2> p{{0, 0}};
+    for(std::size_t v = boundary.loop_begin[l]; v < boundary.loop_begin[l + 1]; ++v) {
+      ik[v] = p;
+      const auto step = logical_step(boundary.edges[v].direction);
+      p[0] += step[0] * boundary.edges[v].intervals;
+      p[1] += step[1] * boundary.edges[v].intervals;
+    }
+  }
+  return ik;
+}
+
+// The logical polygon must not overlap itself where the physical one does not. For every edge
+// e and vertex v of the same loop with v strictly inside e's logical range and physically on
+// the face side of e, v must be at least one interval into the face from e. Returns the
+// violated separations.
+template <class K>
+std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, const std::vector<std::array<int, 2>>& ik)
+{
+  std::vector<Separation> found;
+  for(std::size_t e = 0; e < boundary.edges.size(); ++e) {
+    const std::size_t t = boundary.next(e);
+    const auto dir = boundary.edges[e].direction;
+    const int along = (dir == Logical_direction::PLUS_I || dir == Logical_direction::MINUS_I) ? 0 : 1;
+    const int across = 1 - along;
+    const auto inward = logical_step(turn(dir, 1)); // the face is on the left
+    const int sign = inward[across];
+    const int lo = std::min(ik[e][along], ik[t][along]), hi = std::max(ik[e][along], ik[t][along]);
+    for(std::size_t v = boundary.loop_begin[boundary.loop_of(e)]; v < boundary.loop_begin[boundary.loop_of(e) + 1]; ++v) {
+      if(v == e || v == t || ik[v][along] <= lo || ik[v][along] >= hi) continue;
+      if(sign * (ik[v][across] - ik[e][across]) >= 1) continue;
+      if(CGAL::orientation(boundary.vertices[e].point, boundary.vertices[t].point, boundary.vertices[v].point) !=
+         CGAL::LEFT_TURN)
+        continue;
+      found.push_back(sign > 0 ? Separation{v, e, across} : Separation{e, v, across});
+    }
+  }
+  return found;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSubmap2Stages
+/// Gives every edge its number of intervals `n_e >= 1` (`Boundary_edge_2::intervals`): per loop,
+/// the +i intervals equal the -i ones and the +k the -k ones. The objective follows Mitchell's
+/// interval assignment: minimise the largest relative deviation `|n_e - g_e| / g_e` from the goal
+/// `g_e = max(1, length / size)`, then the sum of relative deviations. Intervals fixed in
+/// `parameters.fixed_intervals` are kept. Where the resulting logical polygon overlaps itself
+/// (the prongs of a comb pushed through its back), a separation constraint is added and the
+/// program solved again, at most `parameters.max_embedding_rounds` times.
+///
+/// \throws Not_submappable if the constraints cannot be met, Invalid_input if a fixed interval
+///         names an edge that does not exist or is not positive.
+template <class MIPTraits, class K>
+Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters)
+{
+  using Variable = typename MIPTraits::Variable;
+  Interval_assignment_report report;
+  const std::size_t n = boundary.edges.size();
+
+  for(std::size_t e = 0; e < n; ++e) {
+    auto& edge = boundary.edges[e];
+    edge.length = std::sqrt(CGAL::to_double(CGAL::squared_distance(boundary.vertices[e].point,
+                                                                   boundary.vertices[boundary.next(e)].point)));
+    edge.goal = std::max(1.0, edge.length / parameters.size);
+    edge.user_fixed = false;
+  }
+  for(const auto& [where, count] : parameters.fixed_intervals) {
+    bool found = false;
+    for(std::size_t e = 0; e < n; ++e) {
+      const auto& v = boundary.vertices[e];
+      if(v.loop != where.first || v.input_index != where.second || v.is_virtual) continue;
+      if(count < 1)
+        throw Invalid_input("fixed intervals: edge " + std::to_string(where.second) + " needs at least 1, got " +
+                            std::to_string(count));
+      boundary.edges[e].intervals = count;
+      boundary.edges[e].user_fixed = found = true;
+    }
+    if(!found)
+      throw Invalid_input("fixed intervals: ring " + std::to_string(where.first) + " has no edge " +
+                          std::to_string(where.second));
+  }
+
+  std::vector<internal::Separation> separations;
+  for(report.rounds = 1; report.rounds <= parameters.max_embedding_rounds; ++report.rounds) {
+    double z_star = 0;
+    for(int phase = 0; phase < 2; ++phase) {
+      MIPTraits program;
+      std::vector<Variable*> x(n);
+      for(std::size_t e = 0; e < n; ++e) {
+        const auto& edge = boundary.edges[e];
+        x[e] = edge.user_fixed ? program.create_variable(Variable::INTEGER, edge.intervals, edge.intervals)
+                               : program.create_variable(Variable::INTEGER, 1, Variable::infinity());
+      }
+      auto* objective = program.create_objective(MIPTraits::Linear_objective::MINIMIZE);
+      Variable* z = phase == 0 ? program.create_variable(Variable::CONTINUOUS, 0, Variable::infinity(), "z") : nullptr;
+      if(z) objective->add_coefficient(z, 1.0);
+      for(std::size_t e = 0; e < n; ++e) {
+        const double g = boundary.edges[e].goal;
+        Variable* t = z;
+        if(phase == 1) {
+          t = program.create_variable(Variable::CONTINUOUS, 0, z_star + 1e-6);
+          objective->add_coefficient(t, 1.0);
+        }
+        auto* over = program.create_constraint(-g, Variable::infinity());
+        over->add_coefficient(t, g);
+        over->add_coefficient(x[e], -1.0);
+        auto* under = program.create_constraint(g, Variable::infinity());
+        under->add_coefficient(t, g);
+        under->add_coefficient(x[e], 1.0);
+      }
+      for(std::size_t l = 0; l < boundary.number_of_loops(); ++l)
+        for(int axis = 0; axis < 2; ++axis) {
+          auto* closure = program.create_constraint(0, 0);
+          for(std::size_t e = boundary.loop_begin[l]; e < boundary.loop_begin[l + 1]; ++e)
+            if(const int s = logical_step(boundary.edges[e].direction)[axis]) closure->add_coefficient(x[e], s);
+        }
+      for(const auto& s : separations) {
+        // coordinate(a) - coordinate(b) >= 1, both walked from the start of their common loop
+        auto* c = program.create_constraint(1, Variable::infinity());
+        std::map<std::size_t, double> coefficient;
+        const std::size_t first = boundary.loop_begin[boundary.loop_of(s.a)];
+        for(std::size_t e = first; e < s.a; ++e) coefficient[e] += logical_step(boundary.edges[e].direction)[s.axis];
+        for(std::size_t e = first; e < s.b; ++e) coefficient[e] -= logical_step(boundary.edges[e].direction)[s.axis];
+        for(const auto& [e, value] : coefficient)
+          if(value != 0) c->add_coefficient(x[e], value);
+      }
+      std::string message;
+      ++report.solver_calls;
+      if(!internal::solve_program(program, report.seconds, message))
+        throw Not_submappable("interval assignment is infeasible: no positive interval counts make opposite sides "
+                              "match" + std::string(separations.empty() ? "" : " without the logical polygon overlapping itself") +
+                              (parameters.fixed_intervals.empty() ? "" : " with the fixed intervals") + " (" + message + ")");
+      if(phase == 0) { z_star = z->solution_value(); continue; }
+      for(std::size_t e = 0; e < n; ++e) boundary.edges[e].intervals = internal::integer_value(x[e]);
+    }
+    const auto ik = internal::logical_coordinates(boundary);
+    const auto overlaps = internal::find_overlaps(boundary, ik);
+    if(overlaps.empty()) {
+      for(std::size_t e = 0; e < n; ++e) boundary.edges[e].logical_source = ik[e];
+      report.status = "optimal";
+      for(const auto& edge : boundary.edges) {
+        report.max_relative_deviation = std::max(report.max_relative_deviation, std::abs(edge.intervals - edge.goal) / edge.goal);
+        report.total_intervals += edge.intervals;
+      }
+      return report;
+    }
+    for(const auto& s : overlaps)
+      if(std::find(separations.begin(), separations.end(), s) == separations.end()) {
+        separations.push_back(s);
+        ++report.embedding_constraints;
+      }
+  }
+  throw Not_submappable("interval assignment: the logical polygon still overlaps itself after " +
+                        std::to_string(parameters.max_embedding_rounds) + " rounds of embedding constraints");
+}
+
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_ASSIGN_INTERVALS_H

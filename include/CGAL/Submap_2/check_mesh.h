@@ -1,0 +1,126 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2 stage 7: the self-check every returned mesh has passed.
+#ifndef CGAL_SUBMAP_2_CHECK_MESH_H
+#define CGAL_SUBMAP_2_CHECK_MESH_H
+
+#include <CGAL/Submap_2/Quad_mesh_2.h>
+#include <CGAL/Submap_2/Submap_boundary_2.h>
+#include <CGAL/Submap_2/internal/quad_geometry.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Submap_2 {
+
+/// \ingroup PkgSubmap2Ref
+struct Mesh_check
+{
+  std::size_t inverted = 0;                  ///< quads with a corner Jacobian <= 0
+  std::size_t irregular_interior_nodes = 0;  ///< interior nodes not shared by exactly 4 quads
+  std::size_t wrong_vertex_types = 0;        ///< boundary nodes whose quad count is not 2 - alpha
+  std::size_t nonconforming_edges = 0;       ///< boundary steps not matching exactly one free quad side
+  std::size_t nodes_off_boundary = 0;        ///< boundary nodes off their polygon edge
+  double area_relative_error = 0;            ///< |mesh area - polygon area| / polygon area
+
+  bool structured() const { return irregular_interior_nodes == 0 && wrong_vertex_types == 0; }
+  bool valid() const
+  {
+    return inverted == 0 && structured() && nonconforming_edges == 0 && nodes_off_boundary == 0 &&
+           area_relative_error <= 1e-9;
+  }
+  std::string failures() const
+  {
+    std::string s;
+    const auto add = [&](std::size_t n, const char* what) { if(n) s += (s.empty() ? "" : "; ") + std::to_string(n) + " " + what; };
+    add(inverted, "inverted quads");
+    add(irregular_interior_nodes, "interior nodes not shared by 4 quads");
+    add(wrong_vertex_types, "boundary nodes whose quad count does not match their type");
+    add(nonconforming_edges, "boundary edges not matching the quads");
+    add(nodes_off_boundary, "boundary nodes off the polygon");
+    if(area_relative_error > 1e-9) s += (s.empty() ? "" : "; ") + std::string("mesh area differs from polygon area by ") + std::to_string(area_relative_error);
+    return s;
+  }
+};
+
+/// \ingroup PkgSubmap2Stages
+/// Checks `mesh` against `boundary` without trusting the stages that made it: all quads
+/// counter-clockwise and not inverted, every interior node in exactly 4 quads, every polygon
+/// vertex in `2 - alpha` quads and every other boundary node in 2, each boundary step a free
+/// side of exactly one quad, boundary nodes on their edges (to `1e-12` of the polygon's size),
+/// and the mesh area equal to the polygon area (to `1e-9`, relative). Positive quads whose
+/// areas add up to the face's, with a conforming boundary, cannot overlap.
+template <class K>
+Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary)
+{
+  Mesh_check r;
+  const std::size_t n = mesh.number_of_nodes();
+  std::vector<std::uint32_t> count(n, 0);
+  constexpr std::uint32_t none = UINT32_MAX;
+  std::vector<std::uint32_t> next_on_boundary(n, none);
+  std::vector<std::uint8_t> used(n, 0);
+  for(const auto& loop : mesh.boundary_loops)
+    for(std::size_t s = 0; s < loop.size(); ++s) next_on_boundary[loop[s]] = loop[(s + 1) % loop.size()];
+
+  double mesh_area = 0;
+  for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
+    std::array<double, 4> x, y;
+    internal::quad_coordinates(mesh, q, x, y);
+    if(internal::scaled_jacobian(x, y) <= 0) ++r.inverted;
+    mesh_area += 0.5 * internal::twice_area(x, y);
+    for(int c = 0; c < 4; ++c) {
+      const std::uint32_t a = mesh.quads[q][c], b = mesh.quads[q][(c + 1) % 4];
+      ++count[a];
+      const bool boundary_step = next_on_boundary[a] == b;
+      if(boundary_step) { if(used[a]++) ++r.nonconforming_edges; }
+      if(boundary_step != (mesh.neighbors[q][c] == Quad_mesh_2<K>::no_neighbor)) ++r.nonconforming_edges;
+    }
+  }
+  for(const auto& loop : mesh.boundary_loops)
+    for(std::uint32_t a : loop) if(!used[a]) ++r.nonconforming_edges;
+
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300, polygon_area = 0;
+  for(std::size_t v = 0; v < boundary.vertices.size(); ++v) {
+    const auto& p = boundary.vertices[v].point;
+    const auto& q = boundary.vertices[boundary.next(v)].point;
+    const double px = CGAL::to_double(p.x()), py = CGAL::to_double(p.y());
+    xmin = std::min(xmin, px); xmax = std::max(xmax, px); ymin = std::min(ymin, py); ymax = std::max(ymax, py);
+    polygon_area += 0.5 * (px * CGAL::to_double(q.y()) - CGAL::to_double(q.x()) * py);
+  }
+  const double tolerance = 1e-12 * std::max(xmax - xmin, ymax - ymin);
+  for(std::size_t v = 0; v < n; ++v) {
+    if(!mesh.on_boundary[v]) { if(count[v] != 4) ++r.irregular_interior_nodes; continue; }
+    const long b = mesh.boundary_vertex[v];
+    if(count[v] != static_cast<std::uint32_t>(2 - (b >= 0 ? boundary.vertices[b].type : 0))) ++r.wrong_vertex_types;
+  }
+  for(const auto& loop : mesh.boundary_loops) {
+    // Between consecutive polygon vertices, each node must lie on that edge.
+    std::size_t s0 = 0;
+    while(s0 < loop.size() && mesh.boundary_vertex[loop[s0]] < 0) ++s0;
+    if(s0 == loop.size()) { r.nodes_off_boundary += loop.size(); continue; }
+    long e = -1;
+    for(std::size_t k = 0; k < loop.size(); ++k) {
+      const std::uint32_t node = loop[(s0 + k) % loop.size()];
+      if(mesh.boundary_vertex[node] >= 0) {
+        e = mesh.boundary_vertex[node];
+        if(!(mesh.points[node] == boundary.vertices[e].point)) ++r.nodes_off_boundary;
+        continue;
+      }
+      const auto& p = boundary.vertices[e].point;
+      const auto& q = boundary.vertices[boundary.next(e)].point;
+      const auto& m = mesh.points[node];
+      const double ax = CGAL::to_double(q.x()) - CGAL::to_double(p.x()), ay = CGAL::to_double(q.y()) - CGAL::to_double(p.y());
+      const double mx = CGAL::to_double(m.x()) - CGAL::to_double(p.x()), my = CGAL::to_double(m.y()) - CGAL::to_double(p.y());
+      const double len = std::hypot(ax, ay), t = (mx * ax + my * ay) / (len * len);
+      if(t < 0 || t > 1 || std::abs(ax * my - ay * mx) / len > tolerance) ++r.nodes_off_boundary;
+    }
+  }
+  r.area_relative_error = polygon_area > 0 ? std::abs(mesh_area - polygon_area) / polygon_area : 1.0;
+  return r;
+}
+
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_CHECK_MESH_H

@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2 stage 1: interior angles, angle-based types (Eq. 1) and admissible types (Eqs. 6-8).
+#ifndef CGAL_SUBMAP_2_CLASSIFY_VERTICES_H
+#define CGAL_SUBMAP_2_CLASSIFY_VERTICES_H
+
+#include <CGAL/Submap_2/Submap_boundary_2.h>
+#include <CGAL/Submap_2/Submap_error.h>
+#include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/Submap_traits_2.h>
+
+#include <CGAL/number_utils.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace CGAL {
+namespace Submap_2 {
+namespace internal {
+
+// Double estimates closer than this (degrees) to a tie of Eq. 1 are decided exactly.
+constexpr double tie_band_deg = 1e-6;
+
+// Interior angle at p between the edges to a (previous) and b (next), the face on the left of
+// a -> p -> b. Its side of 180 degrees always agrees with the exact orientation predicate.
+template <class K>
+double interior_angle_deg(const typename K::Point_2& a, const typename K::Point_2& p, const typename K::Point_2& b)
+{
+  const CGAL::Orientation o = CGAL::orientation(a, p, b);
+  if(o == CGAL::COLLINEAR)
+    return CGAL::collinear_are_strictly_ordered_along_line(a, p, b) ? 180.0 : 0.0;
+  // Normalised vectors keep cross and dot products in range for any accepted coordinates.
+  double ux = CGAL::to_double(a.x()) - CGAL::to_double(p.x()), uy = CGAL::to_double(a.y()) - CGAL::to_double(p.y());
+  double vx = CGAL::to_double(b.x()) - CGAL::to_double(p.x()), vy = CGAL::to_double(b.y()) - CGAL::to_double(p.y());
+  const double su = std::max(std::abs(ux), std::abs(uy)), sv = std::max(std::abs(vx), std::abs(vy));
+  ux /= su; uy /= su; vx /= sv; vy /= sv;
+  double theta = std::atan2(vx * uy - vy * ux, vx * ux + vy * uy) * 180.0 / CGAL_PI;
+  if(theta < 0) theta += 360.0;
+  if(o == CGAL::LEFT_TURN) theta = std::min(std::max(theta, std::nextafter(0.0, 1.0)), std::nextafter(180.0, 0.0));
+  else theta = std::min(std::max(theta, std::nextafter(180.0, 360.0)), std::nextafter(360.0, 0.0));
+  return theta;
+}
+
+// Sign of (theta - 45*k) for k in {3, 5, 7}, decided exactly on the input points.
+template <class Traits>
+CGAL::Comparison_result compare_angle_exactly(const typename Traits::Point_2& a, const typename Traits::Point_2& p,
+                                              const typename Traits::Point_2& b, int k, const Traits& traits)
+{
+  // Named types, not auto: with gmpxx, auto would keep expression templates of temporaries.
+  using EFT = typename Traits::Exact_kernel::FT;
+  using EPoint = typename Traits::Exact_kernel::Point_2;
+  const auto to_exact = traits.to_exact_object();
+  const EPoint ea = to_exact(a), ep = to_exact(p), eb = to_exact(b);
+  const EFT ux = ea.x() - ep.x(), uy = ea.y() - ep.y(), vx = eb.x() - ep.x(), vy = eb.y() - ep.y();
+  const EFT c = vx * uy - vy * ux; // |u||v| sin(theta)
+  const EFT d = vx * ux + vy * uy; // |u||v| cos(theta)
+  const EFT minus_c = -c, minus_d = -d;
+  switch(k) {
+    case 3: return CGAL::compare(minus_d, c); // theta in (90, 180)
+    case 5: return CGAL::compare(d, c);       // theta in (180, 270)
+    default: return CGAL::compare(d, minus_c); // theta in (270, 360)
+  }
+}
+
+} // namespace internal
+
+/// \ingroup PkgSubmap2Stages
+/// Eq. 1: the nearest type to `2 (1 - theta / 180)`, clamped to END for angles below 45 degrees.
+/// Ties (exactly 135, 225 or 315 degrees) go to the type of smaller magnitude: SIDE, SIDE and
+/// CORNER, the less singular vertex.
+template <class Traits>
+int angle_based_type(const typename Traits::Point_2& a, const typename Traits::Point_2& p,
+                     const typename Traits::Point_2& b, double theta, const Traits& traits)
+{
+  for(int k : {3, 5, 7}) {
+    if(std::abs(theta - 45.0 * k) >= internal::tie_band_deg)
+      continue;
+    const CGAL::Comparison_result c = internal::compare_angle_exactly(a, p, b, k, traits);
+    const int below = 3 - (k + 1) / 2, above = below - 1; // types just below / above the tie
+    if(c == CGAL::SMALLER) return below;
+    if(c == CGAL::LARGER) return above;
+    return k == 7 ? -1 : 0;
+  }
+  return std::max(-2, std::min(1, static_cast<int>(std::lround(2.0 * (1.0 - theta / 180.0)))));
+}
+
+/// \ingroup PkgSubmap2Stages
+/// Computes, for every vertex, its interior angle, its angle-based type (Eq. 1) and its admissible
+/// types: `{-2..1}`, at most SIDE from `180 - eps` degrees, at most CORNER from `360 - eps`
+/// (Eqs. 6-8). A type fixed in `parameters.fixed_types` replaces the admissible range.
+///
+/// \throws Invalid_input when a fixed type names a vertex that does not exist.
+template <class K, class Traits = Submap_traits_2<K>>
+void classify_vertices(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters,
+                       const Traits& traits = Traits())
+{
+  for(std::size_t v = 0; v < boundary.vertices.size(); ++v) {
+    auto& vertex = boundary.vertices[v];
+    const auto& a = boundary.vertices[boundary.prev(v)].point;
+    const auto& b = boundary.vertices[boundary.next(v)].point;
+    vertex.angle_deg = internal::interior_angle_deg<K>(a, vertex.point, b);
+    vertex.angle_type = angle_based_type(a, vertex.point, b, vertex.angle_deg, traits);
+    vertex.min_type = -2;
+    vertex.max_type = 1;
+    if(vertex.angle_deg >= 180.0 - parameters.eps_deg) vertex.max_type = 0;
+    if(vertex.angle_deg >= 360.0 - parameters.eps_deg) vertex.max_type = -1;
+    vertex.user_fixed = false;
+  }
+  for(const auto& [where, type] : parameters.fixed_types) {
+    bool found = false;
+    for(auto& vertex : boundary.vertices)
+      if(vertex.loop == where.first && vertex.input_index == where.second && !vertex.is_virtual) {
+        vertex.min_type = vertex.max_type = alpha(type);
+        vertex.user_fixed = found = true;
+      }
+    if(!found)
+      throw Invalid_input("fixed vertex type: ring " + std::to_string(where.first) + " has no vertex " +
+                          std::to_string(where.second));
+  }
+}
+
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_CLASSIFY_VERTICES_H

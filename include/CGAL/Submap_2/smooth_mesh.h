@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2 stage 5c: Winslow smoothing of the interior nodes that never inverts a quad.
+#ifndef CGAL_SUBMAP_2_SMOOTH_MESH_H
+#define CGAL_SUBMAP_2_SMOOTH_MESH_H
+
+#include <CGAL/Submap_2/Quad_mesh_2.h>
+#include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/internal/grid_stencil.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace CGAL {
+namespace Submap_2 {
+
+/// \ingroup PkgSubmap2Ref
+struct Smoothing_report
+{
+  int sweeps = 0;
+  std::size_t moves_rejected = 0; ///< moves refused because they would have spoiled a quad
+  double last_max_move = 0;       ///< largest node move of the last sweep
+};
+
+/// \ingroup PkgSubmap2Stages
+/// Gauss-Seidel Winslow smoothing of the interior nodes on the structured grid, boundary
+/// fixed. Winslow's equations (the inverse Laplace map) keep grid lines from folding in
+/// non-convex regions where plain Laplace smoothing pulls nodes across a reflex corner. A move
+/// is kept only if the worst scaled Jacobian of the node's four quads stays positive and not
+/// below the smaller of its old value and 0.3, so smoothing never inverts a quad. Stops after
+/// `parameters.smoothing_iterations` sweeps or once no node moves more than `1e-4 * size`.
+template <class K>
+Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const Submap_parameters& parameters)
+{
+  Smoothing_report report;
+  internal::Grid_stencil<K> g(mesh);
+  const double tolerance = 1e-4 * parameters.size;
+  while(report.sweeps < parameters.smoothing_iterations) {
+    ++report.sweeps;
+    double max_move = 0;
+    for(std::uint32_t v = 0; v < mesh.number_of_nodes(); ++v) {
+      double nx, ny;
+      if(!g.movable[v] || !g.winslow_target(v, nx, ny)) continue;
+      const double move = std::hypot(nx - g.x[v], ny - g.y[v]);
+      if(!(move >= 1e-3 * tolerance)) continue;
+      const double before = g.patch_quality(v), ox = g.x[v], oy = g.y[v];
+      g.x[v] = nx; g.y[v] = ny;
+      const double after = g.patch_quality(v);
+      if(!(after > 0 && after >= std::min(before, 0.3))) { g.x[v] = ox; g.y[v] = oy; ++report.moves_rejected; continue; }
+      max_move = std::max(max_move, move);
+    }
+    report.last_max_move = max_move;
+    if(max_move < tolerance) break;
+  }
+  g.write_back(mesh);
+  return report;
+}
+
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_SMOOTH_MESH_H

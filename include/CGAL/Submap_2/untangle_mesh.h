@@ -1,0 +1,115 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2 stage 5b: untangling, for the fills whose interpolation folded.
+#ifndef CGAL_SUBMAP_2_UNTANGLE_MESH_H
+#define CGAL_SUBMAP_2_UNTANGLE_MESH_H
+
+#include <CGAL/Submap_2/Quad_mesh_2.h>
+#include <CGAL/Submap_2/internal/grid_stencil.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Submap_2 {
+
+/// \ingroup PkgSubmap2Ref
+struct Untangling_report
+{
+  std::size_t inverted_before = 0, inverted_after = 0;
+  int winslow_sweeps = 0;
+  int local_passes = 0;
+};
+
+namespace internal {
+
+template <class K>
+std::size_t count_inverted(const Grid_stencil<K>& g)
+{
+  std::size_t n = 0;
+  for(std::uint32_t q = 0; q < g.mesh.number_of_quads(); ++q) n += g.quad_quality(q) <= 0;
+  return n;
+}
+
+// Pattern search that maximises the worst scaled Jacobian around node v.
+template <class K>
+bool improve_node(Grid_stencil<K>& g, std::uint32_t v)
+{
+  double best = g.patch_quality(v), step = 0;
+  for(std::uint32_t q : g.quads_of[v])
+    for(int c = 0; c < 4; ++c) {
+      const auto a = g.mesh.quads[q][c], b = g.mesh.quads[q][(c + 1) % 4];
+      step = std::max(step, std::hypot(g.x[a] - g.x[b], g.y[a] - g.y[b]));
+    }
+  step *= 0.5;
+  const double stop = step * 1e-4;
+  bool moved = false;
+  while(step > stop) {
+    const double ox = g.x[v], oy = g.y[v];
+    double bx = ox, by = oy;
+    for(int d = 0; d < 8; ++d) {
+      g.x[v] = ox + step * std::cos(d * CGAL_PI / 4);
+      g.y[v] = oy + step * std::sin(d * CGAL_PI / 4);
+      const double q = g.patch_quality(v);
+      if(q > best) { best = q; bx = g.x[v]; by = g.y[v]; }
+    }
+    g.x[v] = bx; g.y[v] = by;
+    if(bx == ox && by == oy) step *= 0.5;
+    else moved = true;
+  }
+  return moved;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSubmap2Stages
+/// Makes a folded fill valid where it can. First, unguarded Winslow sweeps over all interior
+/// nodes (up to `max_sweeps`, kept only if they leave fewer inverted quads); then, around each
+/// quad still inverted, a pattern search that moves each interior node to maximise the worst
+/// scaled Jacobian of its four quads. Does nothing to a mesh without inverted quads. The mesh
+/// may remain folded; the self-check then refuses it. `max_sweeps` defaults to what keeps
+/// the work near 10^8 node updates.
+template <class K>
+Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, int max_sweeps = -1)
+{
+  if(max_sweeps < 0)
+    max_sweeps = static_cast<int>(std::min<std::size_t>(1000, std::max<std::size_t>(20, 100000000 / (mesh.number_of_nodes() + 1))));
+  Untangling_report report;
+  internal::Grid_stencil<K> g(mesh);
+  report.inverted_before = report.inverted_after = internal::count_inverted(g);
+  if(report.inverted_before == 0) return report;
+
+  const std::vector<double> x0 = g.x, y0 = g.y;
+  for(; report.winslow_sweeps < max_sweeps; ++report.winslow_sweeps) {
+    double max_move = 0, extent = 0;
+    for(std::uint32_t v = 0; v < mesh.number_of_nodes(); ++v) {
+      double nx, ny;
+      if(!g.movable[v] || !g.winslow_target(v, nx, ny)) continue;
+      max_move = std::max(max_move, std::hypot(nx - g.x[v], ny - g.y[v]));
+      extent = std::max({extent, std::abs(nx), std::abs(ny)});
+      g.x[v] = nx; g.y[v] = ny;
+    }
+    if(max_move <= 1e-9 * extent) break;
+  }
+  std::size_t inverted = internal::count_inverted(g);
+  if(inverted > report.inverted_before) { g.x = x0; g.y = y0; inverted = report.inverted_before; }
+
+  for(; inverted > 0 && report.local_passes < 50; ++report.local_passes) {
+    bool moved = false;
+    for(std::uint32_t q = 0; q < mesh.number_of_quads(); ++q) {
+      if(g.quad_quality(q) > 0) continue;
+      for(std::uint32_t v : mesh.quads[q])
+        if(g.movable[v]) moved |= internal::improve_node(g, v);
+    }
+    inverted = internal::count_inverted(g);
+    if(!moved) break;
+  }
+  report.inverted_after = inverted;
+  g.write_back(mesh);
+  return report;
+}
+
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_UNTANGLE_MESH_H

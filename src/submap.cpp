@@ -1,0 +1,201 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// submap: the command-line mesher. WKT in; OFF, OBJ, PLY or legacy VTK out; SVG and JSON beside.
+// Usage and exit codes: doc/cli.md.
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Submap_2.h>
+#include <CGAL/Submap_2/IO/read_WKT.h>
+#include <CGAL/Submap_2/IO/write_SVG.h>
+#include <CGAL/Submap_2/IO/write_VTK.h>
+#include <CGAL/Submap_2/IO/write_report.h>
+
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+namespace S2 = CGAL::Submap_2;
+
+const char* usage =
+  "usage: submap INPUT.wkt --size H --output OUT.{off,obj,ply,vtk} [--report R.json] [--svg P.svg]\n"
+  "              [--classifier optimal|angle|restricted] [--eps DEG] [--vertex-type N=END|SIDE|CORNER|REVERSAL]...\n"
+  "              [--intervals N=COUNT]... [--no-smooth] [--smoothing-iterations N] [--quiet]\n"
+  "  N is a vertex index of the outer ring as written in the input (0-based), or RING:INDEX.\n"
+  "  exit 0: mesh written; 2: bad input or usage; 3: valid input that cannot be submapped.\n";
+
+struct Usage_error : S2::Invalid_input { using S2::Invalid_input::Invalid_input; };
+
+struct Options
+{
+  std::string input, output, report, svg;
+  bool quiet = false;
+  S2::Submap_parameters parameters;
+};
+
+double parse_number(const std::string& flag, const std::string& text)
+{
+  char* end = nullptr;
+  const double x = std::strtod(text.c_str(), &end);
+  if(text.empty() || *end != '\0') throw Usage_error(flag + " needs a number, got '" + text + "'");
+  return x;
+}
+
+S2::Loop_index parse_index(const std::string& flag, const std::string& text)
+{
+  const auto colon = text.find(':');
+  const std::string ring = colon == std::string::npos ? "0" : text.substr(0, colon);
+  const std::string index = colon == std::string::npos ? text : text.substr(colon + 1);
+  for(const std::string& s : {ring, index})
+    if(s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
+      throw Usage_error(flag + ": '" + text + "' is not a vertex index (N or RING:N)");
+  return {std::stoul(ring), std::stoul(index)};
+}
+
+std::string extension(const std::string& path)
+{
+  const auto dot = path.find_last_of('.');
+  std::string e = dot == std::string::npos ? "" : path.substr(dot + 1);
+  for(char& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+Options parse(int argc, char** argv)
+{
+  Options o;
+  bool size_given = false;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&]() -> std::string {
+      if(i + 1 >= argc) throw Usage_error(a + " needs a value");
+      return argv[++i];
+    };
+    if(a == "--help" || a == "-h") { std::cout << usage; std::exit(0); }
+    else if(a == "--size") { o.parameters.size = parse_number(a, value()); size_given = true; }
+    else if(a == "--output" || a == "-o") o.output = value();
+    else if(a == "--report") o.report = value();
+    else if(a == "--svg") o.svg = value();
+    else if(a == "--eps") o.parameters.eps_deg = parse_number(a, value());
+    else if(a == "--no-smooth") o.parameters.smooth = false;
+    else if(a == "--smoothing-iterations") o.parameters.smoothing_iterations = static_cast<int>(parse_number(a, value()));
+    else if(a == "--quiet" || a == "-q") o.quiet = true;
+    else if(a == "--classifier") {
+      const std::string c = value();
+      if(c == "optimal") o.parameters.classifier = S2::Corner_classifier::OPTIMAL;
+      else if(c == "angle") o.parameters.classifier = S2::Corner_classifier::ANGLE;
+      else if(c == "restricted") o.parameters.classifier = S2::Corner_classifier::RESTRICTED;
+      else throw Usage_error("--classifier must be optimal, angle or restricted, got '" + c + "'");
+    } else if(a == "--vertex-type" || a == "--intervals") {
+      const std::string v = value();
+      const auto eq = v.find('=');
+      if(eq == std::string::npos) throw Usage_error(a + " takes N=VALUE, got '" + v + "'");
+      const auto where = parse_index(a, v.substr(0, eq));
+      if(a == "--vertex-type") {
+        const auto t = S2::parse_vertex_type(v.substr(eq + 1));
+        if(!t) throw Usage_error("--vertex-type: '" + v.substr(eq + 1) + "' is not END, SIDE, CORNER or REVERSAL");
+        o.parameters.fixed_types[where] = *t;
+      } else {
+        o.parameters.fixed_intervals[where] = static_cast<int>(parse_number(a, v.substr(eq + 1)));
+      }
+    } else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
+    else if(o.input.empty()) o.input = a;
+    else throw Usage_error("more than one input file: '" + o.input + "' and '" + a + "'");
+  }
+  if(o.input.empty()) throw Usage_error("no input file");
+  if(!size_given) throw Usage_error("--size is required");
+  if(o.output.empty()) throw Usage_error("--output is required");
+  const std::string e = extension(o.output);
+  if(e != "off" && e != "obj" && e != "ply" && e != "vtk")
+    throw Usage_error("--output must end in .off, .obj, .ply or .vtk, got '" + o.output + "'");
+  return o;
+}
+
+double since(std::chrono::steady_clock::time_point t)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+void write_error_report(const std::string& path, const std::string& message, int code)
+{
+  if(path.empty()) return;
+  std::ofstream out(path);
+  out << "{\n  \"status\": \"error\",\n  \"exit_code\": " << code << ",\n  \"error\": " << S2::IO::json_string(message) << "\n}\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  Options o;
+  try {
+    o = parse(argc, argv);
+  } catch(const S2::Submap_error& e) {
+    std::cerr << "error: " << e.what() << "\n" << usage;
+    return 2;
+  }
+  try {
+    std::vector<std::pair<std::string, double>> io_seconds;
+    auto start = std::chrono::steady_clock::now();
+    CGAL::Polygon_with_holes_2<K> polygon;
+    S2::IO::read_polygon_WKT_file(o.input, polygon);
+    io_seconds.emplace_back("read", since(start));
+
+    const auto r = S2::submap_2(polygon, o.parameters);
+    for(const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
+
+    start = std::chrono::steady_clock::now();
+    CGAL::Surface_mesh<K::Point_3> sm;
+    S2::build_surface_mesh(r.mesh, r.boundary, sm);
+    io_seconds.emplace_back("surface_mesh", since(start));
+
+    start = std::chrono::steady_clock::now();
+    bool ok;
+    if(extension(o.output) == "vtk") {
+      std::ofstream out(o.output);
+      ok = out && S2::IO::write_VTK_legacy(out, sm);
+    } else {
+      ok = CGAL::IO::write_polygon_mesh(o.output, sm, CGAL::parameters::stream_precision(17));
+    }
+    if(!ok) throw S2::Invalid_input("cannot write '" + o.output + "'");
+    if(!o.svg.empty()) {
+      std::ofstream out(o.svg);
+      std::string title = o.input.substr(o.input.find_last_of('/') + 1);
+      if(!out || !S2::IO::write_SVG(out, r.boundary, r.mesh, title)) throw S2::Invalid_input("cannot write '" + o.svg + "'");
+    }
+    io_seconds.emplace_back("write", since(start));
+    if(!o.report.empty()) {
+      std::ofstream out(o.report);
+      S2::IO::write_report_JSON(out, r, o.parameters, io_seconds);
+      if(!out) throw S2::Invalid_input("cannot write '" + o.report + "'");
+    }
+    if(!o.quiet) {
+      int count[4] = {0, 0, 0, 0};
+      for(const auto& v : r.boundary.vertices) ++count[v.type + 2];
+      std::printf("%s: %zu vertices (END %d, SIDE %d, CORNER %d, REVERSAL %d), max angle deviation %.2f deg\n",
+                  o.input.c_str(), r.boundary.vertices.size(), count[3], count[2], count[1], count[0], r.corners.max_deviation_deg);
+      std::printf("  %zu sides, %d boundary intervals, %zu nodes, %zu quads, scaled Jacobian min %.3f mean %.3f\n",
+                  r.number_of_sides, r.intervals.total_intervals, r.mesh.number_of_nodes(), r.mesh.number_of_quads(),
+                  r.quality.min, r.quality.mean);
+      std::printf("  meshed in %.3f s; wrote %s\n", r.meshing_seconds(), o.output.c_str());
+    }
+    return 0;
+  } catch(const S2::Submap_error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    write_error_report(o.report, e.what(), e.exit_code());
+    return e.exit_code();
+  } catch(const std::bad_alloc&) {
+    std::cerr << "error: out of memory; use a larger --size\n";
+    write_error_report(o.report, "out of memory", 3);
+    return 3;
+  } catch(const std::exception& e) {
+    std::cerr << "error: internal error: " << e.what() << "\n";
+    write_error_report(o.report, std::string("internal error: ") + e.what(), 1);
+    return 1;
+  }
+}
