@@ -1,7 +1,7 @@
 # The two commands of the README: `make demo` and `make test`. Both install what is missing.
 BUILD ?= build
 JOBS ?= 2
-EXAMPLE ?= examples/data/bracket_E.wkt
+EXAMPLE ?= examples/data/letter_E.wkt
 SIZE ?= 0.25
 
 .PHONY: all deps build demo test benchmark clean

@@ -9,9 +9,12 @@
 #include <CGAL/Submap_2/IO/write_report.h>
 
 #include <CGAL/Surface_mesh.h>
-#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/boost/graph/IO/OBJ.h>
+#include <CGAL/boost/graph/IO/OFF.h>
+#include <CGAL/boost/graph/IO/PLY.h>
 
 #include <chrono>
+#include <memory>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -140,6 +143,17 @@ int main(int argc, char** argv)
     return 2;
   }
   try {
+    // Open every output first, so an unwritable path fails before the meshing work.
+    const auto open = [](const std::string& path) {
+      auto out = std::make_unique<std::ofstream>();
+      if(!path.empty()) {
+        out->open(path);
+        if(!*out) throw S2::Invalid_input("cannot write '" + path + "'");
+      }
+      return out;
+    };
+    const auto mesh_out = open(o.output), svg_out = open(o.svg), report_out = open(o.report);
+
     std::vector<std::pair<std::string, double>> io_seconds;
     auto start = std::chrono::steady_clock::now();
     CGAL::Polygon_with_holes_2<K> polygon;
@@ -155,24 +169,22 @@ int main(int argc, char** argv)
     io_seconds.emplace_back("surface_mesh", since(start));
 
     start = std::chrono::steady_clock::now();
-    bool ok;
-    if(extension(o.output) == "vtk") {
-      std::ofstream out(o.output);
-      ok = out && S2::IO::write_VTK_legacy(out, sm);
-    } else {
-      ok = CGAL::IO::write_polygon_mesh(o.output, sm, CGAL::parameters::stream_precision(17));
-    }
-    if(!ok) throw S2::Invalid_input("cannot write '" + o.output + "'");
+    const std::string e = extension(o.output);
+    const auto precision = CGAL::parameters::stream_precision(17);
+    const bool ok = e == "vtk" ? S2::IO::write_VTK_legacy(*mesh_out, sm)
+                  : e == "obj" ? CGAL::IO::write_OBJ(*mesh_out, sm, precision)
+                  : e == "ply" ? CGAL::IO::write_PLY(*mesh_out, sm, precision)
+                               : CGAL::IO::write_OFF(*mesh_out, sm, precision);
+    if(!ok || !mesh_out->flush()) throw S2::Invalid_input("cannot write '" + o.output + "'");
     if(!o.svg.empty()) {
-      std::ofstream out(o.svg);
-      std::string title = o.input.substr(o.input.find_last_of('/') + 1);
-      if(!out || !S2::IO::write_SVG(out, r.boundary, r.mesh, title)) throw S2::Invalid_input("cannot write '" + o.svg + "'");
+      const std::string title = o.input.substr(o.input.find_last_of('/') + 1);
+      if(!S2::IO::write_SVG(*svg_out, r.boundary, r.mesh, title) || !svg_out->flush())
+        throw S2::Invalid_input("cannot write '" + o.svg + "'");
     }
     io_seconds.emplace_back("write", since(start));
     if(!o.report.empty()) {
-      std::ofstream out(o.report);
-      S2::IO::write_report_JSON(out, r, o.parameters, io_seconds);
-      if(!out) throw S2::Invalid_input("cannot write '" + o.report + "'");
+      S2::IO::write_report_JSON(*report_out, r, o.parameters, io_seconds);
+      if(!report_out->flush()) throw S2::Invalid_input("cannot write '" + o.report + "'");
     }
     if(!o.quiet) {
       int count[4] = {0, 0, 0, 0};

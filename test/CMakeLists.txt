@@ -1,1 +1,29 @@
+find_package(GTest REQUIRED)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
+# One executable over the stage tests: a CGAL translation unit is expensive, so they share a
+# precompiled header and link once.
+add_executable(submap_tests
+  test_validate_polygon.cpp
+  test_classify_vertices.cpp
+  test_assign_corners.cpp
+  test_assign_intervals.cpp
+  test_fill_interior.cpp
+  test_output.cpp)
+target_link_libraries(submap_tests PRIVATE Submap_2 GTest::gtest GTest::gtest_main)
+target_precompile_headers(submap_tests PRIVATE test_support.h)
+target_compile_definitions(submap_tests PRIVATE SUBMAP_TEST_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+include(GoogleTest)
+gtest_discover_tests(submap_tests DISCOVERY_TIMEOUT 60)
+
+# The CLI contract, and the copied public corpus judged by the independent checker.
+add_test(NAME cli_contract
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+add_test(NAME public_corpus
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/check_corpus.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+
+# cmake --install, then a separate project that does find_package(Submap_2).
+add_test(NAME install_and_find_package
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
+set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 600)

@@ -19,15 +19,21 @@ struct Smoothing_report
   int sweeps = 0;
   std::size_t moves_rejected = 0; ///< moves refused because they would have spoiled a quad
   double last_max_move = 0;       ///< largest node move of the last sweep
+  std::size_t nodes_optimized = 0; ///< moves of the local optimisation of poor quads
 };
+
+/// Quads with a scaled Jacobian below this get their nodes optimised after the sweeps.
+constexpr double poor_quality = 0.3;
 
 /// \ingroup PkgSubmap2Stages
 /// Gauss-Seidel Winslow smoothing of the interior nodes on the structured grid, boundary
 /// fixed. Winslow's equations (the inverse Laplace map) keep grid lines from folding in
 /// non-convex regions where plain Laplace smoothing pulls nodes across a reflex corner. A move
 /// is kept only if the worst scaled Jacobian of the node's four quads stays positive and not
-/// below the smaller of its old value and 0.3, so smoothing never inverts a quad. Stops after
-/// `parameters.smoothing_iterations` sweeps or once no node moves more than `1e-4 * size`.
+/// below the smaller of its old value and 0.3, so smoothing never inverts a quad. Sweeps stop
+/// after `parameters.smoothing_iterations` or once no node moves more than `1e-4 * size`.
+/// Then the nodes of quads still below `poor_quality` are moved, one at a time, to maximise the
+/// worst scaled Jacobian around them (a pattern search that only accepts improvements).
 template <class K>
 Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const Submap_parameters& parameters)
 {
@@ -50,6 +56,16 @@ Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const Submap_parameters& para
     }
     report.last_max_move = max_move;
     if(max_move < tolerance) break;
+  }
+  // Winslow leaves the quads at strongly reflex boundary vertices poor: optimise those locally.
+  for(int pass = 0; pass < 10; ++pass) {
+    bool moved = false;
+    for(std::uint32_t q = 0; q < mesh.number_of_quads(); ++q) {
+      if(g.quad_quality(q) >= poor_quality) continue;
+      for(std::uint32_t v : mesh.quads[q])
+        if(g.movable[v] && g.improve_node(v)) { moved = true; ++report.nodes_optimized; }
+    }
+    if(!moved) break;
   }
   g.write_back(mesh);
   return report;

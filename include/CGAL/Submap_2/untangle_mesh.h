@@ -31,35 +31,6 @@ std::size_t count_inverted(const Grid_stencil<K>& g)
   return n;
 }
 
-// Pattern search that maximises the worst scaled Jacobian around node v.
-template <class K>
-bool improve_node(Grid_stencil<K>& g, std::uint32_t v)
-{
-  double best = g.patch_quality(v), step = 0;
-  for(std::uint32_t q : g.quads_of[v])
-    for(int c = 0; c < 4; ++c) {
-      const auto a = g.mesh.quads[q][c], b = g.mesh.quads[q][(c + 1) % 4];
-      step = std::max(step, std::hypot(g.x[a] - g.x[b], g.y[a] - g.y[b]));
-    }
-  step *= 0.5;
-  const double stop = step * 1e-4;
-  bool moved = false;
-  while(step > stop) {
-    const double ox = g.x[v], oy = g.y[v];
-    double bx = ox, by = oy;
-    for(int d = 0; d < 8; ++d) {
-      g.x[v] = ox + step * std::cos(d * CGAL_PI / 4);
-      g.y[v] = oy + step * std::sin(d * CGAL_PI / 4);
-      const double q = g.patch_quality(v);
-      if(q > best) { best = q; bx = g.x[v]; by = g.y[v]; }
-    }
-    g.x[v] = bx; g.y[v] = by;
-    if(bx == ox && by == oy) step *= 0.5;
-    else moved = true;
-  }
-  return moved;
-}
-
 } // namespace internal
 
 /// \ingroup PkgSubmap2Stages
@@ -99,7 +70,7 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, int max_sweeps = -1)
     for(std::uint32_t q = 0; q < mesh.number_of_quads(); ++q) {
       if(g.quad_quality(q) > 0) continue;
       for(std::uint32_t v : mesh.quads[q])
-        if(g.movable[v]) moved |= internal::improve_node(g, v);
+        if(g.movable[v]) moved |= g.improve_node(v);
     }
     inverted = internal::count_inverted(g);
     if(!moved) break;

@@ -11,6 +11,7 @@
 #include <CGAL/Polygon_with_holes_2.h>
 #include <CGAL/intersections.h>
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -172,10 +173,11 @@ Submap_boundary_2<Traits> validate_polygon(const CGAL::Polygon_with_holes_2<Trai
     const std::string touch = internal::find_intersection<Traits>({rings[0], rings[r]}, 0, 1);
     if(!touch.empty())
       throw Invalid_input(internal::ring_name(r) + " is not strictly inside the outer boundary: " + touch);
-    if(CGAL::bounded_side_2(outer.begin(), outer.end(), rings[r][0].first, Traits()) != CGAL::ON_BOUNDED_SIDE)
+    const auto& first = *std::min_element(rings[r].begin(), rings[r].end(),
+                                          [](const auto& a, const auto& b) { return a.second < b.second; });
+    if(CGAL::bounded_side_2(outer.begin(), outer.end(), first.first, Traits()) != CGAL::ON_BOUNDED_SIDE)
       throw Invalid_input(internal::ring_name(r) + " lies outside the outer boundary (its vertex " +
-                          std::to_string(rings[r][0].second) + " " + internal::point_text(rings[r][0].first) +
-                          " is not inside)");
+                          std::to_string(first.second) + " " + internal::point_text(first.first) + " is not inside)");
     for(std::size_t q = 1; q < r; ++q) {
       const std::string cross = internal::find_intersection<Traits>({rings[q], rings[r]}, 0, 1);
       if(!cross.empty())

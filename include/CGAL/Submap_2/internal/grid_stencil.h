@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -69,6 +70,35 @@ struct Grid_stencil
     nx = (a * (x[E] + x[W]) + g * (x[N] + x[S]) - 0.5 * b * (x[NE] - x[NW] - x[SE] + x[SW])) / (2 * (a + g));
     ny = (a * (y[E] + y[W]) + g * (y[N] + y[S]) - 0.5 * b * (y[NE] - y[NW] - y[SE] + y[SW])) / (2 * (a + g));
     return true;
+  }
+
+  // Pattern search that moves node v to maximise the worst scaled Jacobian of its quads; it
+  // only ever accepts an improvement. Returns whether v moved.
+  bool improve_node(std::uint32_t v)
+  {
+    double best = patch_quality(v), step = 0;
+    for(std::uint32_t q : quads_of[v])
+      for(int c = 0; c < 4; ++c) {
+        const auto a = mesh.quads[q][c], b = mesh.quads[q][(c + 1) % 4];
+        step = std::max(step, std::hypot(x[a] - x[b], y[a] - y[b]));
+      }
+    step *= 0.5;
+    const double stop = step * 1e-4;
+    bool moved = false;
+    while(step > stop) {
+      const double ox = x[v], oy = y[v];
+      double bx = ox, by = oy;
+      for(int d = 0; d < 8; ++d) {
+        x[v] = ox + step * std::cos(d * CGAL_PI / 4);
+        y[v] = oy + step * std::sin(d * CGAL_PI / 4);
+        const double q = patch_quality(v);
+        if(q > best) { best = q; bx = x[v]; by = y[v]; }
+      }
+      x[v] = bx; y[v] = by;
+      if(bx == ox && by == oy) step *= 0.5;
+      else moved = true;
+    }
+    return moved;
   }
 
   void write_back(Quad_mesh_2<K>& m) const

@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2 benchmarks: how the corner MIP, the interval MIP, the fill with its Surface_mesh and
+// the smoothing scale with the size of the problem; and Surface_mesh::add_face() for comparison.
+#include "shapes.h"
+
+#include <benchmark/benchmark.h>
+
+#include <sys/resource.h>
+
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace Submap_2_benchmark;
+
+enum class Through { classify_vertices, parameterize_sides, discretize_boundary };
+
+// Runs the stages up to `last` outside the timed loop. A stage that throws (it should not on
+// these shapes) marks the benchmark as failed instead of aborting the program.
+bool prepare(benchmark::State& state, const Polygon& polygon, const S2::Submap_parameters& parameters, Through last,
+             Boundary& boundary, Boundary_nodes* nodes = nullptr)
+{
+  try {
+    std::vector<std::string> warnings;
+    boundary = S2::validate_polygon(polygon, warnings);
+    S2::classify_vertices(boundary, parameters);
+    if(last == Through::classify_vertices) return true;
+    S2::assign_corners<MIP>(boundary, parameters);
+    S2::parameterize_sides(boundary);
+    if(last == Through::parameterize_sides) return true;
+    S2::assign_intervals<MIP>(boundary, parameters);
+    *nodes = S2::discretize_boundary(boundary);
+    return true;
+  } catch(const S2::Submap_error& error) {
+    state.SkipWithError(error.what());
+    return false;
+  }
+}
+
+// An n x n grid of unit quads: the rectangle [0, n]^2 at element size 1.
+bool prepare_grid(benchmark::State& state, Boundary& boundary, Boundary_nodes& nodes)
+{
+  const double n = double(state.range(0));
+  S2::Submap_parameters parameters;
+  return prepare(state, rectangle(n, n), parameters, Through::discretize_boundary, boundary, &nodes);
+}
+
+// Corner MIP against the number of vertices. assign_corners() only writes the final types, so
+// it runs again on the same classified boundary.
+void BM_assign_corners_ngon(benchmark::State& state)
+{
+  S2::Submap_parameters parameters;
+  Boundary b;
+  if(!prepare(state, jittered_ngon(std::size_t(state.range(0))), parameters, Through::classify_vertices, b)) return;
+  S2::Corner_assignment_report report;
+  for(auto _ : state) {
+    try {
+      report = S2::assign_corners<MIP>(b, parameters);
+    } catch(const S2::Submap_error& error) {
+      state.SkipWithError(error.what());
+      break;
+    }
+  }
+  state.counters["vertices"] = double(b.vertices.size());
+  state.counters["solver_s"] = report.seconds; // glp_intopt alone; the rest builds the program
+  state.counters["beta_deg"] = report.max_deviation_deg;
+}
+
+// Interval MIP against the number of sides. The element size 0.3 divides no edge length, so
+// every interval count is rounded and opposite sides compete.
+void BM_assign_intervals_comb(benchmark::State& state)
+{
+  S2::Submap_parameters parameters;
+  parameters.size = 0.3;
+  Boundary b;
+  if(!prepare(state, comb(std::size_t(state.range(0))), parameters, Through::parameterize_sides, b)) return;
+  S2::Interval_assignment_report report;
+  for(auto _ : state) {
+    try {
+      report = S2::assign_intervals<MIP>(b, parameters);
+    } catch(const S2::Submap_error& error) {
+      state.SkipWithError(error.what());
+      break;
+    }
+  }
+  state.counters["sides"] = double(b.edges.size());
+  state.counters["solver_calls"] = report.solver_calls;
+  state.counters["solver_s"] = report.seconds;
+  state.counters["max_rel_dev"] = report.max_relative_deviation;
+}
+
+long minor_page_faults()
+{
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
+// Nodes per second, and the page faults per iteration: every first touch of memory that the
+// allocator got fresh from the kernel, which dominates at 10^6 quads (doc/benchmarks.md).
+void set_throughput(benchmark::State& state, std::size_t nodes, std::size_t quads, long faults_before)
+{
+  state.counters["nodes"] = double(nodes);
+  state.counters["quads"] = double(quads);
+  state.counters["nodes_per_s"] = benchmark::Counter(double(nodes), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["page_faults"] = benchmark::Counter(double(minor_page_faults() - faults_before), benchmark::Counter::kAvgIterations);
+}
+
+// What a user of submap_2(polygon, sm) waits for after the boundary is known.
+void BM_fill_and_surface_mesh(benchmark::State& state)
+{
+  Boundary b;
+  Boundary_nodes nodes;
+  if(!prepare_grid(state, b, nodes)) return;
+  std::size_t n_nodes = 0, n_quads = 0;
+  const long faults = minor_page_faults();
+  for(auto _ : state) {
+    const Mesh mesh = S2::fill_interior(nodes);
+    Surface_mesh sm;
+    S2::build_surface_mesh(mesh, b, sm);
+    n_nodes = sm.number_of_vertices();
+    n_quads = sm.number_of_faces();
+  }
+  set_throughput(state, n_nodes, n_quads, faults);
+}
+
+// The two halves of the above, to see which one dominates.
+void BM_fill_interior_grid(benchmark::State& state)
+{
+  Boundary b;
+  Boundary_nodes nodes;
+  if(!prepare_grid(state, b, nodes)) return;
+  std::size_t n_nodes = 0, n_quads = 0;
+  const long faults = minor_page_faults();
+  for(auto _ : state) {
+    const Mesh mesh = S2::fill_interior(nodes);
+    n_nodes = mesh.number_of_nodes();
+    n_quads = mesh.number_of_quads();
+  }
+  set_throughput(state, n_nodes, n_quads, faults);
+}
+
+void BM_build_surface_mesh_grid(benchmark::State& state)
+{
+  Boundary b;
+  Boundary_nodes nodes;
+  if(!prepare_grid(state, b, nodes)) return;
+  const Mesh mesh = S2::fill_interior(nodes);
+  const long faults = minor_page_faults();
+  for(auto _ : state) {
+    Surface_mesh sm;
+    S2::build_surface_mesh(mesh, b, sm);
+    benchmark::DoNotOptimize(sm.number_of_faces());
+  }
+  set_throughput(state, mesh.number_of_nodes(), mesh.number_of_quads(), faults);
+}
+
+// The same Surface_mesh (points and quads, without the two property maps) built the generic
+// way: add_face() searches the halfedges around each vertex to link the new face.
+void BM_add_face_grid(benchmark::State& state)
+{
+  using V = Surface_mesh::Vertex_index;
+  Boundary b;
+  Boundary_nodes nodes;
+  if(!prepare_grid(state, b, nodes)) return;
+  const Mesh mesh = S2::fill_interior(nodes);
+  std::size_t border = 0;
+  for(const auto& loop : mesh.boundary_loops) border += loop.size();
+  const auto nv = Surface_mesh::size_type(mesh.number_of_nodes()), nq = Surface_mesh::size_type(mesh.number_of_quads());
+  const auto ne = Surface_mesh::size_type((4 * mesh.number_of_quads() + border) / 2);
+  std::size_t refused = 0;
+  const long faults = minor_page_faults();
+  for(auto _ : state) {
+    Surface_mesh sm;
+    sm.reserve(nv, ne, nq);
+    for(const auto& p : mesh.points) sm.add_vertex(K::Point_3(p.x(), p.y(), 0));
+    for(const auto& q : mesh.quads)
+      refused += sm.add_face(V(q[0]), V(q[1]), V(q[2]), V(q[3])) == Surface_mesh::null_face();
+  }
+  if(refused) state.SkipWithError("Surface_mesh::add_face() refused a quad");
+  set_throughput(state, mesh.number_of_nodes(), mesh.number_of_quads(), faults);
+}
+
+// Smoothing with the default parameters, each iteration on a fresh copy of the fill.
+void smooth(benchmark::State& state, const Mesh& filled, const S2::Submap_parameters& parameters)
+{
+  S2::Smoothing_report report;
+  for(auto _ : state) {
+    state.PauseTiming();
+    Mesh mesh = filled;
+    state.ResumeTiming();
+    report = S2::smooth_mesh(mesh, parameters);
+  }
+  state.counters["quads"] = double(filled.number_of_quads());
+  state.counters["sweeps"] = report.sweeps;
+  state.counters["rejected"] = double(report.moves_rejected);
+}
+
+// The grid map as filled is already a fixed point of Winslow's equations: this is the price
+// of one sweep that moves nothing and of the scan for poor quads.
+void BM_smooth_mesh_grid(benchmark::State& state)
+{
+  Boundary b;
+  Boundary_nodes nodes;
+  if(!prepare_grid(state, b, nodes)) return;
+  smooth(state, S2::fill_interior(nodes), S2::Submap_parameters());
+}
+
+// The letter E at ~10^6 quads: its fill is not uniform, so the nodes do move.
+void BM_smooth_mesh_E_1M(benchmark::State& state)
+{
+  S2::Submap_parameters parameters;
+  parameters.size = 0.0075;
+  Boundary b;
+  Boundary_nodes nodes;
+  if(!prepare(state, letter_E(), parameters, Through::discretize_boundary, b, &nodes)) return;
+  smooth(state, S2::fill_interior(nodes), parameters);
+}
+
+} // namespace
+
+BENCHMARK(BM_assign_corners_ngon)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_assign_intervals_comb)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_fill_and_surface_mesh)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_fill_interior_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_build_surface_mesh_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_add_face_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_smooth_mesh_grid)->Arg(1000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_smooth_mesh_E_1M)->Unit(benchmark::kMillisecond);

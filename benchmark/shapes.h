@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2 benchmarks: the types and the input shapes shared by the benchmark programs.
+#ifndef SUBMAP_2_BENCHMARK_SHAPES_H
+#define SUBMAP_2_BENCHMARK_SHAPES_H
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/GLPK_mixed_integer_program_traits.h>
+#include <CGAL/Submap_2.h>
+
+#include <cmath>
+#include <cstddef>
+#include <random>
+
+namespace Submap_2_benchmark {
+
+namespace S2 = CGAL::Submap_2;
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using MIP = CGAL::GLPK_mixed_integer_program_traits<double>;
+using Point = K::Point_2;
+using Polygon = CGAL::Polygon_2<K>;
+using Boundary = S2::Submap_boundary_2<K>;
+using Boundary_nodes = std::vector<std::vector<S2::Boundary_node_2<K>>>;
+using Mesh = S2::Quad_mesh_2<K>;
+using Surface_mesh = CGAL::Surface_mesh<K::Point_3>;
+
+/// The letter E of examples/data/letter_E.wkt: 12 vertices, 8 x 12.
+inline Polygon letter_E()
+{
+  const double xy[][2] = {{0, 0}, {8, 0}, {8, 2}, {2, 2}, {2, 5}, {6, 5}, {6, 7}, {2, 7}, {2, 10}, {8, 10}, {8, 12}, {0, 12}};
+  Polygon p;
+  for(const auto& c : xy) p.push_back(Point(c[0], c[1]));
+  return p;
+}
+
+/// An axis-parallel rectangle `[0, w] x [0, h]`.
+inline Polygon rectangle(double w, double h)
+{
+  Polygon p;
+  p.push_back(Point(0, 0)); p.push_back(Point(w, 0)); p.push_back(Point(w, h)); p.push_back(Point(0, h));
+  return p;
+}
+
+/// A regular `n`-gon of radius 1 whose radii are jittered by up to a quarter of the edge
+/// length (fixed seed). Star-shaped about the origin, hence simple; its interior angles spread
+/// by about +-20 degrees around `180 - 360 / n`, so the corner MIP has real choices to make.
+inline Polygon jittered_ngon(std::size_t n)
+{
+  std::mt19937 random(12345);
+  const double amplitude = 0.25 * 2 * CGAL_PI / n;
+  std::uniform_real_distribution<double> jitter(-amplitude, amplitude);
+  Polygon p;
+  for(std::size_t i = 0; i < n; ++i) {
+    const double phi = 2 * CGAL_PI * i / n, r = 1 + jitter(random);
+    p.push_back(Point(r * std::cos(phi), r * std::sin(phi)));
+  }
+  return p;
+}
+
+/// A comb: a base bar of height 1 under `teeth` rectangular teeth of width 1, height 3 and
+/// gap 1. It has `4 * teeth` vertices, all of 90 or 270 degrees, hence `4 * teeth` sides.
+inline Polygon comb(std::size_t teeth)
+{
+  const double length = 2.0 * teeth - 1, top = 4;
+  Polygon p;
+  p.push_back(Point(0, 0));
+  p.push_back(Point(length, 0));
+  for(std::size_t j = teeth; j-- > 0;) { // right to left, the face on the left
+    const double right = 2.0 * j + 1, left = 2.0 * j;
+    if(j + 1 < teeth) p.push_back(Point(right, 1));
+    p.push_back(Point(right, top));
+    p.push_back(Point(left, top));
+    if(j > 0) p.push_back(Point(left, 1));
+  }
+  return p;
+}
+
+} // namespace Submap_2_benchmark
+
+#endif // SUBMAP_2_BENCHMARK_SHAPES_H

@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2 benchmarks: every stage of the pipeline, and the whole of submap_2(), on the letter
+// E at an element size that divides none of its edge lengths, so that the interval MIP has to
+// round, the fill is not a uniform grid and smoothing moves nodes (~28k quads).
+#include "shapes.h"
+
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace Submap_2_benchmark;
+
+// The input of every stage, computed once by running the pipeline on the E.
+struct E_pipeline
+{
+  Polygon polygon = letter_E();
+  S2::Submap_parameters parameters;
+  Boundary validated, classified, with_corners, with_sides, with_intervals;
+  Boundary_nodes nodes;
+  Mesh filled, smoothed;
+
+  E_pipeline()
+  {
+    parameters.size = 0.045;
+    std::vector<std::string> warnings;
+    validated = S2::validate_polygon(polygon, warnings);
+    classified = validated;
+    S2::classify_vertices(classified, parameters);
+    with_corners = classified;
+    S2::assign_corners<MIP>(with_corners, parameters);
+    with_sides = with_corners;
+    S2::parameterize_sides(with_sides);
+    with_intervals = with_sides;
+    S2::assign_intervals<MIP>(with_intervals, parameters);
+    nodes = S2::discretize_boundary(with_intervals);
+    filled = S2::fill_interior(nodes);
+    smoothed = filled;
+    S2::untangle_mesh(smoothed);
+    S2::smooth_mesh(smoothed, parameters);
+  }
+};
+
+// Built on the first call, which every benchmark makes before its timed loop.
+const E_pipeline& e()
+{
+  static const E_pipeline pipeline;
+  return pipeline;
+}
+
+void count_quads(benchmark::State& state) { state.counters["quads"] = double(e().filled.number_of_quads()); }
+
+void BM_validate_polygon(benchmark::State& state)
+{
+  const E_pipeline& p = e();
+  for(auto _ : state) {
+    std::vector<std::string> warnings;
+    benchmark::DoNotOptimize(S2::validate_polygon(p.polygon, warnings));
+  }
+}
+
+// The stages that only write their own fields run again on the same boundary.
+void BM_classify_vertices(benchmark::State& state)
+{
+  const E_pipeline& p = e();
+  Boundary b = p.validated;
+  for(auto _ : state) {
+    S2::classify_vertices(b, p.parameters);
+    benchmark::ClobberMemory();
+  }
+}
+
+void BM_assign_corners(benchmark::State& state)
+{
+  const E_pipeline& p = e();
+  Boundary b = p.classified;
+  for(auto _ : state) benchmark::DoNotOptimize(S2::assign_corners<MIP>(b, p.parameters));
+}
+
+void BM_parameterize_sides(benchmark::State& state)
+{
+  const E_pipeline& p = e();
+  Boundary b = p.with_corners;
+  for(auto _ : state) benchmark::DoNotOptimize(S2::parameterize_sides(b));
+}
+
+void BM_assign_intervals(benchmark::State& state)
+{
+  const E_pipeline& p = e();
+  Boundary b = p.with_sides;
+  for(auto _ : state) benchmark::DoNotOptimize(S2::assign_intervals<MIP>(b, p.parameters));
+}
+
+void BM_discretize_boundary(benchmark::State& state)
+{
+  const E_pipeline& p = e();
+  for(auto _ : state) benchmark::DoNotOptimize(S2::discretize_boundary(p.with_intervals));
+}
+
+void BM_fill_interior(benchmark::State& state)
+{
+  const E_pipeline& p = e();
+  for(auto _ : state) benchmark::DoNotOptimize(S2::fill_interior(p.nodes));
+  count_quads(state);
+}
+
+// Untangling and smoothing change the mesh: each iteration starts from a fresh copy.
+
+void BM_untangle_mesh(benchmark::State& state)
+{
+  const E_pipeline& p = e();
+  for(auto _ : state) {
+    state.PauseTiming();
+    Mesh m = p.filled;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(S2::untangle_mesh(m));
+  }
+  count_quads(state);
+}
+
+void BM_smooth_mesh(benchmark::State& state)
+{
+  const E_pipeline& p = e();
+  S2::Smoothing_report report;
+  for(auto _ : state) {
+    state.PauseTiming();
+    Mesh m = p.filled;
+    state.ResumeTiming();
+    report = S2::smooth_mesh(m, p.parameters);
+  }
+  count_quads(state);
+  state.counters["sweeps"] = report.sweeps;
+}
+
+void BM_measure_quality(benchmark::State& state)
+{
+  const E_pipeline& p = e();
+  for(auto _ : state) benchmark::DoNotOptimize(S2::measure_quality(p.smoothed));
+  count_quads(state);
+}
+
+void BM_check_mesh(benchmark::State& state)
+{
+  const E_pipeline& p = e();
+  for(auto _ : state) benchmark::DoNotOptimize(S2::check_mesh(p.smoothed, p.with_intervals));
+  count_quads(state);
+}
+
+void BM_build_surface_mesh(benchmark::State& state)
+{
+  const E_pipeline& p = e();
+  for(auto _ : state) {
+    Surface_mesh sm;
+    S2::build_surface_mesh(p.smoothed, p.with_intervals, sm);
+    benchmark::DoNotOptimize(sm.number_of_faces());
+  }
+  count_quads(state);
+}
+
+void BM_submap_2(benchmark::State& state)
+{
+  const E_pipeline& p = e();
+  for(auto _ : state) {
+    try {
+      benchmark::DoNotOptimize(S2::submap_2<MIP>(p.polygon, p.parameters));
+    } catch(const S2::Submap_error& error) {
+      state.SkipWithError(error.what());
+      break;
+    }
+  }
+  count_quads(state);
+}
+
+} // namespace
+
+BENCHMARK(BM_validate_polygon)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_classify_vertices)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_assign_corners)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_parameterize_sides)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_assign_intervals)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_discretize_boundary)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_fill_interior)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_untangle_mesh)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_smooth_mesh)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_measure_quality)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_check_mesh)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_build_surface_mesh)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_submap_2)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();

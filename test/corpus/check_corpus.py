@@ -1,0 +1,42 @@
+#!/usr/bin/env python3
+"""Runs the copied public corpus through run_corpus.py (the independent checker) and fails
+unless every case meets what this release promises (doc/limits in README):
+  - cases outside `template` and `holes`: valid, with optimal corners; `error` cases clean;
+  - `template` cases without holes: a valid mesh or a clean refusal (feature templates: issue 3);
+  - `holes` cases: a clean refusal for now (issue 4);
+  - nothing crashes or times out.
+
+usage: check_corpus.py SUBMAP_BINARY CORPUS_DIR
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+binary, corpus = sys.argv[1], sys.argv[2]
+runner = os.path.join(os.path.dirname(os.path.abspath(__file__)), "run_corpus.py")
+index = {c["name"]: c for c in json.load(open(os.path.join(corpus, "index.json")))}
+report = os.path.join(tempfile.mkdtemp(), "corpus.json")
+subprocess.run([sys.executable, runner, corpus, "--bin", binary, "--json", report], check=True, stdout=subprocess.DEVNULL)
+rows = json.load(open(report))["rows"]
+
+failures = []
+for row in rows:
+    tags = set(index[row["name"]]["tags"])
+    verdict = row["verdict"]
+    clean_refusal = row["rc"] in (2, 3) and (verdict.startswith("ok: clean refusal") or verdict.startswith("FAIL rc=") and "error:" in verdict)
+    if row["expect"] == "error":
+        ok = verdict.startswith("clean error")
+    elif "holes" in tags:
+        ok = clean_refusal or verdict == "valid"
+    elif "template" in tags or row["expect"] == "either":
+        ok = verdict.startswith("valid") or clean_refusal
+    else:
+        ok = verdict == "valid" and row.get("max_dev") is not None and row["max_dev"] <= row["oracle_dev"] + 1e-6
+    if not ok:
+        failures.append(f"{row['name']}: {verdict}")
+print(f"{len(rows) - len(failures)} passed, {len(failures)} failed")
+for f in failures:
+    print("FAIL", f)
+sys.exit(1 if failures else 0)

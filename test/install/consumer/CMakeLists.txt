@@ -1,0 +1,5 @@
+cmake_minimum_required(VERSION 3.16)
+project(submap_consumer LANGUAGES CXX)
+find_package(Submap_2 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE Submap_2::Submap_2)

@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stages 4a-4c: logical directions, the interval MIP with its embedding constraints, nodes.
+#include "test_support.h"
+
+using namespace submap_test;
+
+namespace {
+
+using D = S2::Logical_direction;
+
+Boundary parameterized(const Polygon_with_holes& p, const S2::Submap_parameters& params = {})
+{
+  Boundary b = classified(p, params);
+  S2::assign_corners<MIP>(b, params);
+  S2::parameterize_sides(b);
+  return b;
+}
+
+void expect_closed(const Boundary& b)
+{
+  int di = 0, dk = 0;
+  for(const auto& e : b.edges) {
+    const auto s = S2::logical_step(e.direction);
+    di += s[0] * e.intervals;
+    dk += s[1] * e.intervals;
+    EXPECT_GE(e.intervals, 1);
+  }
+  EXPECT_EQ(di, 0);
+  EXPECT_EQ(dk, 0);
+}
+
+// A comb: a back of height `base`, `teeth` teeth of height `tooth` and width 1, gaps of 1.
+Polygon comb(int teeth, double base, double tooth)
+{
+  const double width = 2.0 * teeth - 1, top = base + tooth;
+  Polygon p;
+  p.push_back(Point(0, 0));
+  p.push_back(Point(width, 0));
+  for(int t = teeth - 1; t >= 0; --t) {
+    p.push_back(Point(2.0 * t + 1, top));
+    p.push_back(Point(2.0 * t, top));
+    if(t > 0) { p.push_back(Point(2.0 * t, base)); p.push_back(Point(2.0 * t - 1, base)); }
+  }
+  return p;
+}
+
+} // namespace
+
+TEST(ParameterizeSides, LetterL)
+{
+  Boundary b = parameterized(read_corpus("letter_L"));
+  std::vector<D> d;
+  for(const auto& e : b.edges) d.push_back(e.direction);
+  EXPECT_EQ(d, (std::vector<D>{D::PLUS_I, D::PLUS_K, D::MINUS_I, D::PLUS_K, D::MINUS_I, D::MINUS_K}));
+  EXPECT_EQ(S2::parameterize_sides(b), 6u);
+}
+
+TEST(ParameterizeSides, SideVerticesJoinEdgesIntoOneSide)
+{
+  Boundary b = parameterized(Polygon_with_holes(polygon({{0, 0}, {1, 0}, {2, 0}, {2, 1}, {0, 1}})));
+  EXPECT_EQ(S2::parameterize_sides(b), 4u);
+  EXPECT_EQ(b.edges[0].side, b.edges[1].side);
+  EXPECT_EQ(b.edges[0].direction, b.edges[1].direction);
+}
+
+TEST(AssignIntervals, GoalsAreMetWhenCompatible)
+{
+  S2::Submap_parameters params;
+  params.size = 0.5;
+  Boundary b = parameterized(read_corpus("letter_E"), params);
+  const auto report = S2::assign_intervals<MIP>(b, params);
+  expect_closed(b);
+  EXPECT_EQ(report.max_relative_deviation, 0.0);
+  for(const auto& e : b.edges) EXPECT_EQ(e.intervals, static_cast<int>(std::lround(e.length / 0.5)));
+  EXPECT_EQ(report.embedding_constraints, 0);
+}
+
+TEST(AssignIntervals, OppositeSidesMatchOnATrapezoid)
+{
+  S2::Submap_parameters params;
+  params.size = 0.4;
+  Boundary b = parameterized(read_corpus("trapezoid"), params);
+  S2::assign_intervals<MIP>(b, params);
+  expect_closed(b);
+  EXPECT_EQ(b.edges[0].intervals, b.edges[2].intervals); // bottom 8, top 4: a compromise
+  EXPECT_EQ(b.edges[1].intervals, b.edges[3].intervals);
+  EXPECT_GT(b.edges[0].intervals, 10);
+  EXPECT_LT(b.edges[0].intervals, 20);
+}
+
+TEST(AssignIntervals, FixedIntervalsAreHonoured)
+{
+  S2::Submap_parameters params;
+  params.size = 0.5;
+  params.fixed_intervals[{0, 0}] = 7;
+  Boundary b = parameterized(read_corpus("rect"), params);
+  S2::assign_intervals<MIP>(b, params);
+  EXPECT_EQ(b.edges[0].intervals, 7);
+  EXPECT_EQ(b.edges[2].intervals, 7);
+  EXPECT_TRUE(b.edges[0].user_fixed);
+
+  params.fixed_intervals[{0, 2}] = 5; // opposite to 7: cannot close
+  Boundary c = parameterized(read_corpus("rect"), params);
+  try {
+    S2::assign_intervals<MIP>(c, params);
+    FAIL();
+  } catch(const S2::Not_submappable& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("interval assignment is infeasible: no positive interval counts make opposite sides match with the fixed intervals", 0), 0u) << e.what();
+  }
+  params.fixed_intervals.clear();
+  params.fixed_intervals[{0, 1}] = 0;
+  Boundary d = parameterized(read_corpus("rect"), params);
+  EXPECT_THROW(S2::assign_intervals<MIP>(d, params), S2::Invalid_input);
+}
+
+TEST(AssignIntervals, CombTeethDoNotGoThroughTheBack)
+{
+  // Teeth 4.8 long on a back 0.2 thick, size 1: by goals alone, each tooth gets 5 intervals up
+  // and 5 down, which puts the gaps on the back's bottom edge (logical overlap).
+  S2::Submap_parameters params;
+  params.size = 1.0;
+  const Polygon p = comb(4, 0.2, 4.8);
+  ASSERT_TRUE(p.is_simple());
+  Boundary b = parameterized(Polygon_with_holes(p), params);
+  const auto report = S2::assign_intervals<MIP>(b, params);
+  expect_closed(b);
+  EXPECT_GT(report.embedding_constraints, 0);
+  EXPECT_GT(report.rounds, 1);
+  for(std::size_t v = 0; v < b.vertices.size(); ++v)
+    if(b.vertices[v].point.y() == 0.2) EXPECT_GE(b.edges[v].logical_source[1], 1) << "gap vertex " << v;
+  const auto r = S2::submap_2(Polygon_with_holes(p), params);
+  expect_valid_structured_mesh(r);
+}
+
+TEST(DiscretizeBoundary, NodesByArcLengthWithEveryVertex)
+{
+  S2::Submap_parameters params;
+  params.size = 0.5;
+  Boundary b = parameterized(read_corpus("letter_L"), params);
+  S2::assign_intervals<MIP>(b, params);
+  const auto loops = S2::discretize_boundary(b);
+  ASSERT_EQ(loops.size(), 1u);
+  int total = 0;
+  for(const auto& e : b.edges) total += e.intervals;
+  ASSERT_EQ(static_cast<int>(loops[0].size()), total);
+  int vertices = 0;
+  for(std::size_t s = 0; s < loops[0].size(); ++s) {
+    const auto& n = loops[0][s];
+    const auto& m = loops[0][(s + 1) % loops[0].size()];
+    EXPECT_EQ(std::abs(n.logical[0] - m.logical[0]) + std::abs(n.logical[1] - m.logical[1]), 1);
+    EXPECT_NEAR(std::sqrt(CGAL::to_double(CGAL::squared_distance(n.point, m.point))), 0.5, 1e-12);
+    if(n.vertex >= 0) { ++vertices; EXPECT_EQ(n.point, b.vertices[n.vertex].point); }
+  }
+  EXPECT_EQ(vertices, 6);
+}

@@ -1,0 +1,139 @@
+#!/usr/bin/env python3
+"""The CLI contract (doc/cli.md): exit codes, `error:` messages, outputs and the JSON report.
+
+usage: test_cli.py SUBMAP_BINARY CORPUS_DIR
+"""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+BIN, DATA = sys.argv[1], sys.argv[2]
+TMP = tempfile.mkdtemp()
+failures = []
+passed = 0
+
+
+def run(*args, stdin=None):
+    p = subprocess.run([BIN, *args], capture_output=True, text=True, timeout=120)
+    return p.returncode, p.stdout, p.stderr
+
+
+def check(name, condition, detail=""):
+    global passed
+    if condition:
+        passed += 1
+    else:
+        failures.append(f"{name}: {detail}")
+
+
+def wkt(name, text):
+    path = os.path.join(TMP, name + ".wkt")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
+def data(name):
+    return os.path.join(DATA, name + ".wkt")
+
+
+def out(name):
+    return os.path.join(TMP, name)
+
+
+# Success: every output format, the report, the summary.
+for ext in ("off", "obj", "ply", "vtk"):
+    rc, so, se = run(data("letter_E"), "--size", "0.5", "--output", out("e." + ext))
+    check(f"writes .{ext}", rc == 0 and os.path.getsize(out("e." + ext)) > 0, f"rc={rc} {se}")
+check("summary on stdout", "224 quads" in so, so)
+rc, so, se = run(data("letter_E"), "--size", "0.5", "--output", out("e.off"), "--report", out("e.json"), "--svg",
+                 out("e.svg"), "--quiet")
+check("quiet prints nothing", rc == 0 and so == "", so)
+r = json.load(open(out("e.json")))
+for key in ("status", "eps_deg", "holes", "vertices", "type_sum", "max_angle_deviation_deg", "corner_solver",
+            "intervals", "nodes", "quads", "quality", "seconds"):
+    check(f"report has {key}", key in r, key)
+v = r["vertices"][3]
+for key in ("loop", "index", "x", "y", "angle_deg", "type", "alpha", "virtual"):
+    check(f"vertex has {key}", key in v, key)
+check("vertex 3 of E is a CORNER", v["type"] == "CORNER" and v["alpha"] == -1 and v["index"] == 3, v)
+check("type sum", r["type_sum"] == 4 and r["holes"] == 0, r["type_sum"])
+check("solver status", r["corner_solver"]["status"] == "optimal" and r["corner_solver"]["seconds"] >= 0, r["corner_solver"])
+q = r["quality"]
+check("quality", q["structured"] is True and q["inverted"] == 0 and len(q["scaled_jacobian"]["histogram_0_to_1"]) == 10
+      and q["scaled_jacobian"]["min"] == 1.0, q)
+check("stage seconds", all(k in r["seconds"] for k in ("classify", "assign_corners", "fill", "meshing_total")), r["seconds"])
+check("counts", r["nodes"] == 285 and r["quads"] == 224, (r["nodes"], r["quads"]))
+check("svg written", open(out("e.svg")).read().startswith("<svg"), "")
+off = open(out("e.off")).read().split()
+check("OFF counts", off[0] == "OFF" and off[1] == "285" and off[2] == "224", off[:3])
+
+# Options.
+rc, so, se = run(data("hexagon"), "--size", "0.5", "--output", out("h.off"), "--classifier", "angle")
+check("angle classifier fails on hexagon", rc == 3 and se.startswith("error: corner assignment (angle)"), se)
+rc, so, se = run(data("hexagon"), "--size", "0.5", "--output", out("h.off"), "--classifier", "restricted", "--report", out("h.json"))
+check("restricted classifier on hexagon", rc == 0, se)
+rc, so, se = run(data("hexagon"), "--size", "0.5", "--output", out("h.off"), "--vertex-type", "0=SIDE", "--vertex-type",
+                 "3=SIDE", "--report", out("h.json"))
+h = json.load(open(out("h.json")))
+types = {x["index"]: x["type"] for x in h["vertices"]}
+check("--vertex-type", rc == 0 and types[0] == "SIDE" and types[3] == "SIDE" and h["vertices"][0]["fixed"], types)
+rc, so, se = run(data("rect"), "--size", "0.5", "--output", out("r.off"), "--intervals", "0=5", "--report", out("r.json"))
+rr = json.load(open(out("r.json")))
+check("--intervals", rc == 0 and rr["intervals"]["edges"][0]["intervals"] == 5 and rr["intervals"]["edges"][2]["intervals"] == 5, se)
+rc, so, se = run(data("v_notch_50"), "--size", "0.4", "--output", out("v.off"), "--no-smooth", "--report", out("v.json"))
+check("--no-smooth", rc == 0 and json.load(open(out("v.json")))["smoothing"]["enabled"] is False, se)
+rc, so, se = run(data("rect"), "--size", "0.5", "--output", out("r.off"), "--eps", "20", "--report", out("r.json"))
+check("--eps in report", rc == 0 and json.load(open(out("r.json")))["eps_deg"] == 20, se)
+
+# Bad input: exit 2, message naming the problem.
+bad = {
+    "bad_bowtie": "error: self-intersection: outer boundary edge 0 (0, 0)-(4, 4) crosses outer boundary edge 2",
+    "bad_empty": "error: the POLYGON is empty",
+    "bad_garbage": "error: not a POLYGON",
+    "bad_hole_outside": "error: hole 1 lies outside the outer boundary",
+}
+for name, message in bad.items():
+    rc, so, se = run(data(name), "--size", "0.5", "--output", out("x.off"))
+    check(name, rc == 2 and se.startswith(message), f"rc={rc} {se}")
+cases = {
+    "nan": ("POLYGON ((0 0, 1 0, nan 1, 0 0))", 2, "error: outer boundary: vertex 2 has a non-finite coordinate"),
+    "two_points": ("POLYGON ((0 0, 1 0, 0 0))", 2, "error: outer boundary has 2 distinct vertices"),
+    "collinear": ("POLYGON ((0 0, 1 0, 2 0, 0 0))", 2, "error: outer boundary has zero area"),
+    "linestring": ("LINESTRING (0 0, 1 1)", 2, "error: not a POLYGON: the input is a LINESTRING"),
+    "broken": ("POLYGON ((0 0, 1 0, 1 1", 2, "error: unreadable WKT"),
+    "holes": ("POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (4 4, 4 6, 6 6, 6 4, 4 4))", 3, "error: holes are not supported yet"),
+    "triangle": ("POLYGON ((0 0, 6 0, 3 5, 0 0))", 3, "error: corner assignment (optimal): the admissible types"),
+}
+for name, (text, code, message) in cases.items():
+    rc, so, se = run(wkt(name, text), "--size", "0.5", "--output", out("x.off"), "--report", out("x.json"))
+    check(name, rc == code and se.startswith(message), f"rc={rc} {se}")
+    rep = json.load(open(out("x.json")))
+    check(name + " error report", rep["status"] == "error" and rep["exit_code"] == code, rep)
+rc, so, se = run(wkt("dup", "POLYGON ((0 0, 2 0, 2 0, 2 1, 0 1, 0 0))"), "--size", "0.5", "--output", out("d.off"))
+check("repeated vertex warning", rc == 0 and "warning: outer boundary: vertex 2 repeats vertex 1 (2, 0); merged" in se, se)
+
+# Bad usage: exit 2.
+usage = [
+    ([data("rect"), "--output", out("x.off")], "error: --size is required"),
+    ([data("rect"), "--size", "0.5"], "error: --output is required"),
+    ([data("rect"), "--size", "abc", "--output", out("x.off")], "error: --size needs a number"),
+    ([data("rect"), "--size", "-1", "--output", out("x.off")], "error: the element size must be a finite positive number"),
+    ([data("rect"), "--size", "0.5", "--output", out("x.stl")], "error: --output must end in .off, .obj, .ply or .vtk"),
+    ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--frobnicate"], "error: unknown option --frobnicate"),
+    ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--classifier", "best"], "error: --classifier must be"),
+    ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--vertex-type", "1=PEAK"], "error: --vertex-type: 'PEAK'"),
+    ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--vertex-type", "9=SIDE"], "error: fixed vertex type: ring 0 has no vertex 9"),
+    ([os.path.join(TMP, "missing.wkt"), "--size", "0.5", "--output", out("x.off")], "error: cannot read"),
+    ([data("rect"), "--size", "0.5", "--output", os.path.join(TMP, "no", "such", "dir.off")], "error: cannot write"),
+]
+for args, message in usage:
+    rc, so, se = run(*args)
+    check(" ".join(args[1:]), rc == 2 and se.startswith(message), f"rc={rc} {se}")
+
+print(f"{passed} passed, {len(failures)} failed")
+for f in failures:
+    print("FAIL", f)
+sys.exit(1 if failures else 0)

@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stages 5-7: fill, untangling, smoothing and the self-check, on every kind of shape.
+#include "test_support.h"
+
+#include <random>
+
+using namespace submap_test;
+
+namespace {
+
+S2::Submap_result_2<K> mesh(const Polygon_with_holes& p, double size, bool smooth = true)
+{
+  S2::Submap_parameters params;
+  params.size = size;
+  params.smooth = smooth;
+  return S2::submap_2(p, params);
+}
+
+Polygon_with_holes scaled(const Polygon_with_holes& p, double s)
+{
+  Polygon q;
+  for(const auto& v : p.outer_boundary()) q.push_back(Point(v.x() * s, v.y() * s));
+  return Polygon_with_holes(q);
+}
+
+} // namespace
+
+TEST(FillInterior, EveryCorpusShapeIsValidAndStructured)
+{
+  const std::vector<std::pair<const char*, double>> cases{
+    {"rect", 0.5}, {"letter_L", 0.5}, {"letter_E", 0.5}, {"letter_F", 0.5}, {"letter_U", 0.5}, {"stair4", 0.25},
+    {"hexagon", 0.5}, {"trapezoid", 0.4}, {"skewed_L", 0.4}, {"v_notch_20", 0.4}, {"v_notch_50", 0.4}};
+  for(const auto& [name, size] : cases)
+    for(bool smooth : {false, true}) {
+      SCOPED_TRACE(std::string(name) + (smooth ? " smoothed" : " unsmoothed"));
+      expect_valid_structured_mesh(mesh(read_corpus(name), size, smooth));
+    }
+}
+
+TEST(FillInterior, CountsOfAMap)
+{
+  const auto r = mesh(read_corpus("rect"), 0.5); // 6 x 4
+  EXPECT_EQ(r.mesh.number_of_quads(), 12u * 8u);
+  EXPECT_EQ(r.mesh.number_of_nodes(), 13u * 9u);
+  EXPECT_EQ(r.quality.min, 1.0);
+  for(std::size_t v = 0; v < r.mesh.number_of_nodes(); ++v) {
+    const auto& ik = r.mesh.logical[v];
+    EXPECT_NEAR(r.mesh.points[v].x(), 0.5 * ik[0], 1e-12);
+    EXPECT_NEAR(r.mesh.points[v].y(), 0.5 * ik[1], 1e-12);
+  }
+}
+
+TEST(FillInterior, ReversalVertexIsSharedByFourQuadsAndTheSlitStaysOpen)
+{
+  const auto r = mesh(read_corpus("v_notch_20"), 0.4);
+  expect_valid_structured_mesh(r);
+  long tip = -1;
+  for(std::size_t v = 0; v < r.boundary.vertices.size(); ++v) if(r.boundary.vertices[v].type == -2) tip = static_cast<long>(v);
+  ASSERT_GE(tip, 0);
+  std::size_t tip_node = 0, quads_at_tip = 0;
+  for(std::size_t n = 0; n < r.mesh.number_of_nodes(); ++n) if(r.mesh.boundary_vertex[n] == tip) tip_node = n;
+  for(const auto& q : r.mesh.quads) quads_at_tip += std::count(q.begin(), q.end(), tip_node);
+  EXPECT_EQ(quads_at_tip, 4u);
+  // Both walls of the slit have the same logical coordinates but distinct nodes.
+  const auto& loop = r.mesh.boundary_loops[0];
+  std::set<std::uint32_t> distinct(loop.begin(), loop.end());
+  EXPECT_EQ(distinct.size(), loop.size());
+  std::map<std::array<int, 2>, int> at;
+  for(std::uint32_t n : loop) ++at[r.mesh.logical[n]];
+  EXPECT_TRUE(std::any_of(at.begin(), at.end(), [](const auto& kv) { return kv.second == 2; }));
+}
+
+TEST(FillInterior, SmoothingNeverInvertsAndUntanglingRepairsFolds)
+{
+  std::mt19937 rng(7);
+  for(const char* name : {"letter_E", "skewed_L", "v_notch_50", "hexagon"}) {
+    auto r = mesh(read_corpus(name), 0.4, false);
+    // Fold the mesh on purpose: move interior nodes by up to two element sizes.
+    std::uniform_real_distribution<double> jitter(-0.8, 0.8);
+    for(std::size_t v = 0; v < r.mesh.number_of_nodes(); ++v)
+      if(!r.mesh.on_boundary[v]) r.mesh.points[v] = Point(r.mesh.points[v].x() + jitter(rng), r.mesh.points[v].y() + jitter(rng));
+    const auto folded = S2::check_mesh(r.mesh, r.boundary);
+    ASSERT_GT(folded.inverted, 0u) << name;
+    const auto u = S2::untangle_mesh(r.mesh);
+    EXPECT_EQ(u.inverted_before, folded.inverted);
+    EXPECT_EQ(u.inverted_after, 0u) << name;
+    S2::Submap_parameters params;
+    params.size = 0.4;
+    const double before = S2::measure_quality(r.mesh).min;
+    S2::smooth_mesh(r.mesh, params);
+    EXPECT_TRUE(S2::check_mesh(r.mesh, r.boundary).valid()) << name;
+    EXPECT_GE(S2::measure_quality(r.mesh).min, std::min(before, S2::poor_quality)) << name;
+  }
+}
+
+TEST(FillInterior, OverlappingLogicalPolygonIsRefused)
+{
+  // A figure-eight walk in the lattice: no quad mesh has it as boundary.
+  std::vector<S2::Boundary_node_2<K>> loop;
+  const std::vector<std::array<int, 2>> ik{{0, 0}, {1, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 0}, {1, -1}, {0, -1}};
+  for(std::size_t s = 0; s < ik.size(); ++s) loop.push_back({Point(ik[s][0], ik[s][1]), ik[s], -1, 0});
+  try {
+    S2::fill_interior(std::vector<std::vector<S2::Boundary_node_2<K>>>{loop});
+    FAIL();
+  } catch(const S2::Not_submappable& e) {
+    EXPECT_NE(std::string(e.what()).find("the logical polygon overlaps itself"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FillInterior, TinyAndHugeCoordinates)
+{
+  for(double s : {1e-9, 1e-30, 1e9, 1e30}) {
+    SCOPED_TRACE(s);
+    const auto r = mesh(scaled(read_corpus("letter_E"), s), 0.5 * s);
+    expect_valid_structured_mesh(r);
+    EXPECT_EQ(r.mesh.number_of_quads(), 224u);
+  }
+}
+
+TEST(FillInterior, CollinearRunsAndNearlyStraightVertices)
+{
+  const auto runs = mesh(Polygon_with_holes(polygon({{0, 0}, {1, 0}, {2, 0}, {3, 0}, {3, 1}, {3, 2}, {0, 2}, {0, 1}})), 0.25);
+  expect_valid_structured_mesh(runs);
+  EXPECT_EQ(runs.mesh.number_of_quads(), 12u * 8u);
+  for(double d : {1e-9, -1e-9}) {
+    const auto r = mesh(Polygon_with_holes(polygon({{0, 0}, {1, d}, {2, 0}, {2, 1}, {0, 1}})), 0.25);
+    expect_valid_structured_mesh(r);
+    EXPECT_EQ(r.boundary.vertices[1].type, 0);
+  }
+}

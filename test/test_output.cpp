@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Stage 8 and the writers: the Surface_mesh, its property maps, OFF/OBJ/PLY/VTK/SVG/JSON.
+#include "test_support.h"
+
+#include <CGAL/Submap_2/IO/write_SVG.h>
+#include <CGAL/Submap_2/IO/write_VTK.h>
+#include <CGAL/Submap_2/IO/write_report.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+
+#include <cstdio>
+#include <sstream>
+
+using namespace submap_test;
+
+namespace {
+
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+
+S2::Submap_result_2<K> e_mesh(Mesh& sm)
+{
+  S2::Submap_parameters params;
+  params.size = 0.5;
+  return S2::submap_2(read_corpus("letter_E"), sm, params);
+}
+
+// The same connectivity through CGAL's generic add_face(), to compare with the direct build.
+Mesh with_add_face(const S2::Quad_mesh_2<K>& m)
+{
+  Mesh sm;
+  for(const auto& p : m.points) sm.add_vertex(K::Point_3(p.x(), p.y(), 0));
+  for(const auto& q : m.quads)
+    sm.add_face(Mesh::Vertex_index(q[0]), Mesh::Vertex_index(q[1]), Mesh::Vertex_index(q[2]), Mesh::Vertex_index(q[3]));
+  return sm;
+}
+
+} // namespace
+
+TEST(BuildSurfaceMesh, ValidQuadsWithPropertyMaps)
+{
+  Mesh sm;
+  const auto r = e_mesh(sm);
+  ASSERT_TRUE(sm.is_valid(false));
+  EXPECT_EQ(sm.number_of_vertices(), r.mesh.number_of_nodes());
+  EXPECT_EQ(sm.number_of_faces(), r.mesh.number_of_quads());
+  for(auto f : sm.faces()) {
+    EXPECT_EQ(CGAL::degree(f, sm), 4u);
+    std::vector<K::Point_3> p;
+    for(auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) p.push_back(sm.point(v));
+    EXPECT_EQ(CGAL::orientation(Point(p[0].x(), p[0].y()), Point(p[1].x(), p[1].y()), Point(p[2].x(), p[2].y())), CGAL::LEFT_TURN);
+    EXPECT_EQ(p[0].z(), 0.0);
+  }
+  std::size_t border = 0;
+  for(auto h : sm.halfedges()) border += sm.is_border(h);
+  EXPECT_EQ(border, r.mesh.boundary_loops[0].size());
+  const auto [type, has_type] = sm.property_map<Mesh::Vertex_index, S2::Vertex_type>("v:vertex_type");
+  const auto [logical, has_logical] = sm.property_map<Mesh::Vertex_index, std::array<int, 2>>("v:logical");
+  ASSERT_TRUE(has_type);
+  ASSERT_TRUE(has_logical);
+  std::map<S2::Vertex_type, int> count;
+  for(auto v : sm.vertices()) {
+    ++count[type[v]];
+    if(type[v] == S2::Vertex_type::INTERIOR) {
+      EXPECT_FALSE(sm.is_border(v));
+      EXPECT_EQ(CGAL::degree(v, sm), 4u);
+    } else {
+      EXPECT_TRUE(sm.is_border(v));
+      EXPECT_EQ(static_cast<int>(CGAL::degree(v, sm)) - 1, 2 - S2::alpha(type[v])); // faces = edges - 1 on the border
+    }
+    EXPECT_EQ(logical[v], r.mesh.logical[v]);
+  }
+  EXPECT_EQ(count[S2::Vertex_type::END], 8);
+  EXPECT_EQ(count[S2::Vertex_type::CORNER], 4);
+}
+
+TEST(BuildSurfaceMesh, SameConnectivityAsAddFace)
+{
+  Mesh sm;
+  const auto r = e_mesh(sm);
+  const Mesh reference = with_add_face(r.mesh);
+  ASSERT_EQ(reference.number_of_faces(), sm.number_of_faces());
+  EXPECT_EQ(reference.number_of_edges(), sm.number_of_edges());
+  EXPECT_EQ(reference.number_of_halfedges(), sm.number_of_halfedges());
+  for(auto v : sm.vertices()) EXPECT_EQ(CGAL::degree(v, sm), CGAL::degree(v, reference));
+}
+
+TEST(Writers, OffObjPlyRoundTrip)
+{
+  Mesh sm;
+  e_mesh(sm);
+  for(const char* ext : {"off", "obj", "ply"}) {
+    const std::string path = std::string(::testing::TempDir()) + "submap_test." + ext;
+    ASSERT_TRUE(CGAL::IO::write_polygon_mesh(path, sm, CGAL::parameters::stream_precision(17))) << ext;
+    Mesh back;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(path, back)) << ext;
+    EXPECT_EQ(back.number_of_faces(), sm.number_of_faces()) << ext;
+    EXPECT_EQ(back.number_of_vertices(), sm.number_of_vertices()) << ext;
+    std::remove(path.c_str());
+  }
+}
+
+TEST(Writers, LegacyVTK)
+{
+  Mesh sm;
+  e_mesh(sm);
+  std::ostringstream out;
+  ASSERT_TRUE(S2::IO::write_VTK_legacy(out, sm));
+  const std::string s = out.str();
+  EXPECT_EQ(s.rfind("# vtk DataFile Version 3.0\n", 0), 0u);
+  EXPECT_NE(s.find("POINTS " + std::to_string(sm.number_of_vertices()) + " double"), std::string::npos);
+  EXPECT_NE(s.find("CELLS 224 1120"), std::string::npos);
+  EXPECT_NE(s.find("CELL_TYPES 224\n9\n"), std::string::npos);
+  EXPECT_NE(s.find("SCALARS vertex_type int 1"), std::string::npos);
+  EXPECT_NE(s.find("logical_ik 2 "), std::string::npos);
+  EXPECT_NE(s.find("SCALARS scaled_jacobian double 1"), std::string::npos);
+}
+
+TEST(Writers, SVGHasQuadsVerticesAndLegend)
+{
+  Mesh sm;
+  const auto r = e_mesh(sm);
+  std::ostringstream out;
+  ASSERT_TRUE(S2::IO::write_SVG(out, r.boundary, r.mesh, "letter E"));
+  const std::string s = out.str();
+  std::size_t circles = 0;
+  for(std::size_t at = s.find("<circle"); at != std::string::npos; at = s.find("<circle", at + 1)) ++circles;
+  EXPECT_EQ(circles, r.boundary.vertices.size() + 5); // the vertices, and the legend's five
+  std::size_t quads = 0;
+  for(char c : s) quads += c == 'Z';
+  EXPECT_EQ(quads, r.mesh.number_of_quads() + 1); // the quads and the polygon
+  for(const char* word : {"END", "SIDE", "CORNER", "REVERSAL", "virtual", "letter E", "224 quads"})
+    EXPECT_NE(s.find(word), std::string::npos) << word;
+}
+
+TEST(Writers, ReportHasTheContractKeys)
+{
+  Mesh sm;
+  const auto r = e_mesh(sm);
+  S2::Submap_parameters params;
+  params.size = 0.5;
+  std::ostringstream out;
+  S2::IO::write_report_JSON(out, r, params);
+  const std::string s = out.str();
+  for(const char* key : {"\"status\": \"ok\"", "\"eps_deg\": 10", "\"holes\": 0", "\"vertices\"", "\"loop\"", "\"index\"", "\"x\"",
+                         "\"y\"", "\"angle_deg\"", "\"type\": \"CORNER\"", "\"alpha\"", "\"virtual\": false", "\"type_sum\": 4",
+                         "\"max_angle_deviation_deg\": 0", "\"corner_solver\"", "\"seconds\"", "\"intervals\"", "\"nodes\": 285",
+                         "\"quads\": 224", "\"scaled_jacobian\"", "\"histogram_0_to_1\"", "\"structured\": true", "\"inverted\": 0",
+                         "\"meshing_total\""})
+    EXPECT_NE(s.find(key), std::string::npos) << key;
+}
