@@ -14,6 +14,7 @@
 #include <CGAL/boost/graph/IO/PLY.h>
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <cstdlib>
 #include <fstream>
@@ -48,6 +49,14 @@ double parse_number(const std::string& flag, const std::string& text)
   const double x = std::strtod(text.c_str(), &end);
   if(text.empty() || *end != '\0') throw Usage_error(flag + " needs a number, got '" + text + "'");
   return x;
+}
+
+int parse_count(const std::string& flag, const std::string& text, int min)
+{
+  const double x = parse_number(flag, text);
+  if(x != std::floor(x) || x < min || x > 1e9)
+    throw Usage_error(flag + " needs a whole number of at least " + std::to_string(min) + ", got '" + text + "'");
+  return static_cast<int>(x);
 }
 
 S2::Loop_index parse_index(const std::string& flag, const std::string& text)
@@ -86,7 +95,7 @@ Options parse(int argc, char** argv)
     else if(a == "--svg") o.svg = value();
     else if(a == "--eps") o.parameters.eps_deg = parse_number(a, value());
     else if(a == "--no-smooth") o.parameters.smooth = false;
-    else if(a == "--smoothing-iterations") o.parameters.smoothing_iterations = static_cast<int>(parse_number(a, value()));
+    else if(a == "--smoothing-iterations") o.parameters.smoothing_iterations = parse_count(a, value(), 0);
     else if(a == "--quiet" || a == "-q") o.quiet = true;
     else if(a == "--classifier") {
       const std::string c = value();
@@ -104,7 +113,7 @@ Options parse(int argc, char** argv)
         if(!t) throw Usage_error("--vertex-type: '" + v.substr(eq + 1) + "' is not END, SIDE, CORNER or REVERSAL");
         o.parameters.fixed_types[where] = *t;
       } else {
-        o.parameters.fixed_intervals[where] = static_cast<int>(parse_number(a, v.substr(eq + 1)));
+        o.parameters.fixed_intervals[where] = parse_count(a, v.substr(eq + 1), 1);
       }
     } else if(!a.empty() && a[0] == '-') throw Usage_error("unknown option " + a);
     else if(o.input.empty()) o.input = a;
