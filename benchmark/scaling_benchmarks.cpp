@@ -1,11 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Submap_2 benchmarks: how the corner MIP, the interval MIP, the fill with its Surface_mesh and
 // the smoothing scale with the size of the problem; and Surface_mesh::add_face() for comparison.
-#include "shapes.h"
-
-#include <benchmark/benchmark.h>
-
-#include <sys/resource.h>
+#include "submap_benchmark.h"
 
 #include <string>
 #include <vector>
@@ -63,7 +59,8 @@ void BM_assign_corners_ngon(benchmark::State& state)
     }
   }
   state.counters["vertices"] = double(b.vertices.size());
-  state.counters["solver_s"] = report.seconds; // glp_intopt alone; the rest builds the program
+  state.counters["solver_calls"] = report.solver_calls;
+  state.counters["solver_s"] = report.seconds; // MIPTraits::solve(): copy into GLPK, glp_intopt
   state.counters["beta_deg"] = report.max_deviation_deg;
 }
 
@@ -90,21 +87,12 @@ void BM_assign_intervals_comb(benchmark::State& state)
   state.counters["max_rel_dev"] = report.max_relative_deviation;
 }
 
-long minor_page_faults()
-{
-  rusage usage;
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_minflt;
-}
-
-// Nodes per second, and the page faults per iteration: every first touch of memory that the
-// allocator got fresh from the kernel, which dominates at 10^6 quads (doc/benchmarks.md).
 void set_throughput(benchmark::State& state, std::size_t nodes, std::size_t quads, long faults_before)
 {
   state.counters["nodes"] = double(nodes);
   state.counters["quads"] = double(quads);
   state.counters["nodes_per_s"] = benchmark::Counter(double(nodes), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["page_faults"] = benchmark::Counter(double(minor_page_faults() - faults_before), benchmark::Counter::kAvgIterations);
+  count_page_faults(state, faults_before);
 }
 
 // What a user of submap_2(polygon, sm) waits for after the boundary is known.
@@ -193,8 +181,7 @@ void smooth(benchmark::State& state, const Mesh& filled, const S2::Submap_parame
     report = S2::smooth_mesh(mesh, parameters);
   }
   state.counters["quads"] = double(filled.number_of_quads());
-  state.counters["sweeps"] = report.sweeps;
-  state.counters["rejected"] = double(report.moves_rejected);
+  count_smoothing(state, report, parameters.size);
 }
 
 // The grid map as filled is already a fixed point of Winslow's equations: this is the price
@@ -222,9 +209,10 @@ void BM_smooth_mesh_E_1M(benchmark::State& state)
 
 BENCHMARK(BM_assign_corners_ngon)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_assign_intervals_comb)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_fill_and_surface_mesh)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_fill_interior_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_build_surface_mesh_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_add_face_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond);
+// At least 1 s each, so that the 10^6-quad cases average several iterations, not one cold one.
+BENCHMARK(BM_fill_and_surface_mesh)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
+BENCHMARK(BM_fill_interior_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
+BENCHMARK(BM_build_surface_mesh_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
+BENCHMARK(BM_add_face_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_smooth_mesh_grid)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_smooth_mesh_E_1M)->Unit(benchmark::kMillisecond);

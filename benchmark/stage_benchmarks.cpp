@@ -2,10 +2,9 @@
 // Submap_2 benchmarks: every stage of the pipeline, and the whole of submap_2(), on the letter
 // E at an element size that divides none of its edge lengths, so that the interval MIP has to
 // round, the fill is not a uniform grid and smoothing moves nodes (~28k quads).
-#include "shapes.h"
+#include "submap_benchmark.h"
 
-#include <benchmark/benchmark.h>
-
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -43,134 +42,166 @@ struct E_pipeline
   }
 };
 
-// Built on the first call, which every benchmark makes before its timed loop.
-const E_pipeline& e()
+// Built on the first call, which every benchmark makes before its timed loop. If a stage
+// throws, every benchmark of this file is marked as failed and gets nullptr.
+const E_pipeline* e(benchmark::State& state)
 {
-  static const E_pipeline pipeline;
-  return pipeline;
+  static std::string error;
+  static const std::unique_ptr<const E_pipeline> pipeline = []() -> std::unique_ptr<const E_pipeline> {
+    try {
+      return std::make_unique<const E_pipeline>();
+    } catch(const S2::Submap_error& x) {
+      error = x.what();
+      return nullptr;
+    }
+  }();
+  if(!pipeline) state.SkipWithError(error.c_str());
+  return pipeline.get();
 }
 
-void count_quads(benchmark::State& state) { state.counters["quads"] = double(e().filled.number_of_quads()); }
+void count_quads(benchmark::State& state, const E_pipeline& p) { state.counters["quads"] = double(p.filled.number_of_quads()); }
 
 void BM_validate_polygon(benchmark::State& state)
 {
-  const E_pipeline& p = e();
+  const E_pipeline* p = e(state);
+  if(!p) return;
   for(auto _ : state) {
     std::vector<std::string> warnings;
-    benchmark::DoNotOptimize(S2::validate_polygon(p.polygon, warnings));
+    benchmark::DoNotOptimize(S2::validate_polygon(p->polygon, warnings));
   }
 }
 
 // The stages that only write their own fields run again on the same boundary.
 void BM_classify_vertices(benchmark::State& state)
 {
-  const E_pipeline& p = e();
-  Boundary b = p.validated;
+  const E_pipeline* p = e(state);
+  if(!p) return;
+  Boundary b = p->validated;
   for(auto _ : state) {
-    S2::classify_vertices(b, p.parameters);
+    S2::classify_vertices(b, p->parameters);
     benchmark::ClobberMemory();
   }
 }
 
 void BM_assign_corners(benchmark::State& state)
 {
-  const E_pipeline& p = e();
-  Boundary b = p.classified;
-  for(auto _ : state) benchmark::DoNotOptimize(S2::assign_corners<MIP>(b, p.parameters));
+  const E_pipeline* p = e(state);
+  if(!p) return;
+  Boundary b = p->classified;
+  for(auto _ : state) benchmark::DoNotOptimize(S2::assign_corners<MIP>(b, p->parameters));
 }
 
 void BM_parameterize_sides(benchmark::State& state)
 {
-  const E_pipeline& p = e();
-  Boundary b = p.with_corners;
+  const E_pipeline* p = e(state);
+  if(!p) return;
+  Boundary b = p->with_corners;
   for(auto _ : state) benchmark::DoNotOptimize(S2::parameterize_sides(b));
 }
 
 void BM_assign_intervals(benchmark::State& state)
 {
-  const E_pipeline& p = e();
-  Boundary b = p.with_sides;
-  for(auto _ : state) benchmark::DoNotOptimize(S2::assign_intervals<MIP>(b, p.parameters));
+  const E_pipeline* p = e(state);
+  if(!p) return;
+  Boundary b = p->with_sides;
+  for(auto _ : state) benchmark::DoNotOptimize(S2::assign_intervals<MIP>(b, p->parameters));
 }
 
 void BM_discretize_boundary(benchmark::State& state)
 {
-  const E_pipeline& p = e();
-  for(auto _ : state) benchmark::DoNotOptimize(S2::discretize_boundary(p.with_intervals));
+  const E_pipeline* p = e(state);
+  if(!p) return;
+  for(auto _ : state) benchmark::DoNotOptimize(S2::discretize_boundary(p->with_intervals));
 }
 
 void BM_fill_interior(benchmark::State& state)
 {
-  const E_pipeline& p = e();
-  for(auto _ : state) benchmark::DoNotOptimize(S2::fill_interior(p.nodes));
-  count_quads(state);
+  const E_pipeline* p = e(state);
+  if(!p) return;
+  const long faults = minor_page_faults();
+  for(auto _ : state) benchmark::DoNotOptimize(S2::fill_interior(p->nodes));
+  count_page_faults(state, faults);
+  count_quads(state, *p);
 }
 
 // Untangling and smoothing change the mesh: each iteration starts from a fresh copy.
-
 void BM_untangle_mesh(benchmark::State& state)
 {
-  const E_pipeline& p = e();
+  const E_pipeline* p = e(state);
+  if(!p) return;
   for(auto _ : state) {
     state.PauseTiming();
-    Mesh m = p.filled;
+    Mesh m = p->filled;
     state.ResumeTiming();
     benchmark::DoNotOptimize(S2::untangle_mesh(m));
   }
-  count_quads(state);
+  count_quads(state, *p);
 }
 
 void BM_smooth_mesh(benchmark::State& state)
 {
-  const E_pipeline& p = e();
+  const E_pipeline* p = e(state);
+  if(!p) return;
   S2::Smoothing_report report;
   for(auto _ : state) {
     state.PauseTiming();
-    Mesh m = p.filled;
+    Mesh m = p->filled;
     state.ResumeTiming();
-    report = S2::smooth_mesh(m, p.parameters);
+    report = S2::smooth_mesh(m, p->parameters);
   }
-  count_quads(state);
-  state.counters["sweeps"] = report.sweeps;
+  count_quads(state, *p);
+  count_smoothing(state, report, p->parameters.size);
 }
 
 void BM_measure_quality(benchmark::State& state)
 {
-  const E_pipeline& p = e();
-  for(auto _ : state) benchmark::DoNotOptimize(S2::measure_quality(p.smoothed));
-  count_quads(state);
+  const E_pipeline* p = e(state);
+  if(!p) return;
+  const long faults = minor_page_faults();
+  for(auto _ : state) benchmark::DoNotOptimize(S2::measure_quality(p->smoothed));
+  count_page_faults(state, faults);
+  count_quads(state, *p);
 }
 
 void BM_check_mesh(benchmark::State& state)
 {
-  const E_pipeline& p = e();
-  for(auto _ : state) benchmark::DoNotOptimize(S2::check_mesh(p.smoothed, p.with_intervals));
-  count_quads(state);
+  const E_pipeline* p = e(state);
+  if(!p) return;
+  const long faults = minor_page_faults();
+  for(auto _ : state) benchmark::DoNotOptimize(S2::check_mesh(p->smoothed, p->with_intervals));
+  count_page_faults(state, faults);
+  count_quads(state, *p);
 }
 
 void BM_build_surface_mesh(benchmark::State& state)
 {
-  const E_pipeline& p = e();
+  const E_pipeline* p = e(state);
+  if(!p) return;
+  const long faults = minor_page_faults();
   for(auto _ : state) {
     Surface_mesh sm;
-    S2::build_surface_mesh(p.smoothed, p.with_intervals, sm);
+    S2::build_surface_mesh(p->smoothed, p->with_intervals, sm);
     benchmark::DoNotOptimize(sm.number_of_faces());
   }
-  count_quads(state);
+  count_page_faults(state, faults);
+  count_quads(state, *p);
 }
 
 void BM_submap_2(benchmark::State& state)
 {
-  const E_pipeline& p = e();
+  const E_pipeline* p = e(state);
+  if(!p) return;
+  const long faults = minor_page_faults();
   for(auto _ : state) {
     try {
-      benchmark::DoNotOptimize(S2::submap_2<MIP>(p.polygon, p.parameters));
+      benchmark::DoNotOptimize(S2::submap_2<MIP>(p->polygon, p->parameters));
     } catch(const S2::Submap_error& error) {
       state.SkipWithError(error.what());
       break;
     }
   }
-  count_quads(state);
+  count_page_faults(state, faults);
+  count_quads(state, *p);
 }
 
 } // namespace

@@ -33,6 +33,13 @@ inline double angle_deviation_deg(double theta, int alpha) { return std::abs(the
 
 namespace internal {
 
+// Work bound (edges x partial sums) of the tie-break's dynamic program.
+constexpr double max_tie_break_work = 2e7;
+
+// Angles come from floating point: deviations within this of beta count as equal to it, so that
+// rounding noise does not decide between assignments that are ties.
+inline bool within_beta(double deviation, double beta) { return deviation <= beta + 1e-9 * (1 + beta); }
+
 inline const char* classifier_name(Corner_classifier c)
 {
   return c == Corner_classifier::OPTIMAL ? "optimal" : c == Corner_classifier::ANGLE ? "angle" : "restricted";
@@ -57,7 +64,7 @@ inline double smallest_feasible_beta(const std::vector<double>& theta, const std
     for(std::size_t i = 0; i < theta.size(); ++i) {
       int l = hi[i] + 1, h = lo[i] - 1;
       for(int a = lo[i]; a <= hi[i]; ++a)
-        if(angle_deviation_deg(theta[i], a) <= beta) { l = std::min(l, a); h = std::max(h, a); }
+        if(within_beta(angle_deviation_deg(theta[i], a), beta)) { l = std::min(l, a); h = std::max(h, a); }
       if(l > h) return false;
       sum_lo += l; sum_hi += h;
     }
@@ -71,19 +78,15 @@ inline double smallest_feasible_beta(const std::vector<double>& theta, const std
   return candidates[first];
 }
 
-// Among the assignments of largest deviation beta, the one with the least sum of deviations:
-// a MIP with one binary per vertex and admissible type (Eq. 27's d_i), one type per vertex and
-// Eq. 9's sum. A single coupling row makes its LP relaxation almost integral.
+// The MIP over one binary per vertex and admissible type (Eq. 27's d_i), one type per vertex
+// and Eq. 9's sum: among the assignments of largest deviation beta, the one with the least sum
+// of deviations. A single coupling row makes its LP relaxation almost integral.
 template <class MIPTraits, class K>
-void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>& lo, const std::vector<int>& hi,
-                          Corner_assignment_report& report)
+void solve_choice_program(Submap_boundary_2<K>& boundary, const std::vector<double>& theta, const std::vector<int>& lo,
+                          const std::vector<int>& hi, double beta, Corner_assignment_report& report)
 {
   using Variable = typename MIPTraits::Variable;
   const std::size_t n = boundary.vertices.size();
-  std::vector<double> theta(n);
-  for(std::size_t i = 0; i < n; ++i) theta[i] = boundary.vertices[i].angle_deg;
-  const double beta = smallest_feasible_beta(theta, lo, hi, boundary.required_type_sum());
-
   MIPTraits program;
   auto* objective = program.create_objective(MIPTraits::Linear_objective::MINIMIZE);
   auto* sum = program.create_constraint(boundary.required_type_sum(), boundary.required_type_sum(), "type_sum");
@@ -92,7 +95,7 @@ void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
     auto* one = program.create_constraint(1, 1, "one_type_" + std::to_string(i));
     for(int a = lo[i]; a <= hi[i]; ++a) {
       const double dev = angle_deviation_deg(theta[i], a);
-      if(dev > beta) continue;
+      if(!within_beta(dev, beta)) continue;
       Variable* y = program.create_variable(Variable::BINARY, 0, 1, "y" + std::to_string(i) + "_" + std::to_string(a + 2));
       choice[i].emplace_back(a, y);
       one->add_coefficient(y, 1.0);
@@ -107,7 +110,131 @@ void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
   for(std::size_t i = 0; i < n; ++i)
     for(const auto& [a, y] : choice[i])
       if(integer_value(y) == 1) boundary.vertices[i].type = a;
+}
+
+// The optimal assignments of a separable convex program with one sum constraint are those
+// whose every type minimises dev_i(a) - lambda a, for one multiplier lambda. Returns, per
+// vertex, the interval of such types at the solution `type`: single types where the optimum is
+// unique, so an empty result means no ties.
+inline std::vector<std::pair<int, int>> tied_types(const std::vector<double>& theta, const std::vector<int>& type,
+                                                   const std::vector<int>& lo, const std::vector<int>& hi, double beta)
+{
+  const std::size_t n = theta.size();
+  const auto allowed = [&](std::size_t i, int a) { return a >= lo[i] && a <= hi[i] && within_beta(angle_deviation_deg(theta[i], a), beta); };
+  double up = 1e300, down = 1e300; // cheapest +1 and -1 moves
+  for(std::size_t i = 0; i < n; ++i) {
+    const double here = angle_deviation_deg(theta[i], type[i]);
+    if(allowed(i, type[i] + 1)) up = std::min(up, angle_deviation_deg(theta[i], type[i] + 1) - here);
+    if(allowed(i, type[i] - 1)) down = std::min(down, angle_deviation_deg(theta[i], type[i] - 1) - here);
+  }
+  const double tolerance = 1e-9 * (1 + beta);
+  if(up > 1e299 || down > 1e299 || up + down > tolerance) return {};
+  const double lambda = up;
+  std::vector<std::pair<int, int>> range(n);
+  for(std::size_t i = 0; i < n; ++i) {
+    const double best = angle_deviation_deg(theta[i], type[i]) - lambda * type[i];
+    range[i] = {type[i], type[i]};
+    for(int a = type[i] - 1; allowed(i, a) && angle_deviation_deg(theta[i], a) - lambda * a <= best + tolerance; --a) range[i].first = a;
+    for(int a = type[i] + 1; allowed(i, a) && angle_deviation_deg(theta[i], a) - lambda * a <= best + tolerance; ++a) range[i].second = a;
+  }
+  return range;
+}
+
+// Tie-break among the optimal assignments of a one-loop face: the one whose logical edge
+// directions follow the physical ones, min sum_e length_e |phi_e - 90 S_e - c|, where phi_e is
+// the physical turning and S_e the sum of types from the first edge to edge e, and c the free
+// rotation. For a given c an exact dynamic program over (edge, S_e); c is tried at the weighted
+// median for the solver's assignment and at eighths of a quarter turn around it. (As a MIP the
+// relaxation is weak: GLPK did not finish on the corpus's 32-gon disk.) Two SIDE vertices of a
+// regular hexagon then sit opposite, not side by side. Skipped beyond `max_tie_break_work`.
+template <class K>
+void break_ties(Submap_boundary_2<K>& boundary, const std::vector<std::pair<int, int>>& range, int target)
+{
+  const std::size_t n = boundary.vertices.size();
+  std::vector<double> phi(n, 0), length(n);
+  for(std::size_t e = 0; e < n; ++e) {
+    if(e > 0) phi[e] = phi[e - 1] + 180.0 - boundary.vertices[e].angle_deg;
+    length[e] = std::sqrt(CGAL::to_double(CGAL::squared_distance(boundary.vertices[e].point, boundary.vertices[boundary.next(e)].point)));
+  }
+  int smin = 0, smax = 0; // bounds of every partial sum S_e
+  for(std::size_t e = 1; e < n; ++e) { smin += std::min(0, range[e].first); smax += std::max(0, range[e].second); }
+  const std::size_t width = static_cast<std::size_t>(smax - smin + 1);
+  if(double(n) * double(width) > max_tie_break_work) return;
+
+  // Cost of an assignment at its best rotation c (a weighted median).
+  const auto cost_of = [&](const std::vector<int>& type, double* best_c) {
+    std::vector<std::pair<double, double>> offsets;
+    int S = 0;
+    for(std::size_t e = 0; e < n; ++e) { if(e > 0) S += type[e]; offsets.emplace_back(phi[e] - 90.0 * S, length[e]); }
+    std::vector<std::pair<double, double>> sorted = offsets;
+    std::sort(sorted.begin(), sorted.end());
+    double half = 0, acc = 0, c = sorted.back().first;
+    for(const auto& o : sorted) half += o.second / 2;
+    for(const auto& o : sorted) if((acc += o.second) >= half) { c = o.first; break; }
+    double cost = 0;
+    for(const auto& o : offsets) cost += o.second * std::abs(o.first - c);
+    if(best_c) *best_c = c;
+    return cost;
+  };
+  // The best assignment for a fixed rotation c.
+  std::vector<std::vector<std::int8_t>> from(n, std::vector<std::int8_t>(width, 0));
+  const auto best_for = [&](double c, std::vector<int>& type) {
+    constexpr double inf = 1e300;
+    std::vector<double> cost(width, inf), next(width);
+    cost[-smin] = length[0] * std::abs(phi[0] - c);
+    for(std::size_t e = 1; e < n; ++e) {
+      std::fill(next.begin(), next.end(), inf);
+      for(std::size_t s = 0; s < width; ++s) {
+        if(cost[s] >= inf) continue;
+        for(int a = range[e].first; a <= range[e].second; ++a) {
+          const long t = long(s) + a;
+          if(t < 0 || t >= long(width)) continue;
+          const double value = cost[s] + length[e] * std::abs(phi[e] - 90.0 * (t + smin) - c);
+          if(value < next[t]) { next[t] = value; from[e][t] = static_cast<std::int8_t>(a); }
+        }
+      }
+      cost.swap(next);
+    }
+    long end = -1;
+    for(std::size_t s = 0; s < width; ++s) {
+      const int a0 = target - (int(s) + smin);
+      if(a0 >= range[0].first && a0 <= range[0].second && cost[s] < inf && (end < 0 || cost[s] < cost[end])) end = long(s);
+    }
+    if(end < 0) return false;
+    type[0] = target - (int(end) + smin);
+    for(std::size_t e = n - 1; e >= 1; --e) { type[e] = from[e][end]; end -= type[e]; }
+    return true;
+  };
+
+  std::vector<int> best(n), candidate(n);
+  for(std::size_t i = 0; i < n; ++i) best[i] = boundary.vertices[i].type;
+  double c0 = 0;
+  double best_cost = cost_of(best, &c0);
+  for(int k = -4; k <= 4; ++k)
+    if(best_for(c0 + k * 11.25, candidate)) {
+      const double cost = cost_of(candidate, nullptr);
+      if(cost < best_cost - 1e-9) { best_cost = cost; best = candidate; }
+    }
+  for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = best[i];
+}
+
+template <class MIPTraits, class K>
+void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>& lo, const std::vector<int>& hi,
+                          Corner_assignment_report& report)
+{
+  const std::size_t n = boundary.vertices.size();
+  std::vector<double> theta(n);
+  for(std::size_t i = 0; i < n; ++i) theta[i] = boundary.vertices[i].angle_deg;
+  const double beta = smallest_feasible_beta(theta, lo, hi, boundary.required_type_sum());
+  solve_choice_program<MIPTraits>(boundary, theta, lo, hi, beta, report);
   report.status = "optimal";
+  std::vector<int> type(n);
+  for(std::size_t i = 0; i < n; ++i) type[i] = boundary.vertices[i].type;
+  const auto range = tied_types(theta, type, lo, hi, beta);
+  if(range.empty()) return;
+  if(boundary.number_of_loops() > 1) { report.status = "optimal (ties left to the solver)"; return; }
+  break_ties(boundary, range, boundary.required_type_sum());
+  report.status = "optimal, ties broken by edge directions";
 }
 
 } // namespace internal

@@ -84,13 +84,121 @@ std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, cons
   return found;
 }
 
+// Relative deviation of n intervals from the goal g.
+inline double relative_deviation(int n, double g) { return std::abs(n - g) / g; }
+
+// Interval counts within z of every goal: [lo_e, hi_e] (fixed edges: their count).
+template <class K>
+bool bounds_at(const Submap_boundary_2<K>& boundary, double z, std::vector<int>& lo, std::vector<int>& hi)
+{
+  const std::size_t n = boundary.edges.size();
+  lo.resize(n); hi.resize(n);
+  for(std::size_t e = 0; e < n; ++e) {
+    const auto& edge = boundary.edges[e];
+    if(edge.user_fixed) { lo[e] = hi[e] = edge.intervals; continue; }
+    const double slack = z * edge.goal * (1 + 1e-12) + 1e-12;
+    lo[e] = std::max(1, static_cast<int>(std::ceil(edge.goal - slack)));
+    hi[e] = static_cast<int>(std::min(1e8, std::floor(edge.goal + slack)));
+    if(lo[e] > hi[e]) return false;
+  }
+  return true;
+}
+
+// The interval program for counts within [lo, hi]: closure per loop and axis, the separations,
+// and (if `minimise`) the sum of relative deviations, as the convex interpolation of
+// |n - g| / g between consecutive integers. Closure rows have one +-1 per variable, so with
+// integer breakpoints the LP relaxation is integral but for the separations: GLPK closes it at
+// the root. Returns false if infeasible; sets the counts on success.
+template <class MIPTraits, class K>
+bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<int>& lo, const std::vector<int>& hi,
+                            const std::vector<Separation>& separations, bool minimise, Interval_assignment_report& report)
+{
+  using Variable = typename MIPTraits::Variable;
+  const std::size_t n = boundary.edges.size();
+  MIPTraits program;
+  std::vector<Variable*> x(n);
+  auto* objective = program.create_objective(MIPTraits::Linear_objective::MINIMIZE);
+  for(std::size_t e = 0; e < n; ++e) {
+    x[e] = program.create_variable(Variable::INTEGER, lo[e], hi[e], "n" + std::to_string(e));
+    const auto& edge = boundary.edges[e];
+    if(!minimise || edge.user_fixed || lo[e] == hi[e]) continue;
+    // n = a + up1 + up2 - down, with a = floor(g) clamped into [lo, hi]
+    const int a = std::min(hi[e], std::max(lo[e], static_cast<int>(std::floor(edge.goal))));
+    const double g = edge.goal, step = relative_deviation(a + 1, g) - relative_deviation(a, g);
+    auto* split = program.create_constraint(a, a);
+    split->add_coefficient(x[e], 1.0);
+    Variable* up1 = program.create_variable(Variable::CONTINUOUS, 0, std::min(1, hi[e] - a));
+    Variable* up2 = program.create_variable(Variable::CONTINUOUS, 0, std::max(0, hi[e] - a - 1));
+    Variable* down = program.create_variable(Variable::CONTINUOUS, 0, a - lo[e]);
+    split->add_coefficient(up1, -1.0);
+    split->add_coefficient(up2, -1.0);
+    split->add_coefficient(down, 1.0);
+    objective->add_coefficient(up1, step);
+    objective->add_coefficient(up2, 1.0 / g);
+    objective->add_coefficient(down, 1.0 / g);
+  }
+  for(std::size_t l = 0; l < boundary.number_of_loops(); ++l)
+    for(int axis = 0; axis < 2; ++axis) {
+      auto* closure = program.create_constraint(0, 0);
+      for(std::size_t e = boundary.loop_begin[l]; e < boundary.loop_begin[l + 1]; ++e)
+        if(const int s = logical_step(boundary.edges[e].direction)[axis]) closure->add_coefficient(x[e], s);
+    }
+  for(const auto& s : separations) {
+    // coordinate(a) - coordinate(b) >= 1, both walked from the start of their common loop
+    auto* c = program.create_constraint(1, Variable::infinity());
+    std::map<std::size_t, double> coefficient;
+    const std::size_t first = boundary.loop_begin[boundary.loop_of(s.a)];
+    for(std::size_t e = first; e < s.a; ++e) coefficient[e] += logical_step(boundary.edges[e].direction)[s.axis];
+    for(std::size_t e = first; e < s.b; ++e) coefficient[e] -= logical_step(boundary.edges[e].direction)[s.axis];
+    for(const auto& [e, value] : coefficient)
+      if(value != 0) c->add_coefficient(x[e], value);
+  }
+  std::string message;
+  ++report.solver_calls;
+  if(!solve_program(program, report.seconds, message)) return false;
+  for(std::size_t e = 0; e < n; ++e) boundary.edges[e].intervals = integer_value(x[e]);
+  return true;
+}
+
+// The least z for which counts within z of their goals satisfy the constraints: a binary
+// search over the candidate deviations, each step a feasibility program. (The minimax MIP
+// itself has a relaxation of 0 against, on a polyline disk, 0.32, and GLPK's branch and bound
+// does not finish on 32 symmetric edges.) Returns a negative value if no z is feasible.
+template <class MIPTraits, class K>
+double smallest_feasible_deviation(Submap_boundary_2<K>& boundary, const std::vector<Separation>& separations,
+                                   Interval_assignment_report& report)
+{
+  std::vector<double> candidates{0.0};
+  for(const auto& edge : boundary.edges) {
+    if(edge.user_fixed) continue;
+    const int top = static_cast<int>(std::ceil(2 * edge.goal)) + 1;
+    for(int m = std::max(1, static_cast<int>(std::floor(edge.goal)) - 1); m <= top; ++m)
+      candidates.push_back(relative_deviation(m, edge.goal));
+    candidates.push_back(relative_deviation(1, edge.goal));
+  }
+  std::sort(candidates.begin(), candidates.end());
+  candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
+  candidates.push_back(1e3); // last resort, for embedding constraints that need far more than 2g
+  std::vector<int> lo, hi;
+  const auto feasible = [&](double z) {
+    return bounds_at(boundary, z, lo, hi) && solve_interval_program<MIPTraits>(boundary, lo, hi, separations, false, report);
+  };
+  if(!feasible(candidates.back())) return -1;
+  std::size_t first = 0, last = candidates.size() - 1; // answer in [first, last]
+  while(first < last) {
+    const std::size_t mid = (first + last) / 2;
+    if(feasible(candidates[mid])) last = mid; else first = mid + 1;
+  }
+  return candidates[first];
+}
+
 } // namespace internal
 
 /// \ingroup PkgSubmap2Stages
 /// Gives every edge its number of intervals `n_e >= 1` (`Boundary_edge_2::intervals`): per loop,
 /// the +i intervals equal the -i ones and the +k the -k ones. The objective follows Mitchell's
 /// interval assignment: minimise the largest relative deviation `|n_e - g_e| / g_e` from the goal
-/// `g_e = max(1, length / size)`, then the sum of relative deviations. Intervals fixed in
+/// `g_e = max(1, length / size)` (user-fixed edges aside), then the sum of relative deviations. Intervals fixed in
 /// `parameters.fixed_intervals` are kept. Where the resulting logical polygon overlaps itself
 /// (the prongs of a comb pushed through its back), a separation constraint is added and the
 /// program solved again, at most `parameters.max_embedding_rounds` times.
@@ -100,7 +208,6 @@ std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, cons
 template <class MIPTraits, class K>
 Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters)
 {
-  using Variable = typename MIPTraits::Variable;
   Interval_assignment_report report;
   const std::size_t n = boundary.edges.size();
 
@@ -129,57 +236,13 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
 
   std::vector<internal::Separation> separations;
   for(report.rounds = 1; report.rounds <= parameters.max_embedding_rounds; ++report.rounds) {
-    double z_star = 0;
-    for(int phase = 0; phase < 2; ++phase) {
-      MIPTraits program;
-      std::vector<Variable*> x(n);
-      for(std::size_t e = 0; e < n; ++e) {
-        const auto& edge = boundary.edges[e];
-        x[e] = edge.user_fixed ? program.create_variable(Variable::INTEGER, edge.intervals, edge.intervals)
-                               : program.create_variable(Variable::INTEGER, 1, Variable::infinity());
-      }
-      auto* objective = program.create_objective(MIPTraits::Linear_objective::MINIMIZE);
-      Variable* z = phase == 0 ? program.create_variable(Variable::CONTINUOUS, 0, Variable::infinity(), "z") : nullptr;
-      if(z) objective->add_coefficient(z, 1.0);
-      for(std::size_t e = 0; e < n; ++e) {
-        const double g = boundary.edges[e].goal;
-        Variable* t = z;
-        if(phase == 1) {
-          t = program.create_variable(Variable::CONTINUOUS, 0, z_star + 1e-6);
-          objective->add_coefficient(t, 1.0);
-        }
-        auto* over = program.create_constraint(-g, Variable::infinity());
-        over->add_coefficient(t, g);
-        over->add_coefficient(x[e], -1.0);
-        auto* under = program.create_constraint(g, Variable::infinity());
-        under->add_coefficient(t, g);
-        under->add_coefficient(x[e], 1.0);
-      }
-      for(std::size_t l = 0; l < boundary.number_of_loops(); ++l)
-        for(int axis = 0; axis < 2; ++axis) {
-          auto* closure = program.create_constraint(0, 0);
-          for(std::size_t e = boundary.loop_begin[l]; e < boundary.loop_begin[l + 1]; ++e)
-            if(const int s = logical_step(boundary.edges[e].direction)[axis]) closure->add_coefficient(x[e], s);
-        }
-      for(const auto& s : separations) {
-        // coordinate(a) - coordinate(b) >= 1, both walked from the start of their common loop
-        auto* c = program.create_constraint(1, Variable::infinity());
-        std::map<std::size_t, double> coefficient;
-        const std::size_t first = boundary.loop_begin[boundary.loop_of(s.a)];
-        for(std::size_t e = first; e < s.a; ++e) coefficient[e] += logical_step(boundary.edges[e].direction)[s.axis];
-        for(std::size_t e = first; e < s.b; ++e) coefficient[e] -= logical_step(boundary.edges[e].direction)[s.axis];
-        for(const auto& [e, value] : coefficient)
-          if(value != 0) c->add_coefficient(x[e], value);
-      }
-      std::string message;
-      ++report.solver_calls;
-      if(!internal::solve_program(program, report.seconds, message))
-        throw Not_submappable("interval assignment is infeasible: no positive interval counts make opposite sides "
-                              "match" + std::string(separations.empty() ? "" : " without the logical polygon overlapping itself") +
-                              (parameters.fixed_intervals.empty() ? "" : " with the fixed intervals") + " (" + message + ")");
-      if(phase == 0) { z_star = z->solution_value(); continue; }
-      for(std::size_t e = 0; e < n; ++e) boundary.edges[e].intervals = internal::integer_value(x[e]);
-    }
+    const double z = internal::smallest_feasible_deviation<MIPTraits>(boundary, separations, report);
+    std::vector<int> lo, hi;
+    if(z < 0 || !internal::bounds_at(boundary, z, lo, hi) ||
+       !internal::solve_interval_program<MIPTraits>(boundary, lo, hi, separations, true, report))
+      throw Not_submappable("interval assignment is infeasible: no positive interval counts make opposite sides "
+                            "match" + std::string(separations.empty() ? "" : " without the logical polygon overlapping itself") +
+                            (parameters.fixed_intervals.empty() ? "" : " with the fixed intervals"));
     const auto ik = internal::logical_coordinates(boundary);
     const auto overlaps = internal::find_overlaps(boundary, ik);
     if(overlaps.empty()) {

@@ -30,18 +30,23 @@ void build_surface_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& 
   using SM = CGAL::Surface_mesh<Point_3>;
   using V = typename SM::Vertex_index;
   using H = typename SM::Halfedge_index;
+  using F = typename SM::Face_index;
+  using size_type = typename SM::size_type;
   sm.clear();
   const std::size_t nv = mesh.number_of_nodes(), nq = mesh.number_of_quads();
   std::size_t n_border = 0;
   for(const auto& loop : mesh.boundary_loops) n_border += loop.size();
   const std::size_t ne = (4 * nq + n_border) / 2;
-  sm.reserve(static_cast<typename SM::size_type>(nv), static_cast<typename SM::size_type>(ne),
-             static_cast<typename SM::size_type>(nq));
+  // One resize, then writes by index: add_vertex()/add_edge()/add_face() push into every
+  // property array one element at a time, which dominated this stage (doc/benchmarks.md).
+  sm.resize(static_cast<size_type>(nv), static_cast<size_type>(ne), static_cast<size_type>(nq));
 
   auto logical = sm.template add_property_map<V, std::array<int, 2>>("v:logical", {{0, 0}}).first;
   auto type = sm.template add_property_map<V, Vertex_type>("v:vertex_type", Vertex_type::INTERIOR).first;
+  auto& points = sm.points();
   for(std::size_t v = 0; v < nv; ++v) {
-    const V vi = sm.add_vertex(Point_3(mesh.points[v].x(), mesh.points[v].y(), 0));
+    const V vi(static_cast<size_type>(v));
+    points[vi] = Point_3(mesh.points[v].x(), mesh.points[v].y(), 0);
     logical[vi] = mesh.logical[v];
     if(mesh.on_boundary[v])
       type[vi] = mesh.boundary_vertex[v] >= 0 ? boundary.vertices[mesh.boundary_vertex[v]].vertex_type() : Vertex_type::SIDE;
@@ -50,17 +55,18 @@ void build_surface_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& 
   // Halfedge of side s of quad q; a side shared with an earlier quad reuses that edge.
   std::vector<std::array<H, 4>> side(nq);
   std::vector<H> border_from(nv); // the border halfedge leaving each border vertex
+  size_type edges = 0;
   for(std::size_t q = 0; q < nq; ++q) {
-    const auto f = sm.add_face();
+    const F f(static_cast<size_type>(q));
     for(int s = 0; s < 4; ++s) {
       const std::int32_t nb = mesh.neighbors[q][s];
-      const V from(static_cast<typename SM::size_type>(mesh.quads[q][s]));
-      const V to(static_cast<typename SM::size_type>(mesh.quads[q][(s + 1) % 4]));
+      const V from(static_cast<size_type>(mesh.quads[q][s]));
+      const V to(static_cast<size_type>(mesh.quads[q][(s + 1) % 4]));
       H h;
       if(nb != Quad_mesh_2<K>::no_neighbor && static_cast<std::size_t>(nb) < q) {
         h = sm.opposite(side[nb][(s + 2) % 4]); // the neighbour's opposite side
       } else {
-        h = sm.add_edge();
+        h = H(2 * edges++);
         sm.set_target(h, to);
         sm.set_target(sm.opposite(h), from);
         if(nb == Quad_mesh_2<K>::no_neighbor) {

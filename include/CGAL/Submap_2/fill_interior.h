@@ -137,6 +137,12 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
   // Nodes: at each lattice point, one per group of inside cells glued around it.
   std::vector<std::array<std::uint32_t, 4>> corner(std::size_t(W) * H);
   std::vector<std::uint8_t> full; // 1 = the node has 4 glued cells and no boundary step: interior
+  std::size_t cells = 0, steps = 0;
+  for(std::uint8_t c : L.inside) cells += c;
+  for(const auto& loop : loops) steps += loop.size();
+  mesh.logical.reserve(cells + steps);
+  full.reserve(cells + steps);
+  mesh.quads.reserve(cells);
   for(int k = 0; k <= H; ++k)
     for(int i = 0; i <= W; ++i) {
       const std::array<std::array<int, 2>, 4> cells{{{i, k}, {i - 1, k}, {i - 1, k - 1}, {i, k - 1}}};

@@ -25,13 +25,21 @@ struct Smoothing_report
 /// Quads with a scaled Jacobian below this get their nodes optimised after the sweeps.
 constexpr double poor_quality = 0.3;
 
+/// Sweeps stop at about 5e7 node updates (at least 10 sweeps): the fill is already close to
+/// smooth, and Gauss-Seidel's last sweeps on a large grid move nodes by little (doc/benchmarks.md).
+inline int max_smoothing_sweeps(std::size_t nodes)
+{
+  return static_cast<int>(std::max<std::size_t>(10, std::min<std::size_t>(1000000, 50000000 / (nodes + 1))));
+}
+
 /// \ingroup PkgSubmap2Stages
 /// Gauss-Seidel Winslow smoothing of the interior nodes on the structured grid, boundary
 /// fixed. Winslow's equations (the inverse Laplace map) keep grid lines from folding in
 /// non-convex regions where plain Laplace smoothing pulls nodes across a reflex corner. A move
 /// is kept only if the worst scaled Jacobian of the node's four quads stays positive and not
 /// below the smaller of its old value and 0.3, so smoothing never inverts a quad. Sweeps stop
-/// after `parameters.smoothing_iterations` or once no node moves more than `1e-4 * size`.
+/// after `parameters.smoothing_iterations` (and `max_smoothing_sweeps()`), or once no node
+/// moves more than `1e-4 * size`.
 /// Then the nodes of quads still below `poor_quality` are moved, one at a time, to maximise the
 /// worst scaled Jacobian around them (a pattern search that only accepts improvements).
 template <class K>
@@ -40,7 +48,8 @@ Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const Submap_parameters& para
   Smoothing_report report;
   internal::Grid_stencil<K> g(mesh);
   const double tolerance = 1e-4 * parameters.size;
-  while(report.sweeps < parameters.smoothing_iterations) {
+  const int sweeps = std::min(parameters.smoothing_iterations, max_smoothing_sweeps(mesh.number_of_nodes()));
+  while(report.sweeps < sweeps) {
     ++report.sweeps;
     double max_move = 0;
     for(std::uint32_t v = 0; v < mesh.number_of_nodes(); ++v) {

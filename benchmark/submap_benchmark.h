@@ -1,15 +1,19 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Submap_2 benchmarks: the types and the input shapes shared by the benchmark programs.
-#ifndef SUBMAP_2_BENCHMARK_SHAPES_H
-#define SUBMAP_2_BENCHMARK_SHAPES_H
+// Submap_2 benchmarks: the types, input shapes and counters shared by the benchmark programs.
+#ifndef SUBMAP_2_BENCHMARK_SUBMAP_BENCHMARK_H
+#define SUBMAP_2_BENCHMARK_SUBMAP_BENCHMARK_H
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/GLPK_mixed_integer_program_traits.h>
 #include <CGAL/Submap_2.h>
 
+#include <benchmark/benchmark.h>
+#include <sys/resource.h>
+
 #include <cmath>
 #include <cstddef>
 #include <random>
+#include <vector>
 
 namespace Submap_2_benchmark {
 
@@ -42,7 +46,8 @@ inline Polygon rectangle(double w, double h)
 
 /// A regular `n`-gon of radius 1 whose radii are jittered by up to a quarter of the edge
 /// length (fixed seed). Star-shaped about the origin, hence simple; its interior angles spread
-/// by about +-20 degrees around `180 - 360 / n`, so the corner MIP has real choices to make.
+/// by about +-20 degrees around `180 - 360 / n`, so beta is far from 0 and the sharpest and most
+/// reflex vertices have a choice of type.
 inline Polygon jittered_ngon(std::size_t n)
 {
   std::mt19937 random(12345);
@@ -74,6 +79,30 @@ inline Polygon comb(std::size_t teeth)
   return p;
 }
 
+/// Minor page faults of the process so far: first touches of memory that the allocator got
+/// fresh from the kernel, which must zero and map it. They dominate the large benchmarks on a
+/// virtual machine (doc/benchmarks.md).
+inline long minor_page_faults()
+{
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_minflt;
+}
+
+/// Sets the counter "page_faults" to the page faults per iteration since `before`.
+inline void count_page_faults(benchmark::State& state, long before)
+{
+  state.counters["page_faults"] = benchmark::Counter(double(minor_page_faults() - before), benchmark::Counter::kAvgIterations);
+}
+
+/// The counters of a smoothing run: sweeps done, and the largest node move of the last
+/// sweep in units of the element size (smoothing stops early once it is below 1e-4).
+inline void count_smoothing(benchmark::State& state, const S2::Smoothing_report& report, double size)
+{
+  state.counters["sweeps"] = report.sweeps;
+  state.counters["last_move"] = report.last_max_move / size;
+}
+
 } // namespace Submap_2_benchmark
 
-#endif // SUBMAP_2_BENCHMARK_SHAPES_H
+#endif // SUBMAP_2_BENCHMARK_SUBMAP_BENCHMARK_H
