@@ -40,9 +40,10 @@ struct Submap_parameters
   std::map<Loop_index, int> fixed_intervals;
   /// Smooth the interior nodes after the fill (never inverting an element).
   bool smooth = true;
-  /// Upper bound of smoothing sweeps; smoothing stops earlier when nodes move less than
-  /// `1e-4 * size`.
+  /// Upper bound of smoothing sweeps.
   int smoothing_iterations = 200;
+  /// Smoothing stops once no node moves more than this fraction of `size` in a sweep.
+  double smoothing_tolerance = 1e-2;
   /// Upper bound of solve / add-embedding-constraint rounds of the interval assignment.
   int max_embedding_rounds = 50;
 };

@@ -39,7 +39,7 @@ inline int max_smoothing_sweeps(std::size_t nodes)
 /// is kept only if the worst scaled Jacobian of the node's four quads stays positive and not
 /// below the smaller of its old value and 0.3, so smoothing never inverts a quad. Sweeps stop
 /// after `parameters.smoothing_iterations` (and `max_smoothing_sweeps()`), or once no node
-/// moves more than `1e-4 * size`.
+/// moves more than `parameters.smoothing_tolerance * size`.
 /// Then the nodes of quads still below `poor_quality` are moved, one at a time, to maximise the
 /// worst scaled Jacobian around them (a pattern search that only accepts improvements).
 template <class K>
@@ -47,7 +47,7 @@ Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const Submap_parameters& para
 {
   Smoothing_report report;
   internal::Grid_stencil<K> g(mesh);
-  const double tolerance = 1e-4 * parameters.size;
+  const double tolerance = parameters.smoothing_tolerance * parameters.size;
   const int sweeps = std::min(parameters.smoothing_iterations, max_smoothing_sweeps(mesh.number_of_nodes()));
   while(report.sweeps < sweeps) {
     ++report.sweeps;

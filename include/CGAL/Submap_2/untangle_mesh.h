@@ -46,9 +46,14 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, int max_sweeps = -1)
   if(max_sweeps < 0)
     max_sweeps = static_cast<int>(std::min<std::size_t>(1000, std::max<std::size_t>(20, 100000000 / (mesh.number_of_nodes() + 1))));
   Untangling_report report;
-  internal::Grid_stencil<K> g(mesh);
-  report.inverted_before = report.inverted_after = internal::count_inverted(g);
+  for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
+    std::array<double, 4> x, y;
+    internal::quad_coordinates(mesh, q, x, y);
+    report.inverted_before += internal::scaled_jacobian(x, y) <= 0;
+  }
+  report.inverted_after = report.inverted_before;
   if(report.inverted_before == 0) return report;
+  internal::Grid_stencil<K> g(mesh);
 
   const std::vector<double> x0 = g.x, y0 = g.y;
   for(; report.winslow_sweeps < max_sweeps; ++report.winslow_sweeps) {
