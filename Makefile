@@ -1,7 +1,7 @@
 # The two commands of the README: `make demo` and `make test`. Both install what is missing.
 BUILD ?= build
 JOBS ?= 2
-EXAMPLE ?= examples/data/letter_E.wkt
+EXAMPLES ?= $(wildcard examples/data/*.wkt)
 SIZE ?= 0.25
 
 .PHONY: all deps build demo test benchmark clean
@@ -17,12 +17,15 @@ $(BUILD)/CMakeCache.txt:
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
+# Each bundled example: OUT.off (mesh), OUT.vtk (ParaView), OUT.svg (picture), OUT.json (report).
 demo: build
 	@mkdir -p out
-	$(BUILD)/bin/submap $(EXAMPLE) --size $(SIZE) --output out/demo.vtk --svg out/demo.svg --report out/demo.json
-	$(BUILD)/bin/submap $(EXAMPLE) --size $(SIZE) --output out/demo.off --quiet
-	@python3 scripts/summarize_report.py out/demo.json
-	@echo "wrote out/demo.off, out/demo.vtk (ParaView), out/demo.svg (picture), out/demo.json (report)"
+	@for f in $(EXAMPLES); do \
+	  n=out/$$(basename $$f .wkt); \
+	  $(BUILD)/bin/submap $$f --size $(SIZE) --output $$n.off --svg $$n.svg --report $$n.json --quiet && \
+	  $(BUILD)/bin/submap $$f --size $(SIZE) --output $$n.vtk --quiet && \
+	  echo "== $$f -> $$n.{off,vtk,svg,json}" && python3 scripts/summarize_report.py $$n.json || exit 1; \
+	done
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -70,12 +70,7 @@ inline double smallest_feasible_beta(const std::vector<double>& theta, const std
     }
     return sum_lo <= target && target <= sum_hi;
   };
-  std::size_t first = 0, last = candidates.size(); // answer in [first, last)
-  while(first + 1 < last) {
-    const std::size_t mid = (first + last) / 2;
-    if(feasible(candidates[mid - 1])) last = mid; else first = mid;
-  }
-  return candidates[first];
+  return least_feasible(candidates, feasible); // the largest candidate admits every type
 }
 
 // The MIP over one binary per vertex and admissible type (Eq. 27's d_i), one type per vertex

@@ -184,12 +184,7 @@ double smallest_feasible_deviation(Submap_boundary_2<K>& boundary, const std::ve
     return bounds_at(boundary, z, lo, hi) && solve_interval_program<MIPTraits>(boundary, lo, hi, separations, false, report);
   };
   if(!feasible(candidates.back())) return -1;
-  std::size_t first = 0, last = candidates.size() - 1; // answer in [first, last]
-  while(first < last) {
-    const std::size_t mid = (first + last) / 2;
-    if(feasible(candidates[mid])) last = mid; else first = mid + 1;
-  }
-  return candidates[first];
+  return least_feasible(candidates, feasible);
 }
 
 } // namespace internal

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #ifdef CGAL_USE_GLPK
 #include <glpk.h>
@@ -30,6 +31,19 @@ bool solve_program(MIPTraits& program, double& seconds, std::string& message)
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if(!ok) message = program.error_message();
   return ok;
+}
+
+// The least of the ascending `candidates` that is `feasible`, by binary search; feasibility is
+// monotone, and the last candidate must be feasible.
+template <class Predicate>
+double least_feasible(const std::vector<double>& candidates, Predicate feasible)
+{
+  std::size_t first = 0, last = candidates.size() - 1;
+  while(first < last) {
+    const std::size_t mid = (first + last) / 2;
+    if(feasible(candidates[mid])) last = mid; else first = mid + 1;
+  }
+  return candidates[first];
 }
 
 template <class Variable>
