@@ -6,10 +6,12 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_executable(submap_tests
   test_validate_polygon.cpp
   test_classify_vertices.cpp
+  test_match_features.cpp
   test_assign_corners.cpp
   test_assign_intervals.cpp
   test_fill_interior.cpp
-  test_output.cpp)
+  test_output.cpp
+  test_read_curve_WKT.cpp)
 target_link_libraries(submap_tests PRIVATE Submap_2 GTest::gtest GTest::gtest_main)
 target_precompile_headers(submap_tests PRIVATE test_support.h)
 target_compile_definitions(submap_tests PRIVATE SUBMAP_TEST_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")

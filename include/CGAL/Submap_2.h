@@ -13,6 +13,7 @@
 
 #include <CGAL/Submap_2/validate_polygon.h>
 #include <CGAL/Submap_2/classify_vertices.h>
+#include <CGAL/Submap_2/match_features.h>
 #include <CGAL/Submap_2/assign_corners.h>
 #include <CGAL/Submap_2/parameterize_sides.h>
 #include <CGAL/Submap_2/assign_intervals.h>
@@ -41,6 +42,7 @@ template <class K>
 struct Submap_result_2
 {
   Submap_boundary_2<K> boundary;
+  std::vector<Feature_2> features;
   std::size_t number_of_sides = 0;
   Quad_mesh_2<K> mesh;
   Corner_assignment_report corners;
@@ -94,7 +96,8 @@ inline void check_parameters(const Submap_parameters& p)
 } // namespace internal
 
 /// \ingroup PkgSubmap2Ref
-/// Meshes a polygon with holes by submapping: validate, classify the vertices, assign corners
+/// Meshes a polygon with holes by submapping: validate, classify the vertices, match feature
+/// templates, assign corners
 /// (MIP), parameterize the sides, assign intervals (MIP), discretize the boundary, fill,
 /// smooth, measure and check. The returned mesh has passed `check_mesh()`.
 ///
@@ -126,6 +129,7 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& poly
                           std::to_string(static_cast<long long>(estimate)) + " quads; the limit is 2e8");
   }
   time("classify", [&] { classify_vertices(r.boundary, parameters); });
+  r.features = time("match_features", [&] { return match_features(r.boundary, parameters, r.warnings); });
   r.corners = time("assign_corners", [&] { return assign_corners<MIPTraits>(r.boundary, parameters); });
   r.number_of_sides = time("parameterize_sides", [&] { return parameterize_sides(r.boundary); });
   r.intervals = time("assign_intervals", [&] { return assign_intervals<MIPTraits>(r.boundary, parameters); });

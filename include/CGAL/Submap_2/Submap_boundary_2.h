@@ -24,10 +24,15 @@ struct Boundary_vertex_2
 
   // classify_vertices()
   double angle_deg = 0;        ///< interior angle, in [0, 360)
+  double effective_angle_deg = 0; ///< the angle the corner program sees: angle_deg, or a template's
   int angle_type = 0;          ///< Eq. 1, ties toward SIDE (see doc/pipeline.md)
   int min_type = -2;           ///< admissible types (Eqs. 6-8, or the user's fixed type)
   int max_type = 1;
   bool user_fixed = false;
+
+  // match_features()
+  long feature = -1;           ///< index of the feature it belongs to, or -1
+  bool template_corner = false; ///< where a template put a virtual vertex (snapped to this vertex)
 
   // assign_corners()
   int type = 0;                ///< the final alpha

@@ -4,11 +4,13 @@
 #ifndef CGAL_SUBMAP_2_SUBMAP_PARAMETERS_H
 #define CGAL_SUBMAP_2_SUBMAP_PARAMETERS_H
 
+#include <CGAL/Submap_2/Feature_2.h>
 #include <CGAL/Submap_2/Vertex_type.h>
 
 #include <cstddef>
 #include <map>
 #include <utility>
+#include <vector>
 
 namespace CGAL {
 namespace Submap_2 {
@@ -34,7 +36,11 @@ struct Submap_parameters
   /// END, one of at least `360 - eps_deg` cannot be SIDE either.
   double eps_deg = 10.0;
   Corner_classifier classifier = Corner_classifier::OPTIMAL;
-  /// Vertex types fixed by the user; they override the classification.
+  /// Recognise fillets, rounds and chamfers by the built-in templates (match_features.h).
+  bool use_templates = true;
+  /// Features marked by hand, treated as arcs whether or not a template finds them.
+  std::vector<Feature_mark> marked_features;
+  /// Vertex types fixed by the user; they override the classification and the templates.
   std::map<Loop_index, Vertex_type> fixed_types;
   /// Interval counts fixed by the user, for the edge that leaves the named vertex.
   std::map<Loop_index, int> fixed_intervals;

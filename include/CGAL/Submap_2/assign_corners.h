@@ -148,7 +148,7 @@ void break_ties(Submap_boundary_2<K>& boundary, const std::vector<std::pair<int,
   const std::size_t n = boundary.vertices.size();
   std::vector<double> phi(n, 0), length(n);
   for(std::size_t e = 0; e < n; ++e) {
-    if(e > 0) phi[e] = phi[e - 1] + 180.0 - boundary.vertices[e].angle_deg;
+    if(e > 0) phi[e] = phi[e - 1] + 180.0 - boundary.vertices[e].effective_angle_deg;
     length[e] = std::sqrt(CGAL::to_double(CGAL::squared_distance(boundary.vertices[e].point, boundary.vertices[boundary.next(e)].point)));
   }
   int smin = 0, smax = 0; // bounds of every partial sum S_e
@@ -219,7 +219,7 @@ void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
 {
   const std::size_t n = boundary.vertices.size();
   std::vector<double> theta(n);
-  for(std::size_t i = 0; i < n; ++i) theta[i] = boundary.vertices[i].angle_deg;
+  for(std::size_t i = 0; i < n; ++i) theta[i] = boundary.vertices[i].effective_angle_deg;
   const double beta = smallest_feasible_beta(theta, lo, hi, boundary.required_type_sum());
   solve_choice_program<MIPTraits>(boundary, theta, lo, hi, beta, report);
   report.status = "optimal";
@@ -296,7 +296,7 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Su
   for(std::size_t i = 0; i < n; ++i) {
     const auto& v = boundary.vertices[i];
     sum += v.type;
-    const double dev = angle_deviation_deg(v.angle_deg, v.type);
+    const double dev = angle_deviation_deg(v.effective_angle_deg, v.type);
     report.max_deviation_deg = std::max(report.max_deviation_deg, dev);
     report.sum_deviation_deg += dev;
   }

@@ -99,6 +99,7 @@ void classify_vertices(Submap_boundary_2<K>& boundary, const Submap_parameters& 
     const auto& a = boundary.vertices[boundary.prev(v)].point;
     const auto& b = boundary.vertices[boundary.next(v)].point;
     vertex.angle_deg = internal::interior_angle_deg<K>(a, vertex.point, b);
+    vertex.effective_angle_deg = vertex.angle_deg;
     vertex.angle_type = angle_based_type(a, vertex.point, b, vertex.angle_deg, traits);
     vertex.min_type = -2;
     vertex.max_type = 1;

@@ -17,7 +17,8 @@ namespace IO {
 /// \ingroup PkgSubmap2IO
 /// Draws the quads (all of them up to `max_quads`, then only the boundary), the polygon, and
 /// its vertices coloured by type: END red, SIDE grey, CORNER blue, REVERSAL purple; virtual
-/// vertices hollow. `title` goes above the legend.
+/// vertices (and the vertices templates made corners) hollow; feature chains in orange.
+/// `title` goes above the legend.
 template <class K>
 bool write_SVG(std::ostream& out, const Submap_boundary_2<K>& boundary, const Quad_mesh_2<K>& mesh,
                const std::string& title, std::size_t max_quads = 200000)
@@ -52,11 +53,18 @@ bool write_SVG(std::ostream& out, const Submap_boundary_2<K>& boundary, const Qu
     out << 'Z';
   }
   out << "\"/>\n";
+  for(std::size_t v = 0; v < boundary.vertices.size(); ++v) { // feature chains, in orange
+    const std::size_t w = boundary.next(v);
+    if(boundary.vertices[v].feature >= 0 && boundary.vertices[v].feature == boundary.vertices[w].feature)
+      out << "<line x1=\"" << X(boundary.vertices[v].point) << "\" y1=\"" << Y(boundary.vertices[v].point) << "\" x2=\""
+          << X(boundary.vertices[w].point) << "\" y2=\"" << Y(boundary.vertices[w].point)
+          << "\" stroke=\"#f08c00\" stroke-width=\"4\"/>\n";
+  }
   const char* colour[] = {"#7b2cbf", "#1f5fd1", "#8a8a8a", "#d62828"}; // alpha + 2
   for(const auto& v : boundary.vertices) {
     const char* c = colour[std::max(-2, std::min(1, v.type)) + 2];
     out << "<circle cx=\"" << X(v.point) << "\" cy=\"" << Y(v.point) << "\" r=\"5\" stroke=\"" << c << "\" stroke-width=\"2\" fill=\""
-        << (v.is_virtual ? "white" : c) << "\"/>\n";
+        << (v.is_virtual || v.template_corner ? "white" : c) << "\"/>\n";
   }
   const double lx = w - legend + 10;
   out << "<g font-family=\"sans-serif\" font-size=\"13\">\n<text x=\"" << lx << "\" y=\"24\" font-weight=\"bold\">" << title << "</text>\n";
@@ -68,7 +76,9 @@ bool write_SVG(std::ostream& out, const Submap_boundary_2<K>& boundary, const Qu
   }
   out << "<circle cx=\"" << lx + 6 << "\" cy=\"" << 50 + 22 * 4 - 4 << "\" r=\"5\" fill=\"white\" stroke=\"black\" stroke-width=\"2\"/><text x=\""
       << lx + 18 << "\" y=\"" << 50 + 22 * 4 << "\">virtual</text>\n";
-  out << "<text x=\"" << lx << "\" y=\"" << 50 + 22 * 5 << "\">" << mesh.number_of_quads() << " quads</text>\n</g>\n</svg>\n";
+  out << "<line x1=\"" << lx << "\" y1=\"" << 50 + 22 * 5 - 4 << "\" x2=\"" << lx + 12 << "\" y2=\"" << 50 + 22 * 5 - 4
+      << "\" stroke=\"#f08c00\" stroke-width=\"4\"/><text x=\"" << lx + 18 << "\" y=\"" << 50 + 22 * 5 << "\">feature</text>\n";
+  out << "<text x=\"" << lx << "\" y=\"" << 50 + 22 * 6 << "\">" << mesh.number_of_quads() << " quads</text>\n</g>\n</svg>\n";
   return static_cast<bool>(out);
 }
 

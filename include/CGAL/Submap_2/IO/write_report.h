@@ -49,13 +49,27 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Sub
     type_sum += x.type;
     out << "    {\"loop\": " << x.loop << ", \"index\": " << x.input_index << ", \"x\": " << json_number(CGAL::to_double(x.point.x()))
         << ", \"y\": " << json_number(CGAL::to_double(x.point.y())) << ", \"angle_deg\": " << json_number(x.angle_deg)
+        << ", \"effective_angle_deg\": " << json_number(x.effective_angle_deg) << ", \"feature\": " << x.feature
         << ", \"type\": " << json_string(vertex_type_name(x.vertex_type())) << ", \"alpha\": " << x.type
-        << ", \"angle_type\": " << x.angle_type << ", \"deviation_deg\": " << json_number(angle_deviation_deg(x.angle_deg, x.type))
-        << ", \"virtual\": " << (x.is_virtual ? "true" : "false") << ", \"fixed\": " << (x.user_fixed ? "true" : "false")
+        << ", \"angle_type\": " << x.angle_type << ", \"deviation_deg\": " << json_number(angle_deviation_deg(x.effective_angle_deg, x.type))
+        << ", \"virtual\": " << (x.is_virtual ? "true" : "false") << ", \"template_corner\": " << (x.template_corner ? "true" : "false") << ", \"fixed\": " << (x.user_fixed ? "true" : "false")
         << ", \"logical\": [" << b.edges[v].logical_source[0] << ", " << b.edges[v].logical_source[1] << "]}"
         << (v + 1 < b.vertices.size() ? "," : "") << "\n";
   }
-  out << "  ],\n  \"type_sum\": " << type_sum << ",\n  \"max_angle_deviation_deg\": " << json_number(r.corners.max_deviation_deg)
+  out << "  ],\n  \"templates\": " << (p.use_templates ? "true" : "false") << ",\n  \"features\": [";
+  for(std::size_t i = 0; i < r.features.size(); ++i) {
+    const auto& f = r.features[i];
+    const auto indices = [&](const std::vector<std::size_t>& vs) {
+      std::string s = "[";
+      for(std::size_t k = 0; k < vs.size(); ++k) s += (k ? ", " : "") + std::to_string(b.vertices[vs[k]].input_index);
+      return s + "]";
+    };
+    out << (i ? ",\n" : "\n") << "    {\"kind\": " << json_string(feature_kind_name(f.kind)) << ", \"source\": " << json_string(f.source)
+        << ", \"loop\": " << f.loop << ", \"chain\": " << indices(f.chain) << ", \"turning_deg\": " << json_number(f.turning_deg)
+        << ", \"radius\": " << json_number(f.radius) << ", \"corners\": " << f.corners
+        << ", \"virtual_vertices\": " << indices(f.virtual_vertices) << "}";
+  }
+  out << (r.features.empty() ? "" : "\n  ") << "],\n  \"type_sum\": " << type_sum << ",\n  \"max_angle_deviation_deg\": " << json_number(r.corners.max_deviation_deg)
       << ",\n  \"sum_angle_deviation_deg\": " << json_number(r.corners.sum_deviation_deg)
       << ",\n  \"corner_solver\": {\"status\": " << json_string(r.corners.status) << ", \"seconds\": " << json_number(r.corners.seconds)
       << ", \"solver_calls\": " << r.corners.solver_calls << "},\n  \"sides\": " << r.number_of_sides << ",\n  \"intervals\": {\n    \"status\": "

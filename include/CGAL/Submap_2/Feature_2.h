@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2: a recognised boundary feature, separate from the template that found it and from
+// its treatment.
+#ifndef CGAL_SUBMAP_2_FEATURE_2_H
+#define CGAL_SUBMAP_2_FEATURE_2_H
+
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Submap_2 {
+
+/// \ingroup PkgSubmap2Ref
+/// ROUND: a convex arc (material inside the circle); FILLET: a concave one (the rounded
+/// reflex corner of the public corpus); CHAMFER: one short edge cut across a corner; RING: an
+/// arc concentric with another arc of the same loop (the paper's Fig. 7).
+enum class Feature_kind { ROUND, FILLET, CHAMFER, RING };
+
+inline const char* feature_kind_name(Feature_kind k)
+{
+  switch(k) {
+    case Feature_kind::ROUND: return "round";
+    case Feature_kind::FILLET: return "fillet";
+    case Feature_kind::CHAMFER: return "chamfer";
+    default: return "concentric ring";
+  }
+}
+
+/// \ingroup PkgSubmap2Ref
+/// A feature on one boundary loop: its chain of consecutive vertices (indices into
+/// `Submap_boundary_2::vertices`, in loop order), how much the boundary turns along it, and the
+/// vertices its treatment makes the corners of the map.
+struct Feature_2
+{
+  Feature_kind kind = Feature_kind::ROUND;
+  std::string source = "template"; ///< the template that found it, or "user"
+  std::size_t loop = 0;
+  std::vector<std::size_t> chain;
+  double turning_deg = 0;            ///< sum of (180 - angle) along the chain: > 0 convex
+  std::array<double, 2> center{{0, 0}};
+  double radius = 0;                 ///< arcs only
+  int corners = 0;                   ///< k = round(|turning| / 90): virtual vertices of the template
+  std::vector<std::size_t> virtual_vertices; ///< where they went: chain vertices (see match_features.h)
+  bool whole_loop = false;
+};
+
+/// \ingroup PkgSubmap2Ref
+/// A feature marked by hand: the chain from vertex `first` to vertex `last` of ring `loop`
+/// (input indices, walking the ring forward). Its treatment is that of an arc.
+struct Feature_mark
+{
+  std::size_t loop = 0, first = 0, last = 0;
+};
+
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_FEATURE_2_H

@@ -1,0 +1,321 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2 stage 2: feature templates. Fillets, rounds and chamfers are recognised on the
+// polyline boundary, then treated: the types of their vertices are restricted, and the vertices
+// where the paper's templates put virtual vertices become the corners of the map.
+#ifndef CGAL_SUBMAP_2_MATCH_FEATURES_H
+#define CGAL_SUBMAP_2_MATCH_FEATURES_H
+
+#include <CGAL/Submap_2/Feature_2.h>
+#include <CGAL/Submap_2/Submap_boundary_2.h>
+#include <CGAL/Submap_2/Submap_error.h>
+#include <CGAL/Submap_2/Submap_parameters.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Submap_2 {
+namespace internal {
+
+template <class K>
+double turning_deg(const Submap_boundary_2<K>& b, std::size_t v) { return 180.0 - b.vertices[v].angle_deg; }
+
+template <class K>
+std::array<double, 2> xy(const Submap_boundary_2<K>& b, std::size_t v)
+{
+  return {{CGAL::to_double(b.vertices[v].point.x()), CGAL::to_double(b.vertices[v].point.y())}};
+}
+
+// Circle through the first, middle and last vertex of a chain; false if they are collinear.
+template <class K>
+bool fit_circle(const Submap_boundary_2<K>& b, const std::vector<std::size_t>& chain, std::array<double, 2>& c, double& r)
+{
+  const std::size_t mid = chain.size() / 2;
+  if(CGAL::collinear(b.vertices[chain.front()].point, b.vertices[chain[mid]].point, b.vertices[chain.back()].point)) return false;
+  const auto p = xy(b, chain.front()), q = xy(b, chain[mid]), s = xy(b, chain.back());
+  const double ax = q[0] - p[0], ay = q[1] - p[1], bx = s[0] - p[0], by = s[1] - p[1];
+  const double d = 2 * (ax * by - ay * bx);
+  const double a2 = ax * ax + ay * ay, b2 = bx * bx + by * by;
+  c = {{p[0] + (by * a2 - ay * b2) / d, p[1] + (ax * b2 - bx * a2) / d}};
+  r = std::hypot(p[0] - c[0], p[1] - c[1]);
+  return std::isfinite(r) && r > 0;
+}
+
+template <class K>
+void describe_chain(const Submap_boundary_2<K>& b, Feature_2& f)
+{
+  f.turning_deg = 0;
+  for(std::size_t v : f.chain) f.turning_deg += turning_deg(b, v);
+  f.corners = std::max(1, static_cast<int>(std::lround(std::abs(f.turning_deg) / 90.0)));
+  if(f.kind != Feature_kind::CHAMFER && f.kind != Feature_kind::RING) f.kind = f.turning_deg > 0 ? Feature_kind::ROUND : Feature_kind::FILLET;
+  if(f.chain.size() >= 3) fit_circle(b, f.chain, f.center, f.radius);
+}
+
+} // namespace internal
+
+/// \ingroup PkgSubmap2Concepts
+/// The concept `SubmapFeatureTemplate_2` asks for one member function,
+/// `template <class K> void detect(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out) const`,
+/// which appends the features it recognises on a classified boundary (kind, loop, chain,
+/// turning, corners). It only identifies: the treatment is decided by the feature's kind, in
+/// `apply_feature()`. `Arc_template` and `Chamfer_template` are models.
+
+/// \ingroup PkgSubmap2Ref
+/// Polyline arcs: runs of consecutive vertices that turn the same way by at most
+/// `max_vertex_turning_deg` each, grown while they stay on the circle through the run's first,
+/// middle and last vertex to within `circle_tolerance` times its radius (so a straight edge
+/// between two arcs ends the first), and turning in all to within
+/// `quarter_tolerance_deg` of 90 or `turning_tolerance_deg` of 180, 270 or (a whole loop) 360
+/// degrees. At least 3 vertices.
+/// A convex and a concave arc of one loop whose centres agree to within `circle_tolerance`
+/// times the radius are a concentric ring. All tolerances are relative: to the radius, or angles.
+struct Arc_template
+{
+  double max_vertex_turning_deg = 46; ///< a little over 45: two segments per quarter still make an arc
+  double circle_tolerance = 1e-3;
+  double quarter_tolerance_deg = 20;  ///< a quarter turns 70 to 110 degrees: a 60-degree arc is no feature
+  double turning_tolerance_deg = 35;  ///< half and three quarters: the corpus's Fig. 10 knob spans 240 degrees
+
+  template <class K>
+  void detect(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out) const
+  {
+    const std::size_t first_found = out.size();
+    for(std::size_t l = 0; l < b.number_of_loops(); ++l) {
+      const std::size_t first = b.loop_begin[l], n = b.loop_begin[l + 1] - first;
+      const auto at = [&](std::size_t k) { return first + k % n; };
+      const auto sign = [&](std::size_t k) {
+        const double t = internal::turning_deg(b, at(k));
+        return (t == 0 || std::abs(t) > max_vertex_turning_deg) ? 0 : (t > 0 ? 1 : -1);
+      };
+      std::vector<std::size_t> all;
+      for(std::size_t k = 0; k < n; ++k) all.push_back(at(k));
+      if(sign(0) != 0 && on_one_circle(b, all)) { // a whole circle
+        Feature_2 f;
+        f.loop = l;
+        f.whole_loop = true;
+        f.chain = all;
+        consider(b, f, out);
+        continue;
+      }
+      // Start where an arc cannot continue: after a corner, a change of turning, or a straight
+      // edge between two arcs (where the circle through the last points breaks).
+      std::size_t start = 0;
+      while(start < n && sign(start) != 0 && sign(start) == sign(start + n - 1) &&
+            on_one_circle(b, {at(start + n - 3), at(start + n - 2), at(start + n - 1), at(start)}))
+        ++start;
+      // Grow arcs greedily along runs of same-turning vertices: extend while every vertex
+      // stays on the circle through the arc's first, middle and last vertex.
+      for(std::size_t k = 0; k < n;) {
+        const int s = sign(start + k);
+        if(s == 0) { ++k; continue; }
+        Feature_2 f;
+        f.loop = l;
+        f.chain.push_back(at(start + k++));
+        while(k < n && sign(start + k) == s) {
+          f.chain.push_back(at(start + k));
+          if(f.chain.size() > 3 && !on_one_circle(b, f.chain)) { f.chain.pop_back(); break; }
+          ++k;
+        }
+        consider(b, f, out);
+      }
+    }
+    // Concentric arcs of one loop are the two sides of a ring: no virtual vertices (Fig. 7).
+    for(std::size_t i = first_found; i < out.size(); ++i)
+      for(std::size_t j = i + 1; j < out.size(); ++j)
+        if(out[i].loop == out[j].loop && out[i].kind != out[j].kind &&
+           std::hypot(out[i].center[0] - out[j].center[0], out[i].center[1] - out[j].center[1]) <=
+             circle_tolerance * std::max(out[i].radius, out[j].radius))
+          out[i].kind = out[j].kind = Feature_kind::RING;
+  }
+
+private:
+  template <class K>
+  bool on_one_circle(const Submap_boundary_2<K>& b, const std::vector<std::size_t>& chain) const
+  {
+    std::array<double, 2> c;
+    double r;
+    if(!internal::fit_circle(b, chain, c, r)) return false;
+    for(std::size_t v : chain) {
+      const auto p = internal::xy(b, v);
+      if(std::abs(std::hypot(p[0] - c[0], p[1] - c[1]) - r) > circle_tolerance * r) return false;
+    }
+    return true;
+  }
+
+  template <class K>
+  void consider(const Submap_boundary_2<K>& b, Feature_2& f, std::vector<Feature_2>& out) const
+  {
+    if(f.chain.size() < 3 || !on_one_circle(b, f.chain)) return;
+    internal::describe_chain(b, f);
+    const double turning = std::abs(f.turning_deg);
+    const long k = std::lround(turning / 90.0);
+    if(k < 1 || std::abs(turning - 90.0 * k) > (k == 1 ? quarter_tolerance_deg : turning_tolerance_deg)) return;
+    if(f.whole_loop && f.corners != 4) return;
+    f.source = "arc template";
+    out.push_back(f);
+  }
+};
+
+/// \ingroup PkgSubmap2Ref
+/// Chamfers: an edge whose two vertices turn the same way by 30 to 60 degrees each, 90 in all
+/// to within `corner_tolerance_deg`, and that is at most `max_relative_length` times as long as
+/// either neighbouring edge.
+struct Chamfer_template
+{
+  double corner_tolerance_deg = 20;
+  double max_relative_length = 0.5;
+
+  template <class K>
+  void detect(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out) const
+  {
+    const auto length = [&](std::size_t v) {
+      return std::sqrt(CGAL::to_double(CGAL::squared_distance(b.vertices[v].point, b.vertices[b.next(v)].point)));
+    };
+    for(std::size_t v = 0; v < b.vertices.size(); ++v) {
+      const std::size_t w = b.next(v);
+      const double tv = internal::turning_deg(b, v), tw = internal::turning_deg(b, w);
+      const auto in_range = [](double t) { return std::abs(t) >= 30 && std::abs(t) <= 60; };
+      if(!in_range(tv) || !in_range(tw) || tv * tw <= 0 || std::abs(std::abs(tv + tw) - 90) > corner_tolerance_deg) continue;
+      if(length(v) > max_relative_length * std::min(length(b.prev(v)), length(w))) continue;
+      Feature_2 f;
+      f.kind = Feature_kind::CHAMFER;
+      f.source = "chamfer template";
+      f.loop = b.loop_of(v);
+      f.chain = {v, w};
+      internal::describe_chain(b, f);
+      out.push_back(f);
+    }
+  }
+};
+
+/// \ingroup PkgSubmap2Stages
+/// The treatment of a feature, by its kind (user-fixed vertices keep their types):
+/// - a concentric ring's arcs get no virtual vertex: their inner vertices are SIDE, and the
+///   corners of the map are where the arcs meet the radial edges (Fig. 7);
+/// - an arc turning by T gets k = round(|T| / 90) virtual vertices at arc-length fractions
+///   (2j-1)/(2k) of the chain: 1/2 for a quarter, 1/4 and 3/4 for a half, 1/6, 1/2, 5/6 for
+///   three quarters, eighths for a whole circle. On a polyline each goes to the nearest chain
+///   vertex: a new vertex in the middle of a straight segment would be a corner at 180 degrees,
+///   a degenerate quad. Those vertices see the angle 180 - T/k (90 for a round: END; 270 for a
+///   fillet: CORNER), with the admissible types of Eqs. 6-8 for it; the other chain vertices are
+///   SIDE. The corner program still decides: the templates only restrict it.
+/// - a chamfer keeps its two vertices and their angles, each restricted to END or SIDE: an END
+///   in the middle of a straight chamfer (the paper's Fig. 5e) would again be a 180-degree corner.
+/// \returns false, changing nothing, if the chain has fewer vertices than the treatment needs.
+template <class K>
+bool apply_feature(Submap_boundary_2<K>& b, Feature_2& f, std::size_t index)
+{
+  if(f.kind == Feature_kind::RING) {
+    for(std::size_t v : f.chain) {
+      auto& x = b.vertices[v];
+      x.feature = static_cast<long>(index);
+      if(x.user_fixed || v == f.chain.front() || v == f.chain.back()) continue; // the ends meet the radial edges
+      x.effective_angle_deg = 180.0;
+      x.angle_type = x.min_type = x.max_type = 0;
+    }
+    return true;
+  }
+  if(f.kind == Feature_kind::CHAMFER) {
+    for(std::size_t v : f.chain) {
+      auto& x = b.vertices[v];
+      x.feature = static_cast<long>(index);
+      if(x.user_fixed) continue;
+      x.min_type = 0;
+      x.max_type = std::min(x.max_type, 1);
+    }
+    return true;
+  }
+  const std::size_t m = f.chain.size();
+  std::vector<double> s(m + (f.whole_loop ? 1 : 0), 0.0);
+  for(std::size_t j = 1; j < s.size(); ++j) {
+    const auto p = internal::xy(b, f.chain[j - 1]), q = internal::xy(b, f.chain[j % m]);
+    s[j] = s[j - 1] + std::hypot(q[0] - p[0], q[1] - p[1]);
+  }
+  const double total = s.back();
+  std::vector<std::size_t> picked;
+  for(int j = 1; j <= f.corners; ++j) {
+    const double target = (2.0 * j - 1) / (2.0 * f.corners) * total;
+    std::size_t best = 0;
+    for(std::size_t i = 1; i < m; ++i) if(std::abs(s[i] - target) < std::abs(s[best] - target)) best = i;
+    if((!f.whole_loop && (best == 0 || best + 1 == m)) || std::find(picked.begin(), picked.end(), best) != picked.end())
+      return false;
+    picked.push_back(best);
+  }
+  f.virtual_vertices.clear();
+  const double corner_angle = 180.0 - f.turning_deg / f.corners;
+  for(std::size_t i = 0; i < m; ++i) {
+    auto& x = b.vertices[f.chain[i]];
+    x.feature = static_cast<long>(index);
+    const bool corner = std::find(picked.begin(), picked.end(), i) != picked.end();
+    if(corner) f.virtual_vertices.push_back(f.chain[i]);
+    x.template_corner = corner;
+    if(x.user_fixed) continue;
+    x.effective_angle_deg = corner ? corner_angle : 180.0;
+    x.angle_type = corner ? (f.turning_deg > 0 ? 1 : -1) : 0;
+    x.min_type = corner ? -2 : 0;
+    x.max_type = corner ? (corner_angle >= 180 ? 0 : 1) : 0;
+  }
+  return true;
+}
+
+/// \ingroup PkgSubmap2Stages
+/// Stage 2: finds the features (the marks of `parameters.marked_features` first, then, if
+/// `parameters.use_templates`, those of `templates...`, `Arc_template` and `Chamfer_template`
+/// when none is given), drops any that overlaps an earlier one, and applies each. Returns the
+/// applied features; `warnings` says which were dropped and why.
+///
+/// \tparam Templates models of `SubmapFeatureTemplate_2`.
+/// \throws Invalid_input if a mark names a vertex that does not exist.
+template <class K, class... Templates>
+std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Submap_parameters& parameters,
+                                      std::vector<std::string>& warnings, const Templates&... templates)
+{
+  std::vector<Feature_2> found;
+  for(const auto& mark : parameters.marked_features) {
+    const auto find = [&](std::size_t index) {
+      for(std::size_t v = 0; v < b.vertices.size(); ++v)
+        if(b.vertices[v].loop == mark.loop && b.vertices[v].input_index == index && !b.vertices[v].is_virtual) return v;
+      throw Invalid_input("marked feature: ring " + std::to_string(mark.loop) + " has no vertex " + std::to_string(index));
+    };
+    Feature_2 f;
+    f.source = "user";
+    f.loop = mark.loop;
+    for(std::size_t v = find(mark.first);; v = b.next(v)) {
+      f.chain.push_back(v);
+      if(v == find(mark.last) || f.chain.size() > b.vertices.size()) break;
+    }
+    internal::describe_chain(b, f);
+    found.push_back(f);
+  }
+  if(parameters.use_templates) {
+    if constexpr(sizeof...(Templates) == 0) {
+      Arc_template().detect(b, found);
+      Chamfer_template().detect(b, found);
+    } else {
+      (templates.detect(b, found), ...);
+    }
+  }
+  std::vector<Feature_2> applied;
+  std::vector<std::uint8_t> taken(b.vertices.size(), 0);
+  for(auto& f : found) {
+    const bool overlaps = std::any_of(f.chain.begin(), f.chain.end(), [&](std::size_t v) { return taken[v]; });
+    const std::string name = std::string(feature_kind_name(f.kind)) + " (" + f.source + ") at vertices " +
+                             std::to_string(b.vertices[f.chain.front()].input_index) + "-" +
+                             std::to_string(b.vertices[f.chain.back()].input_index) + " of ring " + std::to_string(f.loop);
+    if(overlaps) { warnings.push_back(name + " overlaps an earlier feature; ignored"); continue; }
+    if(!apply_feature(b, f, applied.size())) {
+      warnings.push_back(name + " has too few vertices for its " + std::to_string(f.corners) + " template corner(s); ignored");
+      continue;
+    }
+    for(std::size_t v : f.chain) taken[v] = 1;
+    applied.push_back(f);
+  }
+  return applied;
+}
+
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_MATCH_FEATURES_H

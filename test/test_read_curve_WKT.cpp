@@ -1,0 +1,291 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Reading curved faces from SQL/MM curve WKT: each accepted form, and the exact message for
+// each rejected one.
+#include "test_support.h"
+
+#include <CGAL/Submap_2/IO/read_curve_WKT.h>
+
+#include <cstdio>
+#include <fstream>
+
+using namespace submap_test;
+
+namespace {
+
+using Curve_polygon = S2::Curve_polygon_2<K>;
+
+Curve_polygon read(const std::string& wkt)
+{
+  Curve_polygon p;
+  S2::IO::read_curve_polygon_WKT_text(wkt, p);
+  return p;
+}
+
+std::string error(const std::string& wkt)
+{
+  try {
+    read(wkt);
+  } catch(const S2::Invalid_input& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+std::vector<bool> arc_flags(const S2::Curve_ring_2<K>& ring)
+{
+  std::vector<bool> flags;
+  for(const auto& s : ring) flags.push_back(s.is_arc);
+  return flags;
+}
+
+// The invariant of Curve_ring_2: each segment starts where the previous one ends, cyclically.
+void expect_closed_chains(const Curve_polygon& p)
+{
+  for(const auto& ring : p.rings)
+    for(std::size_t i = 0; i < ring.size(); ++i)
+      EXPECT_EQ(ring[i].target, ring[(i + 1) % ring.size()].source) << "segment " << i;
+}
+
+void expect_circle(const S2::Curve_segment_2<K>& arc, const Point& center, double squared_radius)
+{
+  const auto [c, r2] = S2::circle_center_and_radius(arc);
+  EXPECT_DOUBLE_EQ(c.x(), center.x());
+  EXPECT_DOUBLE_EQ(c.y(), center.y());
+  EXPECT_DOUBLE_EQ(r2, squared_radius);
+}
+
+} // namespace
+
+TEST(ReadCurveWKT, PolygonWithHole)
+{
+  const Curve_polygon p = read("POLYGON ((0 0, 4 0, 4 4, 0 4, 0 0), (1 1, 1 2, 2 2, 2 1, 1 1))");
+  ASSERT_EQ(p.rings.size(), 2u);
+  ASSERT_EQ(p.rings[0].size(), 4u);
+  ASSERT_EQ(p.rings[1].size(), 4u);
+  EXPECT_EQ(arc_flags(p.rings[0]), std::vector<bool>(4, false));
+  EXPECT_EQ(arc_flags(p.rings[1]), std::vector<bool>(4, false));
+  EXPECT_EQ(p.rings[0][1].source, Point(4, 0));
+  EXPECT_EQ(p.rings[0][1].target, Point(4, 4));
+  EXPECT_EQ(p.rings[1][3].source, Point(2, 1));
+  EXPECT_EQ(p.rings[1][3].target, Point(1, 1));
+  expect_closed_chains(p);
+}
+
+// A single arc from (1, 0) back to (1, 0) is the full circle through its middle point.
+TEST(ReadCurveWKT, FullCircleFromOneArc)
+{
+  const Curve_polygon p = read("CURVEPOLYGON (CIRCULARSTRING (1 0, -1 0, 1 0))");
+  ASSERT_EQ(p.rings.size(), 1u);
+  ASSERT_EQ(p.rings[0].size(), 1u);
+  const auto& circle = p.rings[0][0];
+  EXPECT_TRUE(circle.is_arc);
+  EXPECT_EQ(circle.source, Point(1, 0));
+  EXPECT_EQ(circle.target, Point(1, 0));
+  EXPECT_EQ(circle.through, Point(-1, 0));
+  expect_circle(circle, Point(0, 0), 1);
+  EXPECT_TRUE(S2::arc_is_counterclockwise(circle));
+}
+
+TEST(ReadCurveWKT, CircularStringOfTwoArcs)
+{
+  const Curve_polygon clockwise = read("CURVEPOLYGON (CIRCULARSTRING (0 0, 1 1, 2 0, 1 -1, 0 0))");
+  ASSERT_EQ(clockwise.rings.size(), 1u);
+  ASSERT_EQ(clockwise.rings[0].size(), 2u);
+  EXPECT_EQ(arc_flags(clockwise.rings[0]), std::vector<bool>(2, true));
+  EXPECT_EQ(clockwise.rings[0][1].source, Point(2, 0));
+  EXPECT_EQ(clockwise.rings[0][1].through, Point(1, -1));
+  EXPECT_EQ(clockwise.rings[0][1].target, Point(0, 0));
+  for(const auto& arc : clockwise.rings[0]) {
+    expect_circle(arc, Point(1, 0), 1);
+    EXPECT_FALSE(S2::arc_is_counterclockwise(arc));
+  }
+  expect_closed_chains(clockwise);
+
+  const Curve_polygon counterclockwise = read("CURVEPOLYGON (CIRCULARSTRING (0 0, 1 -1, 2 0, 1 1, 0 0))");
+  ASSERT_EQ(counterclockwise.rings[0].size(), 2u);
+  for(const auto& arc : counterclockwise.rings[0]) EXPECT_TRUE(S2::arc_is_counterclockwise(arc));
+}
+
+// A 10 x 6 rectangle whose top right corner is rounded with radius 5 about (5, 1), with a
+// square hole and a circular one.
+TEST(ReadCurveWKT, CompoundCurveWithRoundedCorner)
+{
+  const Curve_polygon p = read("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 10 0, 10 1), CIRCULARSTRING (10 1, 9 4, 5 6), "
+                               "(5 6, 0 6, 0 0)), (1 1, 1 2, 2 2, 2 1, 1 1), CIRCULARSTRING (6 3, 4 3, 6 3))");
+  ASSERT_EQ(p.rings.size(), 3u);
+  ASSERT_EQ(p.rings[0].size(), 5u);
+  EXPECT_EQ(arc_flags(p.rings[0]), std::vector<bool>({false, false, true, false, false}));
+  const auto& corner = p.rings[0][2];
+  EXPECT_EQ(corner.source, Point(10, 1));
+  EXPECT_EQ(corner.through, Point(9, 4));
+  EXPECT_EQ(corner.target, Point(5, 6));
+  expect_circle(corner, Point(5, 1), 25);
+  EXPECT_TRUE(S2::arc_is_counterclockwise(corner));
+  EXPECT_EQ(p.rings[0][4].target, Point(0, 0));
+  EXPECT_EQ(arc_flags(p.rings[1]), std::vector<bool>(4, false));
+  ASSERT_EQ(p.rings[2].size(), 1u);
+  expect_circle(p.rings[2][0], Point(5, 3), 1);
+  expect_closed_chains(p);
+}
+
+TEST(ReadCurveWKT, MultiLineLowerCaseText)
+{
+  const Curve_polygon p = read("\n  curvepolygon\t(\n    CompoundCurve (\n      circularstring (0 0, 1e0 -1, 2 0),\r\n"
+                               "      (2 0, +2 2.5E0, -0.5 2, 0 0)\n    )\n  )\n\n");
+  ASSERT_EQ(p.rings.size(), 1u);
+  ASSERT_EQ(p.rings[0].size(), 4u);
+  EXPECT_EQ(arc_flags(p.rings[0]), std::vector<bool>({true, false, false, false}));
+  EXPECT_EQ(p.rings[0][0].through, Point(1, -1));
+  EXPECT_EQ(p.rings[0][2].source, Point(2, 2.5));
+  EXPECT_EQ(p.rings[0][2].target, Point(-0.5, 2));
+  expect_closed_chains(p);
+
+  const Curve_polygon compact = read("polygon((0 0,1 0,1 1,0 0))");
+  ASSERT_EQ(compact.rings.size(), 1u);
+  EXPECT_EQ(compact.rings[0].size(), 3u);
+}
+
+TEST(ReadCurveWKT, ReadsAFile)
+{
+  const std::string path = ::testing::TempDir() + "read_curve_WKT_test.wkt";
+  {
+    std::ofstream out(path);
+    out << "CURVEPOLYGON (\n  CIRCULARSTRING (3 0, -1 0, 3 0)\n)\n";
+  }
+  Curve_polygon p;
+  S2::IO::read_curve_polygon_WKT_file(path, p);
+  std::remove(path.c_str());
+  ASSERT_EQ(p.rings.size(), 1u);
+  ASSERT_EQ(p.rings[0].size(), 1u);
+  expect_circle(p.rings[0][0], Point(1, 0), 4);
+
+  try {
+    S2::IO::read_curve_polygon_WKT_file("/nonexistent/face.wkt", p);
+    FAIL() << "no error";
+  } catch(const S2::Invalid_input& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot read '/nonexistent/face.wkt'");
+  }
+}
+
+TEST(ReadCurveWKT, RejectedTextLeavesOutputUnchanged)
+{
+  Curve_polygon p = read("POLYGON ((0 0, 1 0, 1 1, 0 0))");
+  EXPECT_THROW(S2::IO::read_curve_polygon_WKT_text("POLYGON ((0 0, 1 0, 1 1, 0 1))", p), S2::Invalid_input);
+  ASSERT_EQ(p.rings.size(), 1u);
+  EXPECT_EQ(p.rings[0].size(), 3u);
+}
+
+TEST(ReadCurveWKT, EmptyInput)
+{
+  EXPECT_EQ(error("CURVEPOLYGON EMPTY"), "the CURVEPOLYGON is empty");
+  EXPECT_EQ(error("polygon empty"), "the POLYGON is empty");
+  EXPECT_EQ(error(" \n\t"), "unreadable input: the WKT text is empty");
+}
+
+TEST(ReadCurveWKT, OtherGeometryType)
+{
+  EXPECT_EQ(error("MULTICURVE ((0 0, 1 1))"), "not a CURVEPOLYGON or POLYGON: the input is a MULTICURVE");
+  EXPECT_EQ(error("linestring (0 0, 1 1)"), "not a CURVEPOLYGON or POLYGON: the input is a LINESTRING");
+  EXPECT_EQ(error("(0 0, 1 1)"), "curve WKT: expected CURVEPOLYGON or POLYGON at character 0, got '('");
+}
+
+TEST(ReadCurveWKT, ExpectedParenthesis)
+{
+  EXPECT_EQ(error("CURVEPOLYGON (COMPOUNDCURVE x)"), "curve WKT: expected '(' at character 28, got 'x'");
+  EXPECT_EQ(error("POLYGON ((0 0, 1 0, 1 1, 0 0)"),
+            "curve WKT: expected ',' or ')' at character 29, got the end of the text");
+  EXPECT_EQ(error("POLYGON Z ((0 0 0, 1 0 0, 1 1 0, 0 0 0))"),
+            "curve WKT: expected '(' at character 8, got 'Z'; only x y coordinates are supported");
+  EXPECT_EQ(error("POLYGON (CIRCULARSTRING (0 0, 1 1, 2 0, 1 -1, 0 0))"),
+            "curve WKT: expected '(' at character 9, got 'CIRCULARSTRING'; curved rings need a CURVEPOLYGON");
+}
+
+TEST(ReadCurveWKT, UnknownRingOrPiece)
+{
+  EXPECT_EQ(error("CURVEPOLYGON (LINESTRING (0 0, 1 0, 1 1, 0 0))"),
+            "curve WKT: expected a ring ('(', CIRCULARSTRING or COMPOUNDCURVE) at character 14, got 'LINESTRING'");
+  EXPECT_EQ(error("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 1 0), COMPOUNDCURVE ((1 0, 0 0))))"),
+            "curve WKT: expected a piece ('(' or CIRCULARSTRING) at character 41, got 'COMPOUNDCURVE'");
+}
+
+TEST(ReadCurveWKT, ExpectedNumber)
+{
+  EXPECT_EQ(error("POLYGON ((0 0, 1 x, 1 1, 0 0))"), "curve WKT: expected a number at character 17, got 'x'");
+  EXPECT_EQ(error("POLYGON ((0 0, 1.0.0 0, 1 1, 0 0))"), "curve WKT: expected a number at character 15, got '1.0.0'");
+}
+
+TEST(ReadCurveWKT, MoreThanTwoCoordinates)
+{
+  EXPECT_EQ(error("POLYGON ((0 0 5, 1 0 5, 1 1 5, 0 0 5))"),
+            "curve WKT: ring 0: point 0 has 3 coordinates; only x y is supported");
+  EXPECT_EQ(error("POLYGON ((0 0, 4 0, 4 4, 0 0), (1 1, 2 1, 2 2 7 8, 1 1))"),
+            "curve WKT: ring 1: point 2 has 4 coordinates; only x y is supported");
+}
+
+TEST(ReadCurveWKT, NonFiniteCoordinate)
+{
+  EXPECT_EQ(error("POLYGON ((0 0, 1 0, nan 1, 0 0))"), "curve WKT: ring 0: point 2 has a non-finite coordinate");
+  EXPECT_EQ(error("CURVEPOLYGON ((0 0, 1 0, 1 1, 0 0), (0 -inf, 1 0, 1 1, 0 0))"),
+            "curve WKT: ring 1: point 0 has a non-finite coordinate");
+  // Points are counted across the pieces of a ring; 1e999 overflows to infinity.
+  EXPECT_EQ(error("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 1 0), CIRCULARSTRING (1 0, 1e999 1, 0 0)))"),
+            "curve WKT: ring 0: point 3 has a non-finite coordinate");
+}
+
+TEST(ReadCurveWKT, CircularStringPointCount)
+{
+  EXPECT_EQ(error("CURVEPOLYGON (CIRCULARSTRING (0 0, 1 1, 2 0, 0 0))"),
+            "curve WKT: CIRCULARSTRING in ring 0 has 4 points; it needs an odd number, at least 3");
+  EXPECT_EQ(error("CURVEPOLYGON (CIRCULARSTRING (0 0))"),
+            "curve WKT: CIRCULARSTRING in ring 0 has 1 point; it needs an odd number, at least 3");
+  EXPECT_EQ(error("CURVEPOLYGON ((0 0, 4 0, 4 4, 0 0), COMPOUNDCURVE ((1 1, 2 1), CIRCULARSTRING (2 1, 1 1)))"),
+            "curve WKT: CIRCULARSTRING piece 1 of ring 1 has 2 points; it needs an odd number, at least 3");
+}
+
+TEST(ReadCurveWKT, TooFewPoints)
+{
+  EXPECT_EQ(error("POLYGON ((0 0, 1 0, 0 0))"), "curve WKT: ring 0 has 3 points; a closed linear ring needs at least 4");
+  EXPECT_EQ(error("CURVEPOLYGON (COMPOUNDCURVE ((0 0), CIRCULARSTRING (0 0, 1 1, 0 0)))"),
+            "curve WKT: piece 0 of ring 0 has 1 point; a line piece needs at least 2");
+}
+
+TEST(ReadCurveWKT, RingNotClosed)
+{
+  EXPECT_EQ(error("POLYGON ((0 0, 4 0, 4 4, 0 0), (0 0, 3 0, 3 3, 1 2))"),
+            "curve WKT: ring 1 is not closed: it ends at (1, 2), not at its start (0, 0)");
+  // Closure is exact, and the message shows the coordinates that differ as the text had them.
+  EXPECT_EQ(error("CURVEPOLYGON (CIRCULARSTRING (0.1 0.3, 1 1, 2 0, 1 -1, 0.1 0.30000000000000004))"),
+            "curve WKT: ring 0 is not closed: it ends at (0.1, 0.30000000000000004), not at its start (0.1, 0.3)");
+}
+
+TEST(ReadCurveWKT, PieceDoesNotContinue)
+{
+  EXPECT_EQ(error("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 4 0, 4 1), CIRCULARSTRING (4 2, 3 3, 2 2), (2 2, 0 0)))"),
+            "curve WKT: piece 1 of ring 0 starts at (4, 2), not where piece 0 ends (4, 1)");
+}
+
+TEST(ReadCurveWKT, CollinearArc)
+{
+  EXPECT_EQ(error("CURVEPOLYGON (CIRCULARSTRING (0 0, 1 -1, 2 0, 3 -1, 4 0, 2 0, 0 0))"),
+            "curve WKT: the three points of arc 2 of ring 0 are collinear");
+  // Arcs are counted across the pieces of a ring.
+  EXPECT_EQ(error("CURVEPOLYGON ((0 0, 9 0, 9 9, 0 0), COMPOUNDCURVE (CIRCULARSTRING (1 1, 2 2, 3 1), (3 1, 4 1), "
+                  "CIRCULARSTRING (4 1, 2.5 1, 1 1)))"),
+            "curve WKT: the three points of arc 1 of ring 1 are collinear");
+  // A full circle needs a middle point apart from its ends.
+  EXPECT_EQ(error("CURVEPOLYGON (CIRCULARSTRING (1 0, 1 0, 1 0))"),
+            "curve WKT: the three points of arc 0 of ring 0 are collinear");
+}
+
+TEST(ReadCurveWKT, FullCircleInsideALongerRing)
+{
+  EXPECT_EQ(error("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 2 0), CIRCULARSTRING (2 0, 3 0, 2 0), (2 0, 0 1, 0 0)))"),
+            "curve WKT: arc 0 of ring 0 starts and ends at (2, 0); a full circle must be a ring of its own");
+}
+
+TEST(ReadCurveWKT, TextAfterThePolygon)
+{
+  EXPECT_EQ(error("POLYGON ((0 0, 1 0, 1 1, 0 0)) x"), "curve WKT: unexpected text after the polygon at character 31");
+  EXPECT_EQ(error("CURVEPOLYGON (CIRCULARSTRING (1 0, -1 0, 1 0)))\n"),
+            "curve WKT: unexpected text after the polygon at character 46");
+}
