@@ -159,6 +159,13 @@ TEST(MatchFeatures, TemplatesBeatAngleOnlyOnTheFigure10Knob)
   const auto with = mesh(read_corpus("three_quarter_round"), 0.3, true, S2::Corner_classifier::ANGLE);
   expect_valid_structured_mesh(with);
   EXPECT_GE(with.quality.min, 0.5 - 1e-9);
+  // The same for every filleted, rounded or chamfered face of the corpus.
+  for(const auto& [name, size] : std::vector<std::pair<const char*, double>>{
+        {"fillet_quarter", 0.4}, {"fillet_outer", 0.4}, {"half_circle_end", 0.4}, {"disk", 0.4}, {"chamfer", 0.4}}) {
+    SCOPED_TRACE(name);
+    EXPECT_THROW(mesh(read_corpus(name), size, false, S2::Corner_classifier::ANGLE), S2::Not_submappable);
+    expect_valid_structured_mesh(mesh(read_corpus(name), size, true, S2::Corner_classifier::ANGLE));
+  }
 }
 
 TEST(MatchFeatures, RoundedRectanglesWithRandomRadii)

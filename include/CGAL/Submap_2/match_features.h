@@ -203,6 +203,8 @@ struct Chamfer_template
 ///   SIDE. The corner program still decides: the templates only restrict it.
 /// - a chamfer keeps its two vertices and their angles, each restricted to END or SIDE: an END
 ///   in the middle of a straight chamfer (the paper's Fig. 5e) would again be a 180-degree corner.
+///   Its angle-based types (for the angle-only classifier) are END at the sharper vertex, SIDE
+///   at the other.
 /// \returns false, changing nothing, if the chain has fewer vertices than the treatment needs.
 template <class K>
 bool apply_feature(Submap_boundary_2<K>& b, Feature_2& f, std::size_t index)
@@ -218,12 +220,15 @@ bool apply_feature(Submap_boundary_2<K>& b, Feature_2& f, std::size_t index)
     return true;
   }
   if(f.kind == Feature_kind::CHAMFER) {
-    for(std::size_t v : f.chain) {
-      auto& x = b.vertices[v];
+    // For the angle-only classifier, which decides nothing, the sharper vertex is the END.
+    const std::size_t sharper = b.vertices[f.chain[1]].angle_deg < b.vertices[f.chain[0]].angle_deg ? 1 : 0;
+    for(std::size_t i = 0; i < f.chain.size(); ++i) {
+      auto& x = b.vertices[f.chain[i]];
       x.feature = static_cast<long>(index);
       if(x.user_fixed) continue;
       x.min_type = 0;
       x.max_type = std::min(x.max_type, 1);
+      x.angle_type = i == sharper ? 1 : 0;
     }
     return true;
   }
