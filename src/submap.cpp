@@ -15,6 +15,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <cstdlib>
 #include <fstream>
@@ -134,11 +135,18 @@ double since(std::chrono::steady_clock::time_point t)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-void write_error_report(const std::string& path, const std::string& message, int code)
+// Reports a failed run: the message on stderr, the error report, and no mesh or picture left
+// behind (the outputs were opened, hence created, before meshing).
+int fail(const Options& o, const std::string& message, int code)
 {
-  if(path.empty()) return;
-  std::ofstream out(path);
-  out << "{\n  \"status\": \"error\",\n  \"exit_code\": " << code << ",\n  \"error\": " << S2::IO::json_string(message) << "\n}\n";
+  std::cerr << "error: " << message << "\n";
+  for(const std::string& path : {o.output, o.svg})
+    if(!path.empty()) std::remove(path.c_str());
+  if(!o.report.empty()) {
+    std::ofstream out(o.report);
+    out << "{\n  \"status\": \"error\",\n  \"exit_code\": " << code << ",\n  \"error\": " << S2::IO::json_string(message) << "\n}\n";
+  }
+  return code;
 }
 
 } // namespace
@@ -208,16 +216,10 @@ int main(int argc, char** argv)
     }
     return 0;
   } catch(const S2::Submap_error& e) {
-    std::cerr << "error: " << e.what() << "\n";
-    write_error_report(o.report, e.what(), e.exit_code());
-    return e.exit_code();
+    return fail(o, e.what(), e.exit_code());
   } catch(const std::bad_alloc&) {
-    std::cerr << "error: out of memory; use a larger --size\n";
-    write_error_report(o.report, "out of memory", 3);
-    return 3;
+    return fail(o, "out of memory; use a larger --size", 3);
   } catch(const std::exception& e) {
-    std::cerr << "error: internal error: " << e.what() << "\n";
-    write_error_report(o.report, std::string("internal error: ") + e.what(), 1);
-    return 1;
+    return fail(o, std::string("internal error: ") + e.what(), 1);
   }
 }

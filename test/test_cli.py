@@ -70,6 +70,13 @@ check("svg written", open(out("e.svg")).read().startswith("<svg"), "")
 off = open(out("e.off")).read().split()
 check("OFF counts", off[0] == "OFF" and off[1] == "285" and off[2] == "224", off[:3])
 
+# A hole: meshed, and the report places it.
+rc, so, se = run(wkt("frame", "POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (4 4, 4 6, 6 6, 6 4, 4 4))"), "--size", "0.5",
+                 "--output", out("f.off"), "--report", out("f.json"))
+f = json.load(open(out("f.json"))) if rc == 0 else {}
+check("frame with a hole", rc == 0 and f["holes"] == 1 and [l["type_sum"] for l in f["loops"]] == [4, -4]
+      and f["loops"][1]["origin"] == [8, 8], (rc, se, f.get("loops")))
+
 # Options.
 rc, so, se = run(data("hexagon"), "--size", "0.5", "--output", out("h.off"), "--classifier", "angle")
 check("angle classifier fails on hexagon", rc == 3 and se.startswith("error: corner assignment (angle)"), se)
@@ -104,7 +111,7 @@ cases = {
     "collinear": ("POLYGON ((0 0, 1 0, 2 0, 0 0))", 2, "error: outer boundary has zero area"),
     "linestring": ("LINESTRING (0 0, 1 1)", 2, "error: not a POLYGON: the input is a LINESTRING"),
     "broken": ("POLYGON ((0 0, 1 0, 1 1", 2, "error: unreadable WKT"),
-    "holes": ("POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (4 4, 4 6, 6 6, 6 4, 4 4))", 3, "error: holes are not supported yet"),
+    "hole_crossing": ("POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (8 4, 12 4, 12 6, 8 6, 8 4))", 2, "error: hole 1 is not strictly inside the outer boundary"),
     "triangle": ("POLYGON ((0 0, 6 0, 3 5, 0 0))", 3, "error: corner assignment (optimal): the admissible types"),
 }
 for name, (text, code, message) in cases.items():
@@ -112,6 +119,7 @@ for name, (text, code, message) in cases.items():
     check(name, rc == code and se.startswith(message), f"rc={rc} {se}")
     rep = json.load(open(out("x.json")))
     check(name + " error report", rep["status"] == "error" and rep["exit_code"] == code, rep)
+    check(name + " leaves no mesh", not os.path.exists(out("x.off")), "")
 rc, so, se = run(wkt("dup", "POLYGON ((0 0, 2 0, 2 0, 2 1, 0 1, 0 0))"), "--size", "0.5", "--output", out("d.off"))
 check("repeated vertex warning", rc == 0 and "warning: outer boundary: vertex 2 repeats vertex 1 (2, 0); merged" in se, se)
 

@@ -122,17 +122,6 @@ TEST(ValidatePolygon, HoleErrorsNameTheHole)
   EXPECT_EQ(validation_error(with_holes(square10, {a, b})).rfind("holes 1 and 2 overlap: ", 0), 0u);
 }
 
-TEST(ValidatePolygon, HolesAreRefusedUntilSupported)
-{
-  try {
-    S2::submap_2(read_corpus("plate_square_hole"));
-    FAIL() << "holes were accepted";
-  } catch(const S2::Not_submappable& e) {
-    EXPECT_EQ(std::string(e.what()), "holes are not supported yet: the face has 1 hole(s)");
-    EXPECT_EQ(e.exit_code(), 3);
-  }
-}
-
 TEST(ReadWKT, ErrorsSayWhatIsWrong)
 {
   EXPECT_EQ(wkt_error(""), "unreadable input: the WKT text is empty");

@@ -113,9 +113,6 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& poly
   Submap_result_2<K> r;
   internal::Stage_timer time(r.seconds);
   r.boundary = time("validate", [&] { return validate_polygon(polygon, r.warnings); });
-  if(r.boundary.number_of_holes() > 0)
-    throw Not_submappable("holes are not supported yet: the face has " + std::to_string(r.boundary.number_of_holes()) +
-                          " hole(s)");
   {
     // Refuse sizes that would make an unreasonably large mesh before any work is done.
     double area = 0;

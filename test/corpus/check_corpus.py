@@ -2,8 +2,8 @@
 """Runs the copied public corpus through run_corpus.py (the independent checker) and fails
 unless every case meets what this release promises (doc/limits in README):
   - cases outside `template` and `holes`: valid, with optimal corners; `error` cases clean;
-  - `template` cases without holes: a valid mesh or a clean refusal (feature templates: issue 3);
-  - `holes` cases: a clean refusal for now (issue 4);
+  - `template` and `holes` cases: a valid mesh (their corners are not checked against the
+    oracle, which knows neither templates nor how the turning splits between loops);
   - nothing crashes or times out.
 
 usage: check_corpus.py SUBMAP_BINARY CORPUS_DIR
@@ -28,10 +28,10 @@ for row in rows:
     clean_refusal = row["rc"] in (2, 3) and (verdict.startswith("ok: clean refusal") or verdict.startswith("FAIL rc=") and "error:" in verdict)
     if row["expect"] == "error":
         ok = verdict.startswith("clean error")
-    elif "holes" in tags:
-        ok = clean_refusal or verdict == "valid"
-    elif "template" in tags or row["expect"] == "either":
+    elif row["expect"] == "either":
         ok = verdict.startswith("valid") or clean_refusal
+    elif "template" in tags or "holes" in tags:
+        ok = verdict.startswith("valid")
     else:
         ok = verdict == "valid" and row.get("max_dev") is not None and row["max_dev"] <= row["oracle_dev"] + 1e-6
     if not ok:

@@ -65,6 +65,9 @@ struct Submap_boundary_2
   std::vector<Boundary_vertex_2<Traits>> vertices;
   std::vector<Boundary_edge_2> edges;
   std::vector<std::size_t> loop_begin{0};
+  /// assign_intervals(): the (i,k) of every loop's first vertex; (0,0) for the outer loop, the
+  /// logical placement of each hole.
+  std::vector<std::array<int, 2>> loop_origin;
 
   std::size_t number_of_loops() const { return loop_begin.size() - 1; }
   std::size_t number_of_holes() const { return number_of_loops() - 1; }
@@ -81,6 +84,9 @@ struct Submap_boundary_2
   }
   /// Sum of the vertex types that the face needs: 4 - 4g (Eq. 9).
   int required_type_sum() const { return 4 - 4 * static_cast<int>(number_of_holes()); }
+  /// How Eq. 9's sum splits between the loops: each hole is a hole of the logical map, so the
+  /// outer loop turns by 4 quarter turns and each hole by -4.
+  int required_loop_sum(std::size_t l) const { return l == 0 ? 4 : -4; }
 };
 
 } // namespace Submap_2

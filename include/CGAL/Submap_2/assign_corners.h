@@ -52,23 +52,26 @@ inline const char* classifier_name(Corner_classifier c)
 // and O(N log N); as a MIP (Eq. 19's min beta) its LP relaxation is 0 on symmetric faces and
 // GLPK's branch and bound ran past 60 s on a 32-gon disk (doc/pipeline.md).
 inline double smallest_feasible_beta(const std::vector<double>& theta, const std::vector<int>& lo,
-                                     const std::vector<int>& hi, int target)
+                                     const std::vector<int>& hi, const std::vector<std::size_t>& loop,
+                                     const std::vector<int>& target)
 {
   std::vector<double> candidates;
   for(std::size_t i = 0; i < theta.size(); ++i)
     for(int a = lo[i]; a <= hi[i]; ++a) candidates.push_back(angle_deviation_deg(theta[i], a));
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-  const auto feasible = [&](double beta) {
-    long sum_lo = 0, sum_hi = 0;
+  const auto feasible = [&](double beta) { // per loop, since each loop has its own sum
+    std::vector<long> sum_lo(target.size(), 0), sum_hi(target.size(), 0);
     for(std::size_t i = 0; i < theta.size(); ++i) {
       int l = hi[i] + 1, h = lo[i] - 1;
       for(int a = lo[i]; a <= hi[i]; ++a)
         if(within_beta(angle_deviation_deg(theta[i], a), beta)) { l = std::min(l, a); h = std::max(h, a); }
       if(l > h) return false;
-      sum_lo += l; sum_hi += h;
+      sum_lo[loop[i]] += l; sum_hi[loop[i]] += h;
     }
-    return sum_lo <= target && target <= sum_hi;
+    for(std::size_t k = 0; k < target.size(); ++k)
+      if(sum_lo[k] > target[k] || target[k] > sum_hi[k]) return false;
+    return true;
   };
   return least_feasible(candidates, feasible); // the largest candidate admits every type
 }
@@ -84,9 +87,13 @@ void solve_choice_program(Submap_boundary_2<K>& boundary, const std::vector<doub
   const std::size_t n = boundary.vertices.size();
   MIPTraits program;
   auto* objective = program.create_objective(MIPTraits::Linear_objective::MINIMIZE);
-  auto* sum = program.create_constraint(boundary.required_type_sum(), boundary.required_type_sum(), "type_sum");
+  std::vector<typename MIPTraits::Linear_constraint*> loop_sum;
+  for(std::size_t l = 0; l < boundary.number_of_loops(); ++l)
+    loop_sum.push_back(program.create_constraint(boundary.required_loop_sum(l), boundary.required_loop_sum(l),
+                                                 "type_sum_" + std::to_string(l)));
   std::vector<std::vector<std::pair<int, Variable*>>> choice(n);
   for(std::size_t i = 0; i < n; ++i) {
+    auto* sum = loop_sum[boundary.vertices[i].loop];
     auto* one = program.create_constraint(1, 1, "one_type_" + std::to_string(i));
     for(int a = lo[i]; a <= hi[i]; ++a) {
       const double dev = angle_deviation_deg(theta[i], a);
@@ -220,7 +227,11 @@ void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
   const std::size_t n = boundary.vertices.size();
   std::vector<double> theta(n);
   for(std::size_t i = 0; i < n; ++i) theta[i] = boundary.vertices[i].effective_angle_deg;
-  const double beta = smallest_feasible_beta(theta, lo, hi, boundary.required_type_sum());
+  std::vector<std::size_t> loop(n);
+  std::vector<int> target;
+  for(std::size_t i = 0; i < n; ++i) loop[i] = boundary.vertices[i].loop;
+  for(std::size_t l = 0; l < boundary.number_of_loops(); ++l) target.push_back(boundary.required_loop_sum(l));
+  const double beta = smallest_feasible_beta(theta, lo, hi, loop, target);
   solve_choice_program<MIPTraits>(boundary, theta, lo, hi, beta, report);
   report.status = "optimal";
   std::vector<int> type(n);
@@ -238,7 +249,8 @@ void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
 /// Decides the type of every vertex (`Boundary_vertex_2::type`) with the classifier of
 /// `parameters`:
 /// - `OPTIMAL`: minimise beta, the largest angle deviation, over the admissible types of
-///   `classify_vertices()`, subject to sum of types = 4 - 4g; among the optimal assignments, the
+///   `classify_vertices()`, subject to sum of types = 4 - 4g, split as 4 on the outer loop and
+///   -4 on each hole (each hole a hole of the logical map); among the optimal assignments, the
 ///   one with the smallest sum of deviations (solved by `MIPTraits`).
 /// - `RESTRICTED`: the same program with every type within one of its angle-based type.
 /// - `ANGLE`: the angle-based types as they are.
@@ -253,8 +265,6 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Su
   report.classifier = internal::classifier_name(parameters.classifier);
   const std::size_t n = boundary.vertices.size();
   const int target = boundary.required_type_sum();
-  const std::string need = "a face with " + std::to_string(boundary.number_of_holes()) + " hole(s) needs " +
-                           std::to_string(target);
 
   std::vector<int> lo(n), hi(n);
   for(std::size_t i = 0; i < n; ++i) {
@@ -268,27 +278,39 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Su
       if(lo[i] > hi[i]) lo[i] = hi[i] = v.max_type; // Eq. 1 type itself not admissible
     }
   }
-  int sum_lo = 0, sum_hi = 0;
-  for(std::size_t i = 0; i < n; ++i) { sum_lo += lo[i]; sum_hi += hi[i]; }
-
-  if(parameters.classifier == Corner_classifier::ANGLE) {
-    if(sum_lo != target)
-      throw Not_submappable("corner assignment (angle): the angle-based vertex types sum to " +
-                            std::to_string(sum_lo) + ", but " + need +
-                            "; the optimal classifier (--classifier optimal) can repair this");
-    for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = lo[i];
-    report.status = "angle-based types are valid";
-  } else {
-    if(sum_hi < target || sum_lo > target) {
+  // Each loop must reach its own sum: check the bounds first, so infeasibility is explained.
+  for(std::size_t l = 0; l < boundary.number_of_loops(); ++l) {
+    int sum_lo = 0, sum_hi = 0;
+    const std::size_t count = boundary.loop_begin[l + 1] - boundary.loop_begin[l];
+    for(std::size_t i = boundary.loop_begin[l]; i < boundary.loop_begin[l + 1]; ++i) { sum_lo += lo[i]; sum_hi += hi[i]; }
+    const int loop_target = boundary.required_loop_sum(l);
+    const bool holes = boundary.number_of_holes() > 0;
+    const std::string need = !holes ? "a face with 0 hole(s) needs 4"
+                           : l == 0 ? "the outer boundary of a map with holes needs 4" : "a hole of the map needs -4";
+    const std::string where = !holes ? "" : l == 0 ? "outer boundary: " : "hole " + std::to_string(l) + ": ";
+    if(parameters.classifier == Corner_classifier::ANGLE) {
+      if(sum_lo != loop_target)
+        throw Not_submappable("corner assignment (angle): " + where + "the angle-based vertex types sum to " +
+                              std::to_string(sum_lo) + ", but " + need +
+                              "; the optimal classifier (--classifier optimal) can repair this");
+      continue;
+    }
+    if(sum_hi < loop_target || sum_lo > loop_target) {
       const std::string what = parameters.classifier == Corner_classifier::RESTRICTED
                                  ? "types within one of the angle-based type"
                                  : "admissible types (Eqs. 6-8, eps = " + std::to_string(parameters.eps_deg) + " deg)";
-      throw Not_submappable("corner assignment (" + report.classifier + "): the " + what + " can sum to " +
-                            (sum_hi < target ? "at most " + std::to_string(sum_hi) : "no less than " + std::to_string(sum_lo)) +
-                            " over " + std::to_string(n) + " vertices, but " + need +
-                            (sum_hi < target ? " (a vertex is at most END, +1; a feature template or a virtual vertex would add one)"
-                                             : ""));
+      throw Not_submappable("corner assignment (" + report.classifier + "): " + where + "the " + what + " can sum to " +
+                            (sum_hi < loop_target ? "at most " + std::to_string(sum_hi) : "no less than " + std::to_string(sum_lo)) +
+                            " over " + std::to_string(count) + " vertices, but " + need +
+                            (sum_hi < loop_target ? " (a vertex is at most END, +1; a feature template or a virtual vertex would add one)"
+                                                  : ""));
     }
+  }
+
+  if(parameters.classifier == Corner_classifier::ANGLE) {
+    for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = lo[i];
+    report.status = "angle-based types are valid";
+  } else {
     internal::solve_corner_program<MIPTraits>(boundary, lo, hi, report);
   }
 
@@ -301,7 +323,8 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Su
     report.sum_deviation_deg += dev;
   }
   if(sum != target)
-    throw Not_submappable("corner assignment: the solver returned types that sum to " + std::to_string(sum) + ", but " + need);
+    throw Not_submappable("corner assignment: the solver returned types that sum to " + std::to_string(sum) + ", but the face needs " +
+                          std::to_string(target));
   return report;
 }
 

@@ -45,7 +45,7 @@ std::vector<std::array<int, 2>> logical_coordinates(const Submap_boundary_2<K>& 
 {
   std::vector<std::array<int, 2>> ik(boundary.vertices.size());
   for(std::size_t l = 0; l < boundary.number_of_loops(); ++l) {
-    std::array<int, 2> p{{0, 0}};
+    std::array<int, 2> p = boundary.loop_origin[l];
     for(std::size_t v = boundary.loop_begin[l]; v < boundary.loop_begin[l + 1]; ++v) {
       ik[v] = p;
       const auto step = logical_step(boundary.edges[v].direction);
@@ -57,9 +57,9 @@ std::vector<std::array<int, 2>> logical_coordinates(const Submap_boundary_2<K>& 
 }
 
 // The logical polygon must not overlap itself where the physical one does not. For every edge
-// e and vertex v of the same loop with v strictly inside e's logical range and physically on
-// the face side of e, v must be at least one interval into the face from e. Returns the
-// violated separations.
+// e and vertex v (of any loop) with v strictly inside e's logical range and physically on the
+// face side of e, v must be at least one interval into the face from e. Returns the violated
+// separations.
 template <class K>
 std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, const std::vector<std::array<int, 2>>& ik)
 {
@@ -72,7 +72,7 @@ std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, cons
     const auto inward = logical_step(turn(dir, 1)); // the face is on the left
     const int sign = inward[across];
     const int lo = std::min(ik[e][along], ik[t][along]), hi = std::max(ik[e][along], ik[t][along]);
-    for(std::size_t v = boundary.loop_begin[boundary.loop_of(e)]; v < boundary.loop_begin[boundary.loop_of(e) + 1]; ++v) {
+    for(std::size_t v = 0; v < boundary.vertices.size(); ++v) {
       if(v == e || v == t || ik[v][along] <= lo || ik[v][along] >= hi) continue;
       if(sign * (ik[v][across] - ik[e][across]) >= 1) continue;
       if(CGAL::orientation(boundary.vertices[e].point, boundary.vertices[t].point, boundary.vertices[v].point) !=
@@ -82,6 +82,41 @@ std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, cons
     }
   }
   return found;
+}
+
+// Where each hole's first vertex goes in logical space, estimated from the geometry: the
+// least-squares affine map from physical to logical coordinates of the outer loop's vertices
+// (logical coordinates walked with the goals), applied to the hole. Feeds a weak placement
+// objective; the separations, not this, keep the holes inside.
+template <class K>
+std::vector<std::array<double, 2>> estimate_origins(const Submap_boundary_2<K>& b)
+{
+  std::vector<std::array<double, 2>> estimate(b.number_of_loops(), {{0, 0}});
+  if(b.number_of_loops() < 2) return estimate;
+  // Normal equations of [x y 1] -> i and -> k over the outer loop, centred for conditioning.
+  double mx = 0, my = 0;
+  const std::size_t m = b.loop_begin[1];
+  for(std::size_t v = 0; v < m; ++v) { mx += CGAL::to_double(b.vertices[v].point.x()) / m; my += CGAL::to_double(b.vertices[v].point.y()) / m; }
+  double sxx = 0, sxy = 0, syy = 0, si[2] = {0, 0}, sxi[2] = {0, 0}, syi[2] = {0, 0};
+  std::array<double, 2> walk{{0, 0}};
+  for(std::size_t v = 0; v < m; ++v) {
+    const double x = CGAL::to_double(b.vertices[v].point.x()) - mx, y = CGAL::to_double(b.vertices[v].point.y()) - my;
+    sxx += x * x; sxy += x * y; syy += y * y;
+    for(int a = 0; a < 2; ++a) { si[a] += walk[a]; sxi[a] += x * walk[a]; syi[a] += y * walk[a]; }
+    const auto step = logical_step(b.edges[v].direction);
+    for(int a = 0; a < 2; ++a) walk[a] += step[a] * b.edges[v].goal;
+  }
+  const double det = sxx * syy - sxy * sxy;
+  if(!(std::abs(det) > 0)) return estimate;
+  for(std::size_t l = 1; l < b.number_of_loops(); ++l) {
+    const auto& p = b.vertices[b.loop_begin[l]].point;
+    const double x = CGAL::to_double(p.x()) - mx, y = CGAL::to_double(p.y()) - my;
+    for(int a = 0; a < 2; ++a) {
+      const double cx = (syy * sxi[a] - sxy * syi[a]) / det, cy = (sxx * syi[a] - sxy * sxi[a]) / det;
+      estimate[l][a] = si[a] / m + cx * x + cy * y;
+    }
+  }
+  return estimate;
 }
 
 // Relative deviation of n intervals from the goal g.
@@ -111,7 +146,8 @@ bool bounds_at(const Submap_boundary_2<K>& boundary, double z, std::vector<int>&
 // the root. Returns false if infeasible; sets the counts on success.
 template <class MIPTraits, class K>
 bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<int>& lo, const std::vector<int>& hi,
-                            const std::vector<Separation>& separations, bool minimise, Interval_assignment_report& report)
+                            const std::vector<Separation>& separations, const std::vector<std::array<double, 2>>& estimate,
+                            bool minimise, Interval_assignment_report& report)
 {
   using Variable = typename MIPTraits::Variable;
   const std::size_t n = boundary.edges.size();
@@ -143,13 +179,30 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
       for(std::size_t e = boundary.loop_begin[l]; e < boundary.loop_begin[l + 1]; ++e)
         if(const int s = logical_step(boundary.edges[e].direction)[axis]) closure->add_coefficient(x[e], s);
     }
+  // The placement of each hole: integer origins, pulled (weakly) toward the least-squares
+  // estimate from the geometry so that the mesh is not sheared.
+  std::vector<std::array<Variable*, 2>> origin(boundary.number_of_loops(), {{nullptr, nullptr}});
+  for(std::size_t l = 1; l < boundary.number_of_loops(); ++l)
+    for(int axis = 0; axis < 2; ++axis) {
+      origin[l][axis] = program.create_variable(Variable::INTEGER, -1e8, 1e8, "origin" + std::to_string(l) + "_" + std::to_string(axis));
+      if(!minimise) continue;
+      Variable* gap = program.create_variable(Variable::CONTINUOUS, 0, Variable::infinity());
+      for(double sign : {1.0, -1.0}) { // gap >= |origin - estimate|
+        auto* row = program.create_constraint(-sign * estimate[l][axis], Variable::infinity());
+        row->add_coefficient(gap, 1.0);
+        row->add_coefficient(origin[l][axis], -sign);
+      }
+      objective->add_coefficient(gap, 1e-3);
+    }
   for(const auto& s : separations) {
-    // coordinate(a) - coordinate(b) >= 1, both walked from the start of their common loop
+    // coordinate(a) - coordinate(b) >= 1: origins plus the steps from the start of each loop
     auto* c = program.create_constraint(1, Variable::infinity());
     std::map<std::size_t, double> coefficient;
-    const std::size_t first = boundary.loop_begin[boundary.loop_of(s.a)];
-    for(std::size_t e = first; e < s.a; ++e) coefficient[e] += logical_step(boundary.edges[e].direction)[s.axis];
-    for(std::size_t e = first; e < s.b; ++e) coefficient[e] -= logical_step(boundary.edges[e].direction)[s.axis];
+    for(const auto& [v, sign] : {std::make_pair(s.a, 1.0), std::make_pair(s.b, -1.0)}) {
+      const std::size_t l = boundary.loop_of(v);
+      for(std::size_t e = boundary.loop_begin[l]; e < v; ++e) coefficient[e] += sign * logical_step(boundary.edges[e].direction)[s.axis];
+      if(origin[l][s.axis]) c->add_coefficient(origin[l][s.axis], sign); // the same loop's cancel out
+    }
     for(const auto& [e, value] : coefficient)
       if(value != 0) c->add_coefficient(x[e], value);
   }
@@ -157,6 +210,9 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
   ++report.solver_calls;
   if(!solve_program(program, report.seconds, message)) return false;
   for(std::size_t e = 0; e < n; ++e) boundary.edges[e].intervals = integer_value(x[e]);
+  boundary.loop_origin.assign(boundary.number_of_loops(), {{0, 0}});
+  for(std::size_t l = 1; l < boundary.number_of_loops(); ++l)
+    for(int axis = 0; axis < 2; ++axis) boundary.loop_origin[l][axis] = integer_value(origin[l][axis]);
   return true;
 }
 
@@ -166,7 +222,7 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
 // does not finish on 32 symmetric edges.) Returns a negative value if no z is feasible.
 template <class MIPTraits, class K>
 double smallest_feasible_deviation(Submap_boundary_2<K>& boundary, const std::vector<Separation>& separations,
-                                   Interval_assignment_report& report)
+                                   const std::vector<std::array<double, 2>>& estimate, Interval_assignment_report& report)
 {
   std::vector<double> candidates{0.0};
   for(const auto& edge : boundary.edges) {
@@ -181,7 +237,7 @@ double smallest_feasible_deviation(Submap_boundary_2<K>& boundary, const std::ve
   candidates.push_back(1e3); // last resort, for embedding constraints that need far more than 2g
   std::vector<int> lo, hi;
   const auto feasible = [&](double z) {
-    return bounds_at(boundary, z, lo, hi) && solve_interval_program<MIPTraits>(boundary, lo, hi, separations, false, report);
+    return bounds_at(boundary, z, lo, hi) && solve_interval_program<MIPTraits>(boundary, lo, hi, separations, estimate, false, report);
   };
   if(!feasible(candidates.back())) return -1;
   return least_feasible(candidates, feasible);
@@ -229,12 +285,13 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
                           std::to_string(where.second));
   }
 
+  const auto estimate = internal::estimate_origins(boundary);
   std::vector<internal::Separation> separations;
   for(report.rounds = 1; report.rounds <= parameters.max_embedding_rounds; ++report.rounds) {
-    const double z = internal::smallest_feasible_deviation<MIPTraits>(boundary, separations, report);
+    const double z = internal::smallest_feasible_deviation<MIPTraits>(boundary, separations, estimate, report);
     std::vector<int> lo, hi;
     if(z < 0 || !internal::bounds_at(boundary, z, lo, hi) ||
-       !internal::solve_interval_program<MIPTraits>(boundary, lo, hi, separations, true, report))
+       !internal::solve_interval_program<MIPTraits>(boundary, lo, hi, separations, estimate, true, report))
       throw Not_submappable("interval assignment is infeasible: no positive interval counts make opposite sides "
                             "match" + std::string(separations.empty() ? "" : " without the logical polygon overlapping itself") +
                             (parameters.fixed_intervals.empty() ? "" : " with the fixed intervals"));

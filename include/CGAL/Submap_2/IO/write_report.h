@@ -56,7 +56,14 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Sub
         << ", \"logical\": [" << b.edges[v].logical_source[0] << ", " << b.edges[v].logical_source[1] << "]}"
         << (v + 1 < b.vertices.size() ? "," : "") << "\n";
   }
-  out << "  ],\n  \"templates\": " << (p.use_templates ? "true" : "false") << ",\n  \"features\": [";
+  out << "  ],\n  \"loops\": [";
+  for(std::size_t l = 0; l < b.number_of_loops(); ++l) {
+    int sum = 0;
+    for(std::size_t v = b.loop_begin[l]; v < b.loop_begin[l + 1]; ++v) sum += b.vertices[v].type;
+    out << (l ? ", " : "") << "{\"loop\": " << l << ", \"vertices\": " << b.loop_begin[l + 1] - b.loop_begin[l]
+        << ", \"type_sum\": " << sum << ", \"origin\": [" << b.loop_origin[l][0] << ", " << b.loop_origin[l][1] << "]}";
+  }
+  out << "],\n  \"templates\": " << (p.use_templates ? "true" : "false") << ",\n  \"features\": [";
   for(std::size_t i = 0; i < r.features.size(); ++i) {
     const auto& f = r.features[i];
     const auto indices = [&](const std::vector<std::size_t>& vs) {
