@@ -4,12 +4,12 @@
 #define CGAL_SUBMAP_2_IO_READ_WKT_H
 
 #include <CGAL/Submap_2/Submap_error.h>
+#include <CGAL/Submap_2/internal/read_text_file.h>
 
 #include <CGAL/IO/WKT.h>
 #include <CGAL/Polygon_with_holes_2.h>
 
 #include <cctype>
-#include <fstream>
 #include <sstream>
 #include <string>
 
@@ -57,11 +57,7 @@ void read_polygon_WKT_text(const std::string& text, CGAL::Polygon_with_holes_2<K
 template <class Kernel, class Container>
 void read_polygon_WKT_file(const std::string& path, CGAL::Polygon_with_holes_2<Kernel, Container>& polygon)
 {
-  std::ifstream in(path);
-  if(!in) throw Invalid_input("cannot read '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  read_polygon_WKT_text(text.str(), polygon);
+  read_polygon_WKT_text(internal::read_text_file(path), polygon);
 }
 
 } // namespace IO

@@ -5,6 +5,7 @@
 #define CGAL_SUBMAP_2_IO_READ_CURVE_WKT_H
 
 #include <CGAL/Submap_2/Submap_error.h>
+#include <CGAL/Submap_2/internal/read_text_file.h>
 
 #include <CGAL/Origin.h>
 #include <CGAL/assertions.h>
@@ -15,7 +16,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -388,11 +388,7 @@ void read_curve_polygon_WKT_text(const std::string& text, Curve_polygon_2<K>& ou
 template <class K>
 void read_curve_polygon_WKT_file(const std::string& path, Curve_polygon_2<K>& out)
 {
-  std::ifstream in(path);
-  if(!in) throw Invalid_input("cannot read '" + path + "'");
-  std::stringstream text;
-  text << in.rdbuf();
-  read_curve_polygon_WKT_text(text.str(), out);
+  read_curve_polygon_WKT_text(internal::read_text_file(path), out);
 }
 
 } // namespace IO
