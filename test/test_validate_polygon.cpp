@@ -119,7 +119,9 @@ TEST(ValidatePolygon, HoleErrorsNameTheHole)
   const Polygon big = polygon({{1, 1}, {9, 1}, {9, 9}, {1, 9}}), small = polygon({{4, 4}, {5, 4}, {5, 5}, {4, 5}});
   EXPECT_EQ(validation_error(with_holes(square10, {big, small})), "hole 2 is nested inside hole 1");
   const Polygon a = polygon({{1, 1}, {5, 1}, {5, 5}, {1, 5}}), b = polygon({{4, 4}, {8, 4}, {8, 8}, {4, 8}});
-  EXPECT_EQ(validation_error(with_holes(square10, {a, b})).rfind("holes 1 and 2 overlap: ", 0), 0u);
+  const std::string overlap = validation_error(with_holes(square10, {a, b}));
+  EXPECT_EQ(overlap.rfind("holes 1 and 2 overlap: hole 1 edge ", 0), 0u) << overlap;
+  EXPECT_NE(overlap.find(" crosses hole 2 edge "), std::string::npos) << overlap;
 }
 
 TEST(ReadWKT, ErrorsSayWhatIsWrong)

@@ -84,43 +84,41 @@ bool edges_overlap_or_cross(const typename Traits::Segment_2& a, const typename 
          !CGAL::collinear_are_strictly_ordered_along_line(a.source(), a.target(), b.target());
 }
 
-// Names the first place where the rings (outer boundary first) touch or cross, or returns "".
-// Quadratic, so it only runs once a sweep has said that something is wrong, or between rings.
+// Names the first place where ring r1 touches or crosses itself (r1 == r2) or ring r2, or
+// returns "". Quadratic, so it only runs once a sweep has said that something is wrong, or
+// between rings.
 template <class Traits>
 std::string find_intersection(const std::vector<std::vector<std::pair<typename Traits::Point_2, std::size_t>>>& rings,
-                              std::size_t first_ring, std::size_t last_ring)
+                              std::size_t r1, std::size_t r2)
 {
   using Segment = typename Traits::Segment_2;
-  for(std::size_t r1 = first_ring; r1 <= last_ring; ++r1)
-    for(std::size_t r2 = r1; r2 <= last_ring; ++r2) {
-      const auto& A = rings[r1];
-      const auto& B = rings[r2];
-      for(std::size_t i = 0; i < A.size(); ++i)
-        for(std::size_t j = (r1 == r2 ? i + 1 : 0); j < B.size(); ++j) {
-          const Segment a(A[i].first, A[(i + 1) % A.size()].first);
-          const Segment b(B[j].first, B[(j + 1) % B.size()].first);
-          bool adjacent = false;
-          Segment aa = a, bb = b;
-          if(r1 == r2 && j == i + 1) adjacent = true;
-          else if(r1 == r2 && i == 0 && j + 1 == A.size()) { adjacent = true; std::swap(aa, bb); }
-          if(!edges_overlap_or_cross<Traits>(aa, bb, adjacent))
-            continue;
-          std::string where;
-          if(const auto result = CGAL::intersection(a, b)) {
-            if(const auto* p = boost::get<typename Traits::Point_2>(&*result))
-              where = " at " + point_text(*p);
-            else if(const auto* s = boost::get<Segment>(&*result))
-              where = " along " + point_text(s->source()) + "-" + point_text(s->target());
-          }
-          const bool crossing = !adjacent && r1 == r2 && CGAL::do_intersect(a, b) &&
-                                CGAL::orientation(a.source(), a.target(), b.source()) *
-                                  CGAL::orientation(a.source(), a.target(), b.target()) < 0 &&
-                                CGAL::orientation(b.source(), b.target(), a.source()) *
-                                  CGAL::orientation(b.source(), b.target(), a.target()) < 0;
-          return ring_name(r1) + " edge " + std::to_string(A[i].second) + " " + point_text(a.source()) + "-" +
-                 point_text(a.target()) + (crossing ? " crosses " : " touches ") + ring_name(r2) + " edge " +
-                 std::to_string(B[j].second) + " " + point_text(b.source()) + "-" + point_text(b.target()) + where;
-        }
+  const auto& A = rings[r1];
+  const auto& B = rings[r2];
+  for(std::size_t i = 0; i < A.size(); ++i)
+    for(std::size_t j = (r1 == r2 ? i + 1 : 0); j < B.size(); ++j) {
+      const Segment a(A[i].first, A[(i + 1) % A.size()].first);
+      const Segment b(B[j].first, B[(j + 1) % B.size()].first);
+      bool adjacent = false;
+      Segment aa = a, bb = b;
+      if(r1 == r2 && j == i + 1) adjacent = true;
+      else if(r1 == r2 && i == 0 && j + 1 == A.size()) { adjacent = true; std::swap(aa, bb); }
+      if(!edges_overlap_or_cross<Traits>(aa, bb, adjacent))
+        continue;
+      std::string where;
+      if(const auto result = CGAL::intersection(a, b)) {
+        if(const auto* p = boost::get<typename Traits::Point_2>(&*result))
+          where = " at " + point_text(*p);
+        else if(const auto* s = boost::get<Segment>(&*result))
+          where = " along " + point_text(s->source()) + "-" + point_text(s->target());
+      }
+      const bool crossing = !adjacent && CGAL::do_intersect(a, b) &&
+                            CGAL::orientation(a.source(), a.target(), b.source()) *
+                              CGAL::orientation(a.source(), a.target(), b.target()) < 0 &&
+                            CGAL::orientation(b.source(), b.target(), a.source()) *
+                              CGAL::orientation(b.source(), b.target(), a.target()) < 0;
+      return ring_name(r1) + " edge " + std::to_string(A[i].second) + " " + point_text(a.source()) + "-" +
+             point_text(a.target()) + (crossing ? " crosses " : " touches ") + ring_name(r2) + " edge " +
+             std::to_string(B[j].second) + " " + point_text(b.source()) + "-" + point_text(b.target()) + where;
     }
   return std::string();
 }
@@ -170,7 +168,7 @@ Submap_boundary_2<Traits> validate_polygon(const CGAL::Polygon_with_holes_2<Trai
   for(std::size_t r = 1; r < rings.size(); ++r) {
     std::vector<Point> outer;
     for(const auto& p : rings[0]) outer.push_back(p.first);
-    const std::string touch = internal::find_intersection<Traits>({rings[0], rings[r]}, 0, 1);
+    const std::string touch = internal::find_intersection<Traits>(rings, 0, r);
     if(!touch.empty())
       throw Invalid_input(internal::ring_name(r) + " is not strictly inside the outer boundary: " + touch);
     const auto& first = *std::min_element(rings[r].begin(), rings[r].end(),
@@ -179,7 +177,7 @@ Submap_boundary_2<Traits> validate_polygon(const CGAL::Polygon_with_holes_2<Trai
       throw Invalid_input(internal::ring_name(r) + " lies outside the outer boundary (its vertex " +
                           std::to_string(first.second) + " " + internal::point_text(first.first) + " is not inside)");
     for(std::size_t q = 1; q < r; ++q) {
-      const std::string cross = internal::find_intersection<Traits>({rings[q], rings[r]}, 0, 1);
+      const std::string cross = internal::find_intersection<Traits>(rings, q, r);
       if(!cross.empty())
         throw Invalid_input("holes " + std::to_string(q) + " and " + std::to_string(r) + " overlap: " + cross);
       for(const auto& [a, b] : {std::make_pair(q, r), std::make_pair(r, q)}) {
