@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// submap: the command-line mesher. WKT in; OFF, OBJ, PLY or legacy VTK out; SVG and JSON beside.
+// submap: the command-line mesher. WKT (POLYGON, or CURVEPOLYGON with circular arcs) in; OFF,
+// OBJ, PLY or legacy VTK out; SVG and JSON beside.
 // Usage and exit codes: doc/cli.md.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Submap_2.h>
 #include <CGAL/Submap_2/IO/read_WKT.h>
+#include <CGAL/Submap_2/IO/read_curve_WKT.h>
 #include <CGAL/Submap_2/IO/write_SVG.h>
 #include <CGAL/Submap_2/IO/write_VTK.h>
 #include <CGAL/Submap_2/IO/write_report.h>
@@ -174,11 +176,19 @@ int main(int argc, char** argv)
 
     std::vector<std::pair<std::string, double>> io_seconds;
     auto start = std::chrono::steady_clock::now();
+    // CURVEPOLYGON (arcs) or POLYGON, by the first word of the text.
+    const std::string text = S2::internal::read_text_file(o.input);
+    std::string keyword;
+    for(char c : text.substr(text.find_first_not_of(" \t\r\n") == std::string::npos ? 0 : text.find_first_not_of(" \t\r\n"), 12))
+      keyword += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+    const bool curved = keyword.rfind("CURVEPOLYGON", 0) == 0;
     CGAL::Polygon_with_holes_2<K> polygon;
-    S2::IO::read_polygon_WKT_file(o.input, polygon);
+    S2::Curve_polygon_2<K> curve_polygon;
+    if(curved) S2::IO::read_curve_polygon_WKT_text(text, curve_polygon);
+    else S2::IO::read_polygon_WKT_text(text, polygon);
     io_seconds.emplace_back("read", since(start));
 
-    const auto r = S2::submap_2(polygon, o.parameters);
+    const auto r = curved ? S2::submap_2(curve_polygon, o.parameters) : S2::submap_2(polygon, o.parameters);
     for(const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
 
     start = std::chrono::steady_clock::now();

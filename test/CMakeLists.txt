@@ -11,6 +11,7 @@ add_executable(submap_tests
   test_assign_intervals.cpp
   test_fill_interior.cpp
   test_holes.cpp
+  test_curves.cpp
   test_output.cpp
   test_read_curve_WKT.cpp)
 target_link_libraries(submap_tests PRIVATE Submap_2 GTest::gtest GTest::gtest_main)

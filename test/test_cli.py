@@ -77,6 +77,13 @@ f = json.load(open(out("f.json"))) if rc == 0 else {}
 check("frame with a hole", rc == 0 and f["holes"] == 1 and [l["type_sum"] for l in f["loops"]] == [4, -4]
       and f["loops"][1]["origin"] == [8, 8], (rc, se, f.get("loops")))
 
+# A face with a true arc (curve WKT).
+rc, so, se = run(wkt("arc", "CURVEPOLYGON (COMPOUNDCURVE ((0 0, 8 0), CIRCULARSTRING (8 0, 10 2, 8 4), (8 4, 0 4, 0 0)))"),
+                 "--size", "0.4", "--output", out("arc.off"), "--report", out("arc.json"))
+check("CURVEPOLYGON", rc == 0 and json.load(open(out("arc.json")))["features"][0]["source"] == "user", (rc, se))
+rc, so, se = run(wkt("badarc", "CURVEPOLYGON (CIRCULARSTRING (0 0, 1 1, 2 2, 0 0))"), "--size", "0.4", "--output", out("x.off"))
+check("bad CURVEPOLYGON", rc == 2 and se.startswith("error: curve WKT: "), (rc, se))
+
 # Options.
 rc, so, se = run(data("hexagon"), "--size", "0.5", "--output", out("h.off"), "--classifier", "angle")
 check("angle classifier fails on hexagon", rc == 3 and se.startswith("error: corner assignment (angle)"), se)

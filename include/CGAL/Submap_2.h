@@ -11,6 +11,7 @@
 #include <CGAL/Submap_2/Submap_traits_2.h>
 #include <CGAL/Submap_2/Vertex_type.h>
 
+#include <CGAL/Submap_2/sample_arcs.h>
 #include <CGAL/Submap_2/validate_polygon.h>
 #include <CGAL/Submap_2/classify_vertices.h>
 #include <CGAL/Submap_2/match_features.h>
@@ -149,6 +150,21 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_2<K, Container>& polygon,
                             const Submap_parameters& parameters = Submap_parameters())
 {
   return submap_2<MIPTraits>(CGAL::Polygon_with_holes_2<K, Container>(polygon), parameters);
+}
+
+/// \ingroup PkgSubmap2Ref
+/// Same for a face bounded by segments and circular arcs (from `IO::read_curve_polygon_WKT_text()`):
+/// its arcs are sampled by `sample_arcs()`, each arc is a marked feature, and every boundary
+/// node lies on its circle (to rounding).
+template <class MIPTraits = CGAL::GLPK_mixed_integer_program_traits<double>, class K>
+Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_parameters& parameters = Submap_parameters())
+{
+  internal::check_parameters(parameters);
+  const Sampled_curve_polygon_2<K> sampled = sample_arcs(face, parameters.size);
+  Submap_parameters p = parameters;
+  p.marked_features.insert(p.marked_features.end(), sampled.arcs.begin(), sampled.arcs.end());
+  p.fixed_intervals.insert(sampled.chord_intervals.begin(), sampled.chord_intervals.end());
+  return submap_2<MIPTraits>(sampled.polygon, p);
 }
 
 /// \ingroup PkgSubmap2Ref

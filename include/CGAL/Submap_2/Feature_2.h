@@ -48,7 +48,8 @@ struct Feature_2
 
 /// \ingroup PkgSubmap2Ref
 /// A feature marked by hand: the chain from vertex `first` to vertex `last` of ring `loop`
-/// (input indices, walking the ring forward). Its treatment is that of an arc.
+/// (input indices, walking the ring forward; `first == last` marks the whole ring). Its
+/// treatment is that of an arc.
 struct Feature_mark
 {
   std::size_t loop = 0, first = 0, last = 0;

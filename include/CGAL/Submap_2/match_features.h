@@ -287,9 +287,11 @@ std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Submap_para
     Feature_2 f;
     f.source = "user";
     f.loop = mark.loop;
-    for(std::size_t v = find(mark.first);; v = b.next(v)) {
+    const std::size_t first = find(mark.first), last = find(mark.last);
+    f.whole_loop = first == last; // a mark from a vertex to itself: the whole ring
+    for(std::size_t v = first;; v = b.next(v)) {
       f.chain.push_back(v);
-      if(v == find(mark.last) || f.chain.size() > b.vertices.size()) break;
+      if(b.next(v) == (f.whole_loop ? first : b.next(last))) break;
     }
     internal::describe_chain(b, f);
     found.push_back(f);
@@ -303,9 +305,11 @@ std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Submap_para
     }
   }
   std::vector<Feature_2> applied;
-  std::vector<std::uint8_t> taken(b.vertices.size(), 0);
+  std::vector<std::uint8_t> taken(b.vertices.size(), 0); // 1: by a template, 2: by a mark
   for(auto& f : found) {
     const bool overlaps = std::any_of(f.chain.begin(), f.chain.end(), [&](std::size_t v) { return taken[v]; });
+    const bool under_mark = std::all_of(f.chain.begin(), f.chain.end(), [&](std::size_t v) { return taken[v] == 2; });
+    if(overlaps && under_mark) continue; // a template finding what the user marked: the mark wins
     const std::string name = std::string(feature_kind_name(f.kind)) + " (" + f.source + ") at vertices " +
                              std::to_string(b.vertices[f.chain.front()].input_index) + "-" +
                              std::to_string(b.vertices[f.chain.back()].input_index) + " of ring " + std::to_string(f.loop);
@@ -314,7 +318,7 @@ std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Submap_para
       warnings.push_back(name + " has too few vertices for its " + std::to_string(f.corners) + " template corner(s); ignored");
       continue;
     }
-    for(std::size_t v : f.chain) taken[v] = 1;
+    for(std::size_t v : f.chain) taken[v] = f.source == "user" ? 2 : 1;
     applied.push_back(f);
   }
   return applied;

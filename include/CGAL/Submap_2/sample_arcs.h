@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2, before stage 0: a face with circular arcs, turned into the polygon the pipeline
+// meshes, with its boundary nodes on the circles.
+#ifndef CGAL_SUBMAP_2_SAMPLE_ARCS_H
+#define CGAL_SUBMAP_2_SAMPLE_ARCS_H
+
+#include <CGAL/Submap_2/Feature_2.h>
+#include <CGAL/Submap_2/IO/read_curve_WKT.h>
+#include <CGAL/Submap_2/Submap_parameters.h>
+
+#include <CGAL/Polygon_with_holes_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Submap_2 {
+
+/// \ingroup PkgSubmap2Ref
+/// A curved face as the pipeline takes it: every arc replaced by points on its circle, each
+/// chord between them fixed to one interval (so that every boundary node lies on the circle),
+/// and each arc marked as a feature (so that its template treatment does not depend on
+/// recognition).
+template <class K>
+struct Sampled_curve_polygon_2
+{
+  CGAL::Polygon_with_holes_2<K> polygon;
+  std::vector<Feature_mark> arcs;
+  std::map<Loop_index, int> chord_intervals;
+  struct Circle { std::size_t ring; double cx, cy, r; };
+  std::vector<Circle> circles; ///< the circle of each arc, for checking the nodes
+};
+
+/// \ingroup PkgSubmap2Stages
+/// Samples the arcs of `face` for the element size `size`: an arc of radius r turning by
+/// sweep gets n = max(2, round(r |sweep| / size), |sweep| / 45 degrees) segments, rounded up to
+/// a multiple of 2k with k = max(1, round(|sweep| / 90 degrees)), so that the template's virtual
+/// vertices (at arc-length fractions (2j-1)/(2k)) fall on sample points. Points are placed by
+/// arc length on the circle; vertex indices of the result count the sampled points.
+template <class K>
+Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double size)
+{
+  using Point = typename K::Point_2;
+  Sampled_curve_polygon_2<K> out;
+  for(std::size_t ring = 0; ring < face.rings.size(); ++ring) {
+    CGAL::Polygon_2<K> polygon;
+    std::vector<std::pair<std::size_t, std::size_t>> arc_ranges; // first sample, chord count
+    for(const auto& segment : face.rings[ring]) {
+      const std::size_t first = polygon.size();
+      polygon.push_back(segment.source);
+      if(!segment.is_arc) continue;
+      const auto [center, squared_radius] = circle_center_and_radius(segment);
+      const double cx = CGAL::to_double(center.x()), cy = CGAL::to_double(center.y());
+      const double r = std::sqrt(CGAL::to_double(squared_radius));
+      const double a0 = std::atan2(CGAL::to_double(segment.source.y()) - cy, CGAL::to_double(segment.source.x()) - cx);
+      const double a1 = std::atan2(CGAL::to_double(segment.target.y()) - cy, CGAL::to_double(segment.target.x()) - cx);
+      const bool ccw = arc_is_counterclockwise(segment);
+      double sweep = 2 * CGAL_PI;
+      if(!(segment.source == segment.target)) {
+        sweep = std::fmod(ccw ? a1 - a0 : a0 - a1, 2 * CGAL_PI);
+        if(sweep <= 0) sweep += 2 * CGAL_PI;
+      }
+      if(!ccw) sweep = -sweep;
+      const int k = std::max(1, static_cast<int>(std::lround(std::abs(sweep) / (CGAL_PI / 2))));
+      int n = std::max({2, static_cast<int>(std::lround(r * std::abs(sweep) / size)),
+                        static_cast<int>(std::ceil(std::abs(sweep) / (CGAL_PI / 4)))});
+      n = (n + 2 * k - 1) / (2 * k) * (2 * k);
+      for(int j = 1; j < n; ++j) {
+        const double a = a0 + sweep * j / n;
+        polygon.push_back(Point(cx + r * std::cos(a), cy + r * std::sin(a)));
+      }
+      arc_ranges.emplace_back(first, static_cast<std::size_t>(n));
+      out.circles.push_back({ring, cx, cy, r});
+    }
+    for(const auto& [first, chords] : arc_ranges) {
+      out.arcs.push_back({ring, first, (first + chords) % polygon.size()});
+      for(std::size_t c = 0; c < chords; ++c) out.chord_intervals[{ring, first + c}] = 1;
+    }
+    if(ring == 0) out.polygon = CGAL::Polygon_with_holes_2<K>(polygon);
+    else out.polygon.add_hole(polygon);
+  }
+  return out;
+}
+
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_SAMPLE_ARCS_H
