@@ -56,8 +56,23 @@ TEST(Curves, ArcsMeshWithTheirNodesOnTheCircles)
           if(std::abs(std::hypot(p.x() - circle.cx, p.y() - circle.cy) - circle.r) <= 1e-12 * circle.r) { ++on_circles; break; }
       }
     EXPECT_GE(on_circles, 7u);
-    // The chords differ from the arcs by their circular segments: within 1 % here.
-    EXPECT_NEAR(polygon_area(r.boundary), c.true_area, 1e-2 * c.true_area);
+    // The chords differ from the arcs by their circular segments, and by no more.
+    double segments = 0;
+    for(const auto& loop : r.mesh.boundary_loops)
+      for(std::size_t s = 0; s < loop.size(); ++s) {
+        const auto& p = r.mesh.points[loop[s]];
+        const auto& q = r.mesh.points[loop[(s + 1) % loop.size()]];
+        for(const auto& circle : sampled.circles) {
+          const auto on = [&](const Point& x) { return std::abs(std::hypot(x.x() - circle.cx, x.y() - circle.cy) - circle.r) <= 1e-9 * circle.r; };
+          if(!on(p) || !on(q)) continue;
+          const double phi = 2 * std::asin(std::min(1.0, std::hypot(p.x() - q.x(), p.y() - q.y()) / (2 * circle.r)));
+          segments += circle.r * circle.r / 2 * (phi - std::sin(phi));
+          break;
+        }
+      }
+    EXPECT_GT(segments, 0.0);
+    EXPECT_LE(std::abs(polygon_area(r.boundary) - c.true_area), 1.01 * segments + 1e-9);
+    EXPECT_LT(std::abs(polygon_area(r.boundary) - c.true_area), 0.05 * c.true_area);
   }
 }
 

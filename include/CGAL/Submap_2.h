@@ -29,6 +29,7 @@
 #include <CGAL/GLPK_mixed_integer_program_traits.h>
 
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -53,6 +54,8 @@ struct Submap_result_2
   Quality_report quality;
   Mesh_check check;
   std::vector<std::string> warnings;
+  /// Curved input: the angle spanned by the chords at template corners (0: uniform sampling).
+  double arc_corner_span_deg = 0;
   /// Wall time of every stage, in pipeline order, in seconds.
   std::vector<std::pair<std::string, double>> seconds;
 
@@ -160,11 +163,27 @@ template <class MIPTraits = CGAL::GLPK_mixed_integer_program_traits<double>, cla
 Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_parameters& parameters = Submap_parameters())
 {
   internal::check_parameters(parameters);
-  const Sampled_curve_polygon_2<K> sampled = sample_arcs(face, parameters.size);
-  Submap_parameters p = parameters;
-  p.marked_features.insert(p.marked_features.end(), sampled.arcs.begin(), sampled.arcs.end());
-  p.fixed_intervals.insert(sampled.chord_intervals.begin(), sampled.chord_intervals.end());
-  return submap_2<MIPTraits>(sampled.polygon, p);
+  // Two treatments of the arcs, measured: uniform sampling, or the chords at template corners
+  // widened to 30 degrees; the mesh with the better worst quad is kept (doc/pipeline.md).
+  std::optional<Submap_result_2<K>> best;
+  std::optional<Submap_error> first_error;
+  for(double span : {0.0, 30.0}) {
+    const Sampled_curve_polygon_2<K> sampled = sample_arcs(face, parameters.size, span);
+    Submap_parameters p = parameters;
+    p.marked_features.insert(p.marked_features.end(), sampled.arcs.begin(), sampled.arcs.end());
+    p.fixed_intervals.insert(sampled.chord_intervals.begin(), sampled.chord_intervals.end());
+    try {
+      auto r = submap_2<MIPTraits>(sampled.polygon, p);
+      r.arc_corner_span_deg = span;
+      if(!best || r.quality.min > best->quality.min) best = std::move(r);
+    } catch(const Invalid_input&) {
+      throw;
+    } catch(const Submap_error& e) {
+      if(!first_error) first_error = e;
+    }
+  }
+  if(!best) throw Not_submappable(first_error->what());
+  return *best;
 }
 
 /// \ingroup PkgSubmap2Ref

@@ -37,9 +37,12 @@ struct Sampled_curve_polygon_2
 /// sweep gets n = max(2, round(r |sweep| / size), |sweep| / 45 degrees) segments, rounded up to
 /// a multiple of 2k with k = max(1, round(|sweep| / 90 degrees)), so that the template's virtual
 /// vertices (at arc-length fractions (2j-1)/(2k)) fall on sample points. Points are placed by
-/// arc length on the circle; vertex indices of the result count the sampled points.
+/// arc length on the circle; vertex indices of the result count the sampled points. With
+/// `corner_span_deg` > 0, the two chords at each of those corners span that angle instead (at
+/// most the angle whose chord stays within a quarter of `size` of the circle), so that the quad
+/// there has a corner of 180 - span degrees rather than nearly 180.
 template <class K>
-Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double size)
+Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double size, double corner_span_deg = 0)
 {
   using Point = typename K::Point_2;
   Sampled_curve_polygon_2<K> out;
@@ -66,11 +69,26 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
       int n = std::max({2, static_cast<int>(std::lround(r * std::abs(sweep) / size)),
                         static_cast<int>(std::ceil(std::abs(sweep) / (CGAL_PI / 4)))});
       n = (n + 2 * k - 1) / (2 * k) * (2 * k);
+      // Fractions of the sweep: uniform, or with the chords on both sides of each template
+      // corner (2j-1)/(2k) widened to `corner_span_deg`.
+      std::vector<double> t;
+      // No wider than what keeps the chord within a quarter of the size of the circle.
+      const double max_span = 2 * std::acos(std::max(-1.0, 1 - 0.25 * size / r));
+      const double span = std::min(corner_span_deg * CGAL_PI / 180, max_span) / std::abs(sweep);
+      const bool widen = corner_span_deg > 0 && span > 1.0 / n && span < 0.45 / k;
       for(int j = 1; j < n; ++j) {
-        const double a = a0 + sweep * j / n;
+        bool near_corner = false;
+        for(int c = 1; widen && c <= k; ++c) near_corner |= std::abs(double(j) / n - (2.0 * c - 1) / (2 * k)) < span + 0.5 / n;
+        if(!near_corner) t.push_back(double(j) / n);
+      }
+      for(int c = 1; widen && c <= k; ++c)
+        for(double d : {-span, 0.0, span}) t.push_back((2.0 * c - 1) / (2 * k) + d);
+      std::sort(t.begin(), t.end());
+      for(double f : t) {
+        const double a = a0 + sweep * f;
         polygon.push_back(Point(cx + r * std::cos(a), cy + r * std::sin(a)));
       }
-      arc_ranges.emplace_back(first, static_cast<std::size_t>(n));
+      arc_ranges.emplace_back(first, t.size() + 1);
       out.circles.push_back({ring, cx, cy, r});
     }
     for(const auto& [first, chords] : arc_ranges) {

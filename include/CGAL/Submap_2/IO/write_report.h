@@ -42,7 +42,7 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Sub
   const auto& b = r.boundary;
   int type_sum = 0;
   out << "{\n  \"status\": \"ok\",\n  \"size\": " << json_number(p.size) << ",\n  \"eps_deg\": " << json_number(p.eps_deg)
-      << ",\n  \"classifier\": " << json_string(r.corners.classifier) << ",\n  \"holes\": " << b.number_of_holes()
+      << ",\n  \"classifier\": " << json_string(r.corners.classifier) << ",\n  \"arc_corner_span_deg\": " << json_number(r.arc_corner_span_deg) << ",\n  \"holes\": " << b.number_of_holes()
       << ",\n  \"vertices\": [\n";
   for(std::size_t v = 0; v < b.vertices.size(); ++v) {
     const auto& x = b.vertices[v];
