@@ -12,7 +12,7 @@ using namespace Submap_2_benchmark;
 
 enum class Through { classify_vertices, parameterize_sides, discretize_boundary };
 
-// Runs the stages up to `last` outside the timed loop. A stage that throws (it should not on
+// Runs the stages up to `last` (the templates with the classification) outside the timed loop. A stage that throws (it should not on
 // these shapes) marks the benchmark as failed instead of aborting the program.
 bool prepare(benchmark::State& state, const Polygon& polygon, const S2::Submap_parameters& parameters, Through last,
              Boundary& boundary, Boundary_nodes* nodes = nullptr)
@@ -21,6 +21,7 @@ bool prepare(benchmark::State& state, const Polygon& polygon, const S2::Submap_p
     std::vector<std::string> warnings;
     boundary = S2::validate_polygon(polygon, warnings);
     S2::classify_vertices(boundary, parameters);
+    S2::match_features(boundary, parameters, warnings);
     if(last == Through::classify_vertices) return true;
     S2::assign_corners<MIP>(boundary, parameters);
     S2::parameterize_sides(boundary);
@@ -50,14 +51,7 @@ void BM_assign_corners_ngon(benchmark::State& state)
   Boundary b;
   if(!prepare(state, jittered_ngon(std::size_t(state.range(0))), parameters, Through::classify_vertices, b)) return;
   S2::Corner_assignment_report report;
-  for(auto _ : state) {
-    try {
-      report = S2::assign_corners<MIP>(b, parameters);
-    } catch(const S2::Submap_error& error) {
-      state.SkipWithError(error.what());
-      break;
-    }
-  }
+  time_or_skip(state, [&] { return report = S2::assign_corners<MIP>(b, parameters); });
   state.counters["vertices"] = double(b.vertices.size());
   state.counters["solver_calls"] = report.solver_calls;
   state.counters["solver_s"] = report.seconds; // MIPTraits::solve(): copy into GLPK, glp_intopt
@@ -73,14 +67,7 @@ void BM_assign_intervals_comb(benchmark::State& state)
   Boundary b;
   if(!prepare(state, comb(std::size_t(state.range(0))), parameters, Through::parameterize_sides, b)) return;
   S2::Interval_assignment_report report;
-  for(auto _ : state) {
-    try {
-      report = S2::assign_intervals<MIP>(b, parameters);
-    } catch(const S2::Submap_error& error) {
-      state.SkipWithError(error.what());
-      break;
-    }
-  }
+  time_or_skip(state, [&] { return report = S2::assign_intervals<MIP>(b, parameters); });
   state.counters["sides"] = double(b.edges.size());
   state.counters["solver_calls"] = report.solver_calls;
   state.counters["solver_s"] = report.seconds;

@@ -28,6 +28,7 @@ struct E_pipeline
     validated = S2::validate_polygon(polygon, warnings);
     classified = validated;
     S2::classify_vertices(classified, parameters);
+    S2::match_features(classified, parameters, warnings);
     with_corners = classified;
     S2::assign_corners<MIP>(with_corners, parameters);
     with_sides = with_corners;
@@ -192,14 +193,7 @@ void BM_submap_2(benchmark::State& state)
   const E_pipeline* p = e(state);
   if(!p) return;
   const long faults = minor_page_faults();
-  for(auto _ : state) {
-    try {
-      benchmark::DoNotOptimize(S2::submap_2<MIP>(p->polygon, p->parameters));
-    } catch(const S2::Submap_error& error) {
-      state.SkipWithError(error.what());
-      break;
-    }
-  }
+  time_or_skip(state, [&] { return S2::submap_2<MIP>(p->polygon, p->parameters); });
   count_page_faults(state, faults);
   count_quads(state, *p);
 }

@@ -79,6 +79,20 @@ inline Polygon comb(std::size_t teeth)
   return p;
 }
 
+/// Runs `stage` once per iteration; a stage that throws marks the benchmark as failed.
+template <class Stage>
+void time_or_skip(benchmark::State& state, Stage stage)
+{
+  for(auto _ : state) {
+    try {
+      benchmark::DoNotOptimize(stage());
+    } catch(const S2::Submap_error& error) {
+      state.SkipWithError(error.what());
+      break;
+    }
+  }
+}
+
 /// Minor page faults of the process so far: first touches of memory that the allocator got
 /// fresh from the kernel, which must zero and map it. They dominate the large benchmarks on a
 /// virtual machine (doc/benchmarks.md).

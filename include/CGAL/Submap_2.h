@@ -117,18 +117,11 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& poly
   Submap_result_2<K> r;
   internal::Stage_timer time(r.seconds);
   r.boundary = time("validate", [&] { return validate_polygon(polygon, r.warnings); });
-  {
-    // Refuse sizes that would make an unreasonably large mesh before any work is done.
-    double area = 0;
-    for(std::size_t v = 0; v < r.boundary.vertices.size(); ++v) {
-      const auto& p = r.boundary.vertices[v].point; const auto& q = r.boundary.vertices[r.boundary.next(v)].point;
-      area += 0.5 * (CGAL::to_double(p.x()) * CGAL::to_double(q.y()) - CGAL::to_double(q.x()) * CGAL::to_double(p.y()));
-    }
-    const double estimate = area / (parameters.size * parameters.size);
-    if(estimate > 2e8)
-      throw Invalid_input("the element size " + std::to_string(parameters.size) + " would give about " +
-                          std::to_string(static_cast<long long>(estimate)) + " quads; the limit is 2e8");
-  }
+  // Refuse sizes that would make an unreasonably large mesh before any work is done.
+  const double estimate = r.boundary.signed_area() / (parameters.size * parameters.size);
+  if(estimate > 2e8)
+    throw Invalid_input("the element size " + std::to_string(parameters.size) + " would give about " +
+                        std::to_string(static_cast<long long>(estimate)) + " quads; the limit is 2e8");
   time("classify", [&] { classify_vertices(r.boundary, parameters); });
   r.features = time("match_features", [&] { return match_features(r.boundary, parameters, r.warnings); });
   r.corners = time("assign_corners", [&] { return assign_corners<MIPTraits>(r.boundary, parameters); });
@@ -169,6 +162,7 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
   std::optional<Submap_error> first_error;
   for(double span : {0.0, 30.0}) {
     const Sampled_curve_polygon_2<K> sampled = sample_arcs(face, parameters.size, span);
+    if(span > 0 && !sampled.widened) break; // the same sampling as the uniform one
     Submap_parameters p = parameters;
     p.marked_features.insert(p.marked_features.end(), sampled.arcs.begin(), sampled.arcs.end());
     p.fixed_intervals.insert(sampled.chord_intervals.begin(), sampled.chord_intervals.end());

@@ -5,6 +5,8 @@
 
 #include <CGAL/Submap_2/Vertex_type.h>
 
+#include <CGAL/number_utils.h>
+
 #include <array>
 #include <cstddef>
 #include <vector>
@@ -81,6 +83,17 @@ struct Submap_boundary_2
   {
     const std::size_t l = vertices[v].loop;
     return v == loop_begin[l] ? loop_begin[l + 1] - 1 : v - 1;
+  }
+  /// Area of the face (the holes, clockwise, count negatively), in double precision.
+  double signed_area() const
+  {
+    double area = 0;
+    for(std::size_t v = 0; v < vertices.size(); ++v) {
+      const auto& p = vertices[v].point;
+      const auto& q = vertices[next(v)].point;
+      area += 0.5 * (CGAL::to_double(p.x()) * CGAL::to_double(q.y()) - CGAL::to_double(q.x()) * CGAL::to_double(p.y()));
+    }
+    return area;
   }
   /// Sum of the vertex types that the face needs: 4 - 4g (Eq. 9).
   int required_type_sum() const { return 4 - 4 * static_cast<int>(number_of_holes()); }

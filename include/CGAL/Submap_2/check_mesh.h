@@ -80,14 +80,12 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
   for(const auto& loop : mesh.boundary_loops)
     for(std::uint32_t a : loop) if(!used[a]) ++r.nonconforming_edges;
 
-  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300, polygon_area = 0;
-  for(std::size_t v = 0; v < boundary.vertices.size(); ++v) {
-    const auto& p = boundary.vertices[v].point;
-    const auto& q = boundary.vertices[boundary.next(v)].point;
-    const double px = CGAL::to_double(p.x()), py = CGAL::to_double(p.y());
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300;
+  for(const auto& vertex : boundary.vertices) {
+    const double px = CGAL::to_double(vertex.point.x()), py = CGAL::to_double(vertex.point.y());
     xmin = std::min(xmin, px); xmax = std::max(xmax, px); ymin = std::min(ymin, py); ymax = std::max(ymax, py);
-    polygon_area += 0.5 * (px * CGAL::to_double(q.y()) - CGAL::to_double(q.x()) * py);
   }
+  const double polygon_area = boundary.signed_area();
   const double tolerance = 1e-12 * std::max(xmax - xmin, ymax - ymin);
   for(std::size_t v = 0; v < n; ++v) {
     if(!mesh.on_boundary[v]) { if(count[v] != 4) ++r.irregular_interior_nodes; continue; }

@@ -30,6 +30,7 @@ struct Sampled_curve_polygon_2
   std::map<Loop_index, int> chord_intervals;
   struct Circle { std::size_t ring; double cx, cy, r; };
   std::vector<Circle> circles; ///< the circle of each arc, for checking the nodes
+  bool widened = false;        ///< some corner chords were widened (`corner_span_deg`)
 };
 
 /// \ingroup PkgSubmap2Stages
@@ -76,6 +77,7 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
       const double max_span = 2 * std::acos(std::max(-1.0, 1 - 0.25 * size / r));
       const double span = std::min(corner_span_deg * CGAL_PI / 180, max_span) / std::abs(sweep);
       const bool widen = corner_span_deg > 0 && span > 1.0 / n && span < 0.45 / k;
+      out.widened |= widen;
       for(int j = 1; j < n; ++j) {
         bool near_corner = false;
         for(int c = 1; widen && c <= k; ++c) near_corner |= std::abs(double(j) / n - (2.0 * c - 1) / (2 * k)) < span + 0.5 / n;
