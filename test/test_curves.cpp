@@ -5,6 +5,11 @@
 
 #include <CGAL/Submap_2/IO/read_curve_WKT.h>
 
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Gps_circle_segment_traits_2.h>
+
+#include <sstream>
+
 using namespace submap_test;
 
 namespace {
@@ -90,4 +95,114 @@ TEST(Curves, SameShapesAsPolylines)
     return std::count_if(r.boundary.vertices.begin(), r.boundary.vertices.end(), [](const auto& v) { return v.type == 1; });
   };
   EXPECT_EQ(ends(arc), ends(poly));
+}
+
+namespace {
+
+using Gps_traits = CGAL::Gps_circle_segment_traits_2<CGAL::Epeck>;
+using EPoint = CGAL::Epeck::Point_2;
+
+Gps_traits::Polygon_2 gps_ring(const std::vector<Gps_traits::Curve_2>& curves)
+{
+  Gps_traits::Polygon_2 ring;
+  const Gps_traits traits;
+  for(const auto& c : curves) {
+    std::vector<boost::variant<Gps_traits::Point_2, Gps_traits::X_monotone_curve_2>> parts;
+    traits.make_x_monotone_2_object()(c, std::back_inserter(parts));
+    for(const auto& part : parts) ring.push_back(boost::get<Gps_traits::X_monotone_curve_2>(part));
+  }
+  return ring;
+}
+
+Gps_traits::Curve_2 line(double x0, double y0, double x1, double y1)
+{
+  return Gps_traits::Curve_2(CGAL::Epeck::Segment_2(EPoint(x0, y0), EPoint(x1, y1)));
+}
+
+std::string validation_error(const std::string& wkt)
+{
+  try {
+    S2::validate_curve_polygon(curve(wkt));
+  } catch(const S2::Invalid_input& e) {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST(Curves, BooleanSetOperationFacesMeshLikeTheirCurveWKT)
+{
+  // The plate with a round hole and the half-circle end, built as Gps_circle_segment_traits_2
+  // faces: the arcs come split in x-monotone pieces, and are joined back into one feature each.
+  Gps_traits::Polygon_with_holes_2 plate(gps_ring({line(0, 0, 10, 0), line(10, 0, 10, 6), line(10, 6, 0, 6), line(0, 6, 0, 0)}));
+  plate.add_hole(gps_ring({Gps_traits::Curve_2(CGAL::Epeck::Circle_2(EPoint(5, 3), 2.25, CGAL::CLOCKWISE))}));
+  Gps_traits::Polygon_with_holes_2 end(gps_ring({line(0, 0, 8, 0), Gps_traits::Curve_2(EPoint(8, 0), EPoint(10, 2), EPoint(8, 4)),
+                                                 line(8, 4, 0, 4), line(0, 4, 0, 0)}));
+  const std::vector<std::pair<const Gps_traits::Polygon_with_holes_2*, std::string>> cases{
+    {&plate, "CURVEPOLYGON ((0 0, 10 0, 10 6, 0 6, 0 0), CIRCULARSTRING (6.5 3, 3.5 3, 6.5 3))"},
+    {&end, "CURVEPOLYGON (COMPOUNDCURVE ((0 0, 8 0), CIRCULARSTRING (8 0, 10 2, 8 4), (8 4, 0 4, 0 0)))"}};
+  for(const auto& [face, wkt] : cases) {
+    SCOPED_TRACE(wkt);
+    const S2::Curve_polygon_2<K> converted = S2::curve_polygon_from_circle_segments<K>(*face);
+    std::size_t arcs = 0;
+    for(const auto& ring : converted.rings)
+      arcs += std::count_if(ring.begin(), ring.end(), [](const auto& s) { return s.is_arc; });
+    EXPECT_EQ(arcs, 1u);
+    S2::Submap_parameters params;
+    params.size = 0.4;
+    const auto gps = S2::submap_2(*face, params);
+    const auto text = S2::submap_2(curve(wkt), params);
+    expect_valid_structured_mesh(gps);
+    EXPECT_EQ(gps.features.size(), 1u);
+    EXPECT_EQ(gps.mesh.number_of_quads(), text.mesh.number_of_quads());
+    EXPECT_NEAR(polygon_area(gps.boundary), polygon_area(text.boundary), 1e-9);
+  }
+}
+
+TEST(Curves, ValidationOnTheTrueCurves)
+{
+  // Tangency of a round hole with a straight edge, found exactly at the tangent point.
+  EXPECT_EQ(validation_error("CURVEPOLYGON ((0 0, 10 0, 10 6, 0 6, 0 0), CIRCULARSTRING (3 2, 7 2, 3 2))"),
+            "hole 1 is not strictly inside the outer boundary: outer boundary edge 0 (segment (0, 0)-(10, 0)) "
+            "meets hole 1 edge 0 (arc (3, 2)-(3, 2)) at (5, 0)");
+  // An arc that bulges across the opposite edge.
+  EXPECT_EQ(validation_error("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 10 0, 10 1), CIRCULARSTRING (10 1, 5 -1, 0 1), (0 1, 0 0)))"),
+            "self-intersection: outer boundary edge 0 (segment (0, 0)-(10, 0)) meets outer boundary edge 2 "
+            "(arc (10, 1)-(0, 1)) at (1.3257653858252327, 0)");
+  // Two arcs of one circle running back over each other.
+  EXPECT_EQ(validation_error("CURVEPOLYGON (COMPOUNDCURVE (CIRCULARSTRING (0 0, 1 1, 2 0), CIRCULARSTRING (2 0, 1.7071067811865475 0.7071067811865476, 1 1), (1 1, 0 0)))")
+              .rfind("self-intersection: outer boundary edge 0 (arc (0, 0)-(2, 0)) meets outer boundary edge 1", 0),
+            0u);
+  EXPECT_EQ(validation_error("CURVEPOLYGON (CIRCULARSTRING (2 0, -2 0, 2 0), CIRCULARSTRING (6 0, 4 0, 6 0))"),
+            "hole 1 lies outside the outer boundary (its point (4, 0) is not inside)");
+  EXPECT_EQ(validation_error("CURVEPOLYGON (CIRCULARSTRING (9 0, -9 0, 9 0), CIRCULARSTRING (5 0, -5 0, 5 0), "
+                             "CIRCULARSTRING (1 0, -1 0, 1 0))"),
+            "hole 2 is nested inside hole 1");
+  EXPECT_EQ(validation_error("CURVEPOLYGON (CIRCULARSTRING (9 0, -9 0, 9 0), CIRCULARSTRING (5 0, -5 0, 5 0), "
+                             "CIRCULARSTRING (6 0, -4 0, 6 0))").rfind("holes 1 and 2 overlap: hole 1 edge 0 (arc", 0),
+            0u);
+  EXPECT_EQ(validation_error("CURVEPOLYGON ((0 0, 10 0, 10 6, 0 6, 0 0), CIRCULARSTRING (6.5 3, 3.5 3, 6.5 3))"), "");
+}
+
+TEST(Curves, HoleBetweenAnArcAndItsChordsIsRefusedAtThatSize)
+{
+  // A small square hole inside the disk but outside the chords that sample it at size 4: valid
+  // input, not submappable at that size, and the message says why.
+  const double a = CGAL_PI / 16, r = 9.9, h = 0.02;
+  const double x = r * std::cos(a), y = r * std::sin(a);
+  std::ostringstream wkt;
+  wkt.precision(17);
+  wkt << "CURVEPOLYGON (CIRCULARSTRING (10 0, -10 0, 10 0), (" << x - h << ' ' << y - h << ", " << x - h << ' ' << y + h
+      << ", " << x + h << ' ' << y + h << ", " << x + h << ' ' << y - h << ", " << x - h << ' ' << y - h << "))";
+  EXPECT_EQ(validation_error(wkt.str()), "");
+  S2::Submap_parameters params;
+  params.size = 4;
+  try {
+    S2::submap_2(curve(wkt.str()), params);
+    FAIL() << "meshed a hole that crosses the chords";
+  } catch(const S2::Not_submappable& e) {
+    EXPECT_NE(std::string(e.what()).find("the chords that sample the arcs do not bound a valid polygon"), std::string::npos)
+      << e.what();
+  }
 }

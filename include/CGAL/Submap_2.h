@@ -11,6 +11,8 @@
 #include <CGAL/Submap_2/Submap_traits_2.h>
 #include <CGAL/Submap_2/Vertex_type.h>
 
+#include <CGAL/Submap_2/curve_polygon_from_circle_segments.h>
+#include <CGAL/Submap_2/validate_curve_polygon.h>
 #include <CGAL/Submap_2/sample_arcs.h>
 #include <CGAL/Submap_2/validate_polygon.h>
 #include <CGAL/Submap_2/classify_vertices.h>
@@ -26,6 +28,7 @@
 #include <CGAL/Submap_2/check_mesh.h>
 #include <CGAL/Submap_2/build_surface_mesh.h>
 
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/GLPK_mixed_integer_program_traits.h>
 
 #include <chrono>
@@ -150,12 +153,16 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_2<K, Container>& polygon,
 
 /// \ingroup PkgSubmap2Ref
 /// Same for a face bounded by segments and circular arcs (from `IO::read_curve_polygon_WKT_text()`):
-/// its arcs are sampled by `sample_arcs()`, each arc is a marked feature, and every boundary
-/// node lies on its circle (to rounding).
+/// the true curves are checked by `validate_curve_polygon()`, the arcs are sampled by
+/// `sample_arcs()`, each arc is a marked feature, and every boundary node lies on its circle
+/// (to rounding).
+/// \throws Invalid_input for a bad face (named on its curves), Not_submappable also when the
+///         chords of the sampled arcs would cross at this size although the arcs do not.
 template <class MIPTraits = CGAL::GLPK_mixed_integer_program_traits<double>, class K>
 Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_parameters& parameters = Submap_parameters())
 {
   internal::check_parameters(parameters);
+  validate_curve_polygon(face);
   // Two treatments of the arcs, measured: uniform sampling, or the chords at template corners
   // widened to 30 degrees; the mesh with the better worst quad is kept (doc/pipeline.md).
   std::optional<Submap_result_2<K>> best;
@@ -163,6 +170,14 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
   for(double span : {0.0, 30.0}) {
     const Sampled_curve_polygon_2<K> sampled = sample_arcs(face, parameters.size, span);
     if(span > 0 && !sampled.widened) break; // the same sampling as the uniform one
+    try {
+      std::vector<std::string> ignored;
+      validate_polygon(sampled.polygon, ignored);
+    } catch(const Invalid_input& e) {
+      throw Not_submappable("at element size " + std::to_string(parameters.size) +
+                            " the chords that sample the arcs do not bound a valid polygon (" + e.what() +
+                            "); a smaller size follows the arcs more closely");
+    }
     Submap_parameters p = parameters;
     p.marked_features.insert(p.marked_features.end(), sampled.arcs.begin(), sampled.arcs.end());
     p.fixed_intervals.insert(sampled.chord_intervals.begin(), sampled.chord_intervals.end());
@@ -178,6 +193,19 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
   }
   if(!best) throw Not_submappable(first_error->what());
   return *best;
+}
+
+/// \ingroup PkgSubmap2Ref
+/// Same for a face of CGAL's Boolean set operations over circle segments
+/// (`CGAL::Gps_circle_segment_traits_2<GpsKernel>::Polygon_with_holes_2`), converted by
+/// `curve_polygon_from_circle_segments()`. The mesh is built in `K`, whose points hold the
+/// one-root coordinates of the arcs' end points rounded to `double`.
+template <class MIPTraits = CGAL::GLPK_mixed_integer_program_traits<double>,
+          class K = CGAL::Exact_predicates_inexact_constructions_kernel, class ArrTraits>
+Submap_result_2<K> submap_2(const CGAL::General_polygon_with_holes_2<CGAL::General_polygon_2<ArrTraits>>& face,
+                            const Submap_parameters& parameters = Submap_parameters())
+{
+  return submap_2<MIPTraits>(curve_polygon_from_circle_segments<K>(face), parameters);
 }
 
 /// \ingroup PkgSubmap2Ref
