@@ -32,7 +32,8 @@ namespace S2 = CGAL::Submap_2;
 
 const char* usage =
   "usage: submap INPUT.wkt --size H --output OUT.{off,obj,ply,vtk} [--report R.json] [--svg P.svg]\n"
-  "              [--classifier optimal|angle|restricted] [--eps DEG] [--vertex-type N=END|SIDE|CORNER|REVERSAL]...\n"
+  "              [--classifier optimal|angle|restricted] [--embedding auto|holes|o-grid] [--eps DEG]\n"
+  "              [--vertex-type N=END|SIDE|CORNER|REVERSAL]...\n"
   "              [--intervals N=COUNT]... [--no-templates] [--no-smooth] [--smoothing-iterations N] [--quiet]\n"
   "  N is a vertex index of the outer ring as written in the input (0-based), or RING:INDEX.\n"
   "  exit 0: mesh written; 2: bad input or usage; 3: valid input that cannot be submapped.\n";
@@ -107,6 +108,12 @@ Options parse(int argc, char** argv)
       else if(c == "angle") o.parameters.classifier = S2::Corner_classifier::ANGLE;
       else if(c == "restricted") o.parameters.classifier = S2::Corner_classifier::RESTRICTED;
       else throw Usage_error("--classifier must be optimal, angle or restricted, got '" + c + "'");
+    } else if(a == "--embedding") {
+      const std::string c = value();
+      if(c == "auto") o.parameters.embedding = S2::Embedding_choice::AUTOMATIC;
+      else if(c == "holes") o.parameters.embedding = S2::Embedding_choice::LOGICAL_HOLES;
+      else if(c == "o-grid") o.parameters.embedding = S2::Embedding_choice::O_GRID;
+      else throw Usage_error("--embedding must be auto, holes or o-grid, got '" + c + "'");
     } else if(a == "--vertex-type" || a == "--intervals") {
       const std::string v = value();
       const auto eq = v.find('=');
@@ -222,6 +229,9 @@ int main(int argc, char** argv)
       std::printf("  %zu sides, %d boundary intervals, %zu nodes, %zu quads, scaled Jacobian min %.3f mean %.3f\n",
                   r.number_of_sides, r.intervals.total_intervals, r.mesh.number_of_nodes(), r.mesh.number_of_quads(),
                   r.quality.min, r.quality.mean);
+      if(r.boundary.embedding == S2::Map_embedding::O_GRID)
+        std::printf("  O-grid, %d intervals around the hole%s\n", r.boundary.period,
+                    r.corners.alternative.empty() ? "" : (" (other embedding: " + r.corners.alternative + ")").c_str());
       std::printf("  meshed in %.3f s; wrote %s\n", r.meshing_seconds(), o.output.c_str());
     }
     return 0;

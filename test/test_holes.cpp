@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Multiply-connected faces: every stage over several loops, each hole a hole of the logical map.
+// Multiply-connected faces: every stage over several loops, each hole a hole of the logical map
+// or, for one hole, the periodic O-grid around it.
 #include "test_support.h"
+
+#include <CGAL/Submap_2/IO/read_curve_WKT.h>
 
 using namespace submap_test;
 
@@ -20,13 +23,37 @@ Polygon circle(double cx, double cy, double r, int n)
   return p;
 }
 
-S2::Submap_result_2<K> mesh(const Polygon& outer, const std::vector<Polygon>& holes, double size)
+S2::Submap_result_2<K> mesh(const Polygon& outer, const std::vector<Polygon>& holes, double size,
+                            S2::Embedding_choice embedding = S2::Embedding_choice::AUTOMATIC)
 {
   Polygon_with_holes p(outer);
   for(const auto& h : holes) p.add_hole(h);
   S2::Submap_parameters params;
   params.size = size;
+  params.embedding = embedding;
   return S2::submap_2(p, params);
+}
+
+S2::Submap_result_2<K> mesh(const Polygon_with_holes& p, double size, S2::Embedding_choice embedding)
+{
+  S2::Submap_parameters params;
+  params.size = size;
+  params.embedding = embedding;
+  return S2::submap_2(p, params);
+}
+
+// An O-grid has no seam: P columns of nodes around the hole, no two nodes at one place.
+void expect_seamless_o_grid(const S2::Submap_result_2<K>& r)
+{
+  ASSERT_EQ(r.boundary.embedding, S2::Map_embedding::O_GRID);
+  ASSERT_GE(r.boundary.period, 3);
+  std::set<std::pair<double, double>> places;
+  for(const auto& p : r.mesh.points) places.emplace(p.x(), p.y());
+  EXPECT_EQ(places.size(), r.mesh.number_of_nodes());
+  // Euler characteristic 0 (an annulus): V - E + F = 0, with E = 2F + (boundary steps) / 2.
+  std::size_t steps = 0;
+  for(const auto& loop : r.mesh.boundary_loops) steps += loop.size();
+  EXPECT_EQ(2 * r.mesh.number_of_nodes(), 2 * r.mesh.number_of_quads() + steps);
 }
 
 void expect_loops(const S2::Submap_result_2<K>& r)
@@ -35,7 +62,8 @@ void expect_loops(const S2::Submap_result_2<K>& r)
   for(std::size_t l = 0; l < r.boundary.number_of_loops(); ++l) {
     int sum = 0;
     for(std::size_t v = r.boundary.loop_begin[l]; v < r.boundary.loop_begin[l + 1]; ++v) sum += r.boundary.vertices[v].type;
-    EXPECT_EQ(sum, l == 0 ? 4 : -4) << "loop " << l;
+    const bool o_grid = r.boundary.embedding == S2::Map_embedding::O_GRID;
+    EXPECT_EQ(sum, o_grid ? 0 : l == 0 ? 4 : -4) << "loop " << l;
   }
 }
 
@@ -107,7 +135,7 @@ TEST(Holes, HoleSizesFrom5To80PercentOfThePlate)
   }
 }
 
-TEST(Holes, GearWithABoreMeshesOrSaysWhy)
+TEST(Holes, GearWithABoreIsAnOGrid)
 {
   Polygon gear; // 12 trapezoidal teeth on a disk, with a round bore
   const int teeth = 12;
@@ -118,11 +146,67 @@ TEST(Holes, GearWithABoreMeshesOrSaysWhy)
   }
   Polygon bore = circle(0, 0, 1.5, 24);
   bore.reverse_orientation();
-  try {
-    const auto r = mesh(gear, {bore}, 0.3);
+  // Its teeth turn the outer loop by 0 (two ENDs and two CORNERs each), like the bore: an O-grid
+  // (beta 42 degrees), where a map with a logical hole needs 4 more quarter turns (beta 48).
+  const auto r = mesh(gear, {bore}, 0.3);
+  expect_valid_structured_mesh(r);
+  expect_loops(r);
+  expect_seamless_o_grid(r);
+  EXPECT_NEAR(r.corners.max_deviation_deg, 42.06, 0.01);
+  EXPECT_EQ(r.corners.alternative.rfind("logical holes: beta 47.9", 0), 0u) << r.corners.alternative;
+}
+
+TEST(Holes, AnnulusIsASeamlessOGrid)
+{
+  // ring_100 (concentric circles), an eccentric annulus, and the curved annulus of two circles.
+  Polygon hole = circle(0.6, 0.3, 1.2, 24);
+  hole.reverse_orientation();
+  Polygon_with_holes eccentric(circle(0, 0, 3, 40));
+  eccentric.add_hole(hole);
+  for(const auto& [name, face, size] : std::vector<std::tuple<std::string, Polygon_with_holes, double>>{
+        {"ring_100", read_corpus("ring_100"), 0.4}, {"eccentric", eccentric, 0.3}}) {
+    SCOPED_TRACE(name);
+    const auto r = mesh(face, size, S2::Embedding_choice::AUTOMATIC);
     expect_valid_structured_mesh(r);
     expect_loops(r);
+    expect_seamless_o_grid(r);
+    EXPECT_EQ(r.corners.corners, 0);
+    for(const auto& f : r.features) EXPECT_TRUE(f.virtual_vertices.empty()); // round loops: no template corners
+    // The same face as a map with a logical hole: 8 template corners, and a worse worst quad.
+    const auto holes = mesh(face, size, S2::Embedding_choice::LOGICAL_HOLES);
+    expect_valid_structured_mesh(holes);
+    EXPECT_EQ(holes.corners.corners, 8);
+    EXPECT_GT(r.quality.min, holes.quality.min + 0.2);
+    EXPECT_EQ(r.corners.alternative.rfind("logical holes: beta 0.0 deg, sum 0.0 deg, 8 corners", 0), 0u) << r.corners.alternative;
+  }
+  S2::Curve_polygon_2<K> curved;
+  S2::IO::read_curve_polygon_WKT_text("CURVEPOLYGON (CIRCULARSTRING (4 0, -4 0, 4 0), CIRCULARSTRING (2 0, -2 0, 2 0))", curved);
+  S2::Submap_parameters params;
+  params.size = 0.4;
+  const auto r = S2::submap_2(curved, params);
+  expect_valid_structured_mesh(r);
+  expect_seamless_o_grid(r);
+  EXPECT_GT(r.quality.min, 0.95);
+}
+
+TEST(Holes, EmbeddingChosenByTheCornerObjective)
+{
+  // A square plate with a round hole: a logical hole (beta 0), not an O-grid, whose square
+  // corners would have to be SIDE or pair up as END and CORNER.
+  const auto plate = mesh(read_corpus("plate_round_hole"), 0.5, S2::Embedding_choice::AUTOMATIC);
+  EXPECT_EQ(plate.boundary.embedding, S2::Map_embedding::LOGICAL_HOLES);
+  EXPECT_NEAR(plate.corners.max_deviation_deg, 0.0, 1e-9);
+  EXPECT_EQ(plate.corners.alternative.rfind("O-grid: beta 90.0 deg", 0), 0u) << plate.corners.alternative;
+  // Forced, the O-grid meshes too: an honest alternative, scored as the report says.
+  const auto forced = mesh(read_corpus("plate_round_hole"), 0.5, S2::Embedding_choice::O_GRID);
+  expect_valid_structured_mesh(forced);
+  expect_seamless_o_grid(forced);
+  EXPECT_NEAR(forced.corners.max_deviation_deg, 90.0, 1e-9);
+  // Only a face with one hole has an O-grid.
+  try {
+    mesh(rectangle(0, 0, 10, 4, false), {rectangle(1, 1, 3, 3), rectangle(6, 1, 8, 3)}, 0.5, S2::Embedding_choice::O_GRID);
+    FAIL() << "an O-grid with two holes";
   } catch(const S2::Not_submappable& e) {
-    EXPECT_FALSE(std::string(e.what()).empty());
+    EXPECT_STREQ(e.what(), "an O-grid needs a face with exactly one hole; this one has 2");
   }
 }

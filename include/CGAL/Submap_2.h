@@ -100,13 +100,37 @@ inline void check_parameters(const Submap_parameters& p)
     throw Invalid_input("the number of smoothing iterations must not be negative");
 }
 
+// Stages 3 to 7, from the classified boundary and its features in `r`. Throws Not_submappable
+// if any stage fails or the mesh fails the self-check.
+template <class MIPTraits, class K>
+void submap_from_corners(Submap_result_2<K>& r, const Submap_parameters& parameters)
+{
+  Stage_timer time(r.seconds);
+  r.corners = time("assign_corners", [&] { return assign_corners<MIPTraits>(r.boundary, parameters); });
+  if(r.boundary.embedding == Map_embedding::O_GRID) // round loops run around the O-grid, with no corners
+    for(auto& f : r.features) if(f.whole_loop) f.virtual_vertices.clear();
+  r.number_of_sides = time("parameterize_sides", [&] { return parameterize_sides(r.boundary); });
+  r.intervals = time("assign_intervals", [&] { return assign_intervals<MIPTraits>(r.boundary, parameters); });
+  const auto nodes = time("discretize", [&] { return discretize_boundary(r.boundary); });
+  r.mesh = time("fill", [&] { return fill_interior(nodes, r.boundary.period); });
+  r.untangling = time("untangle", [&] { return untangle_mesh(r.mesh); });
+  if(parameters.smooth) r.smoothing = time("smooth", [&] { return smooth_mesh(r.mesh, parameters); });
+  r.quality = time("measure_quality", [&] { return measure_quality(r.mesh); });
+  r.check = time("check", [&] { return check_mesh(r.mesh, r.boundary); });
+  if(!r.check.valid())
+    throw Not_submappable("the structured mesh failed the self-check (" + r.check.failures() +
+                          "); the corner and interval assignment admit no valid mesh with this fill");
+}
+
 } // namespace internal
 
 /// \ingroup PkgSubmap2Ref
 /// Meshes a polygon with holes by submapping: validate, classify the vertices, match feature
 /// templates, assign corners
 /// (MIP), parameterize the sides, assign intervals (MIP), discretize the boundary, fill,
-/// smooth, measure and check. The returned mesh has passed `check_mesh()`.
+/// smooth, measure and check. The returned mesh has passed `check_mesh()`. A face with one
+/// hole whose automatic embedding is an O-grid that a later stage cannot build is meshed with a
+/// logical hole instead, with a warning.
 ///
 /// \tparam MIPTraits a model of `MixedIntegerProgramTraits`; GLPK by default.
 /// \throws Invalid_input for a bad polygon or bad parameters, Not_submappable for a valid
@@ -127,19 +151,25 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& poly
                         std::to_string(static_cast<long long>(estimate)) + " quads; the limit is 2e8");
   time("classify", [&] { classify_vertices(r.boundary, parameters); });
   r.features = time("match_features", [&] { return match_features(r.boundary, parameters, r.warnings); });
-  r.corners = time("assign_corners", [&] { return assign_corners<MIPTraits>(r.boundary, parameters); });
-  r.number_of_sides = time("parameterize_sides", [&] { return parameterize_sides(r.boundary); });
-  r.intervals = time("assign_intervals", [&] { return assign_intervals<MIPTraits>(r.boundary, parameters); });
-  const auto nodes = time("discretize", [&] { return discretize_boundary(r.boundary); });
-  r.mesh = time("fill", [&] { return fill_interior(nodes); });
-  r.untangling = time("untangle", [&] { return untangle_mesh(r.mesh); });
-  if(parameters.smooth) r.smoothing = time("smooth", [&] { return smooth_mesh(r.mesh, parameters); });
-  r.quality = time("measure_quality", [&] { return measure_quality(r.mesh); });
-  r.check = time("check", [&] { return check_mesh(r.mesh, r.boundary); });
-  if(!r.check.valid())
-    throw Not_submappable("the structured mesh failed the self-check (" + r.check.failures() +
-                          "); the corner and interval assignment admit no valid mesh with this fill");
-  return r;
+  if(parameters.embedding != Embedding_choice::AUTOMATIC || r.boundary.number_of_holes() != 1) {
+    internal::submap_from_corners<MIPTraits>(r, parameters);
+    return r;
+  }
+  // The corner objective may prefer an O-grid that a later stage cannot build (intervals fixed
+  // on its two loops that cannot match, say): then the face is meshed with a logical hole.
+  Submap_result_2<K> first = r;
+  try {
+    internal::submap_from_corners<MIPTraits>(first, parameters);
+    return first;
+  } catch(const Not_submappable& e) {
+    if(first.boundary.embedding != Map_embedding::O_GRID) throw;
+    Submap_parameters holes = parameters;
+    holes.embedding = Embedding_choice::LOGICAL_HOLES;
+    internal::submap_from_corners<MIPTraits>(r, holes);
+    r.warnings.push_back(std::string("the O-grid that the corner assignment preferred failed (") + e.what() +
+                         "); meshed with a logical hole");
+    return r;
+  }
 }
 
 /// \ingroup PkgSubmap2Ref

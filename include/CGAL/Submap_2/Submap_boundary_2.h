@@ -35,12 +35,22 @@ struct Boundary_vertex_2
   // match_features()
   long feature = -1;           ///< index of the feature it belongs to, or -1
   bool template_corner = false; ///< where a template put a virtual vertex (snapped to this vertex)
+  bool on_round_loop = false;  ///< on an arc that is its whole loop: an O-grid makes it all SIDE
 
   // assign_corners()
   int type = 0;                ///< the final alpha
 
   Vertex_type vertex_type() const { return vertex_type_from_alpha(type); }
 };
+
+/// \ingroup PkgSubmap2Ref
+/// How the loops of a face with holes sit in the logical (i,k) space (Eq. 9's sum split per
+/// loop). `LOGICAL_HOLES`: each hole is a hole of the map, the outer loop turns by 4 quarter
+/// turns and each hole by -4. `O_GRID` (one hole): i is periodic around the hole, the outer
+/// loop and the hole each turn by 0, and the mesh has no seam (the paper's Fig. 7d).
+enum class Map_embedding { LOGICAL_HOLES, O_GRID };
+
+inline const char* embedding_name(Map_embedding e) { return e == Map_embedding::O_GRID ? "O-grid" : "logical holes"; }
 
 /// \ingroup PkgSubmap2Ref
 /// The boundary edge that leaves vertex `v` of the same index.
@@ -70,6 +80,11 @@ struct Submap_boundary_2
   /// assign_intervals(): the (i,k) of every loop's first vertex; (0,0) for the outer loop, the
   /// logical placement of each hole.
   std::vector<std::array<int, 2>> loop_origin;
+  /// assign_corners(): the embedding of the loops.
+  Map_embedding embedding = Map_embedding::LOGICAL_HOLES;
+  /// assign_intervals(): for an O-grid, the number of intervals once around the hole (i is
+  /// taken modulo it); 0 for a planar map.
+  int period = 0;
 
   std::size_t number_of_loops() const { return loop_begin.size() - 1; }
   std::size_t number_of_holes() const { return number_of_loops() - 1; }
@@ -97,9 +112,12 @@ struct Submap_boundary_2
   }
   /// Sum of the vertex types that the face needs: 4 - 4g (Eq. 9).
   int required_type_sum() const { return 4 - 4 * static_cast<int>(number_of_holes()); }
-  /// How Eq. 9's sum splits between the loops: each hole is a hole of the logical map, so the
-  /// outer loop turns by 4 quarter turns and each hole by -4.
-  int required_loop_sum(std::size_t l) const { return l == 0 ? 4 : -4; }
+  /// How Eq. 9's sum splits between the loops, by `embedding`.
+  int required_loop_sum(std::size_t l) const
+  {
+    if(embedding == Map_embedding::O_GRID && l <= 1) return 0;
+    return l == 0 ? 4 : -4;
+  }
 };
 
 } // namespace Submap_2

@@ -23,6 +23,14 @@ enum class Corner_classifier {
   RESTRICTED  ///< the same MIP with every type within one of Eq. 1 (Ruiz-Girones et al.)
 };
 
+/// \ingroup PkgSubmap2Ref
+/// Which embedding of the loops (`Map_embedding`) the corner assignment may use.
+enum class Embedding_choice {
+  AUTOMATIC,     ///< a face with one hole: the better of both by the corner objective
+  LOGICAL_HOLES, ///< every hole a hole of the map
+  O_GRID         ///< one hole, i periodic around it (refused for any other number of holes)
+};
+
 /// A boundary vertex or edge named by its ring (0 = outer boundary, h = hole h) and its index
 /// in that ring as given in the input (the closing duplicate of WKT not counted).
 using Loop_index = std::pair<std::size_t, std::size_t>;
@@ -36,6 +44,7 @@ struct Submap_parameters
   /// END, one of at least `360 - eps_deg` cannot be SIDE either.
   double eps_deg = 10.0;
   Corner_classifier classifier = Corner_classifier::OPTIMAL;
+  Embedding_choice embedding = Embedding_choice::AUTOMATIC;
   /// Recognise fillets, rounds and chamfers by the built-in templates (match_features.h).
   bool use_templates = true;
   /// Features marked by hand, treated as arcs whether or not a template finds them.

@@ -10,6 +10,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,11 @@ struct Corner_assignment_report
   int solver_calls = 0;
   double max_deviation_deg = 0;   ///< beta: the largest |theta - (180 - 90 alpha)|
   double sum_deviation_deg = 0;
+  std::string embedding = "logical holes"; ///< the chosen `Map_embedding`
+  /// Faces with one hole: how the other embedding did ("O-grid: beta 90 deg, sum 360 deg, 4
+  /// corners", or why it is infeasible); empty otherwise.
+  std::string alternative;
+  int corners = 0;                ///< vertices that are not SIDE
 };
 
 /// Deviation of the angle `theta` from the ideal angle of type `alpha`.
@@ -243,25 +250,12 @@ void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
   report.status = "optimal, ties broken by edge directions";
 }
 
-} // namespace internal
-
-/// \ingroup PkgSubmap2Stages
-/// Decides the type of every vertex (`Boundary_vertex_2::type`) with the classifier of
-/// `parameters`:
-/// - `OPTIMAL`: minimise beta, the largest angle deviation, over the admissible types of
-///   `classify_vertices()`, subject to sum of types = 4 - 4g, split as 4 on the outer loop and
-///   -4 on each hole (each hole a hole of the logical map); among the optimal assignments, the
-///   one with the smallest sum of deviations (solved by `MIPTraits`).
-/// - `RESTRICTED`: the same program with every type within one of its angle-based type.
-/// - `ANGLE`: the angle-based types as they are.
-///
-/// \tparam MIPTraits a model of `MixedIntegerProgramTraits`, e.g.
-///         `CGAL::GLPK_mixed_integer_program_traits<double>`.
-/// \throws Not_submappable when no admissible assignment sums to 4 - 4g, saying which bound fails.
+// The corner assignment for the embedding already set in `boundary`.
 template <class MIPTraits, class K>
-Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters)
+Corner_assignment_report assign_corners_in(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters)
 {
   Corner_assignment_report report;
+  report.embedding = embedding_name(boundary.embedding);
   report.classifier = internal::classifier_name(parameters.classifier);
   const std::size_t n = boundary.vertices.size();
   const int target = boundary.required_type_sum();
@@ -285,7 +279,9 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Su
     for(std::size_t i = boundary.loop_begin[l]; i < boundary.loop_begin[l + 1]; ++i) { sum_lo += lo[i]; sum_hi += hi[i]; }
     const int loop_target = boundary.required_loop_sum(l);
     const bool holes = boundary.number_of_holes() > 0;
+    const bool o_grid = boundary.embedding == Map_embedding::O_GRID && l <= 1;
     const std::string need = !holes ? "a face with 0 hole(s) needs 4"
+                           : o_grid ? "a loop of an O-grid needs 0"
                            : l == 0 ? "the outer boundary of a map with holes needs 4" : "a hole of the map needs -4";
     const std::string where = !holes ? "" : l == 0 ? "outer boundary: " : "hole " + std::to_string(l) + ": ";
     if(parameters.classifier == Corner_classifier::ANGLE) {
@@ -321,11 +317,97 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Su
     const double dev = angle_deviation_deg(v.effective_angle_deg, v.type);
     report.max_deviation_deg = std::max(report.max_deviation_deg, dev);
     report.sum_deviation_deg += dev;
+    report.corners += v.type != 0;
   }
   if(sum != target)
     throw Not_submappable("corner assignment: the solver returned types that sum to " + std::to_string(sum) + ", but the face needs " +
                           std::to_string(target));
   return report;
+}
+
+// The O-grid version of a boundary: an arc that is a whole loop (a round hole, a disk's rim)
+// runs around the periodic direction, so its template corners go and it is all SIDE.
+template <class K>
+Submap_boundary_2<K> as_o_grid(Submap_boundary_2<K> b)
+{
+  b.embedding = Map_embedding::O_GRID;
+  for(auto& v : b.vertices)
+    if(v.on_round_loop && !v.user_fixed) {
+      v.template_corner = false;
+      v.effective_angle_deg = 180.0;
+      v.angle_type = v.min_type = v.max_type = 0;
+    }
+  return b;
+}
+
+inline std::string describe(const Corner_assignment_report& r)
+{
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(1);
+  s << r.embedding << ": beta " << r.max_deviation_deg << " deg, sum " << r.sum_deviation_deg << " deg, " << r.corners
+    << " corners";
+  return s.str();
+}
+
+} // namespace internal
+
+/// \ingroup PkgSubmap2Stages
+/// Decides the type of every vertex (`Boundary_vertex_2::type`) with the classifier of
+/// `parameters`:
+/// - `OPTIMAL`: minimise beta, the largest angle deviation, over the admissible types of
+///   `classify_vertices()`, subject to sum of types = 4 - 4g split over the loops by the
+///   embedding; among the optimal assignments, the one with the smallest sum of deviations
+///   (solved by `MIPTraits`).
+/// - `RESTRICTED`: the same program with every type within one of its angle-based type.
+/// - `ANGLE`: the angle-based types as they are.
+///
+/// With `parameters.embedding` automatic, a face with one hole is solved in both embeddings
+/// (`Map_embedding`): logical holes (outer
+/// 4, hole -4) and the O-grid (both 0, whole-loop arcs all SIDE). The smaller beta wins, then
+/// the smaller sum of deviations, then fewer non-SIDE vertices (fewer singular points in the
+/// mesh), then the O-grid, which has no corners to place. `boundary.embedding` says which.
+///
+/// \tparam MIPTraits a model of `MixedIntegerProgramTraits`, e.g.
+///         `CGAL::GLPK_mixed_integer_program_traits<double>`.
+/// \throws Not_submappable when no admissible assignment sums to 4 - 4g in any embedding, with
+///         the reason of the logical-holes embedding (and the O-grid's, for one hole).
+template <class MIPTraits, class K>
+Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters)
+{
+  boundary.embedding = Map_embedding::LOGICAL_HOLES;
+  const Embedding_choice choice = parameters.embedding;
+  if(choice == Embedding_choice::O_GRID && boundary.number_of_holes() != 1)
+    throw Not_submappable("an O-grid needs a face with exactly one hole; this one has " +
+                          std::to_string(boundary.number_of_holes()));
+  if(choice == Embedding_choice::O_GRID) {
+    boundary = internal::as_o_grid(std::move(boundary));
+    return internal::assign_corners_in<MIPTraits>(boundary, parameters);
+  }
+  if(boundary.number_of_holes() != 1 || choice == Embedding_choice::LOGICAL_HOLES)
+    return internal::assign_corners_in<MIPTraits>(boundary, parameters);
+  std::optional<Corner_assignment_report> holes, o_grid;
+  std::string holes_error, o_grid_error;
+  Submap_boundary_2<K> grid = internal::as_o_grid(boundary);
+  try { holes = internal::assign_corners_in<MIPTraits>(boundary, parameters); }
+  catch(const Not_submappable& e) { holes_error = e.what(); }
+  try { o_grid = internal::assign_corners_in<MIPTraits>(grid, parameters); }
+  catch(const Not_submappable& e) { o_grid_error = e.what(); }
+  if(!holes && !o_grid)
+    throw Not_submappable(holes_error + "; as an O-grid: " + o_grid_error);
+  const auto tol = [](double a) { return 1e-9 * (1 + std::abs(a)); };
+  const auto better = [&](const Corner_assignment_report& g, const Corner_assignment_report& h) {
+    if(std::abs(g.max_deviation_deg - h.max_deviation_deg) > tol(h.max_deviation_deg)) return g.max_deviation_deg < h.max_deviation_deg;
+    if(std::abs(g.sum_deviation_deg - h.sum_deviation_deg) > tol(h.sum_deviation_deg)) return g.sum_deviation_deg < h.sum_deviation_deg;
+    return g.corners <= h.corners;
+  };
+  if(o_grid && (!holes || better(*o_grid, *holes))) {
+    boundary = std::move(grid);
+    o_grid->alternative = holes ? internal::describe(*holes) : "logical holes: " + holes_error;
+    return *o_grid;
+  }
+  holes->alternative = o_grid ? internal::describe(*o_grid) : "O-grid: " + o_grid_error;
+  return *holes;
 }
 
 } // namespace Submap_2

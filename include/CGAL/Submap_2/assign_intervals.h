@@ -32,13 +32,18 @@ struct Interval_assignment_report
 
 namespace internal {
 
-// "coordinate `axis` of vertex a minus that of vertex b >= 1", as coefficients on the edges.
+// "coordinate `axis` of vertex a minus that of vertex b, plus `periods` times the period of an
+// O-grid, >= 1", as coefficients on the edges (and the period).
 struct Separation
 {
   std::size_t a, b;
   int axis;
-  bool operator==(const Separation& o) const { return a == o.a && b == o.b && axis == o.axis; }
+  int periods = 0;
+  bool operator==(const Separation& o) const { return a == o.a && b == o.b && axis == o.axis && periods == o.periods; }
 };
+
+// Floor division, for positions modulo the period.
+inline int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 template <class K>
 std::vector<std::array<int, 2>> logical_coordinates(const Submap_boundary_2<K>& boundary)
@@ -58,10 +63,13 @@ std::vector<std::array<int, 2>> logical_coordinates(const Submap_boundary_2<K>& 
 
 // The logical polygon must not overlap itself where the physical one does not. For every edge
 // e and vertex v (of any loop) with v strictly inside e's logical range and physically on the
-// face side of e, v must be at least one interval into the face from e. Returns the violated
+// face side of e, v must be at least one interval into the face from e. In an O-grid (period
+// P > 0) i is taken modulo P: against an i edge every copy of v counts, against a k edge the
+// nearest. The source of e is e's own vertex, its target `next(e)`. Returns the violated
 // separations.
 template <class K>
-std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, const std::vector<std::array<int, 2>>& ik)
+std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, const std::vector<std::array<int, 2>>& ik,
+                                      int period)
 {
   std::vector<Separation> found;
   for(std::size_t e = 0; e < boundary.edges.size(); ++e) {
@@ -71,14 +79,29 @@ std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, cons
     const int across = 1 - along;
     const auto inward = logical_step(turn(dir, 1)); // the face is on the left
     const int sign = inward[across];
-    const int lo = std::min(ik[e][along], ik[t][along]), hi = std::max(ik[e][along], ik[t][along]);
+    // In an O-grid the loop's last edge ends one period on from its first vertex.
+    const int t_along = ik[t][along] + (period > 0 && along == 0 && t == boundary.loop_begin[boundary.loop_of(e)] && boundary.loop_of(e) <= 1
+                                          ? (boundary.loop_of(e) == 0 ? period : -period) : 0);
+    const int lo = std::min(ik[e][along], t_along), hi = std::max(ik[e][along], t_along);
     for(std::size_t v = 0; v < boundary.vertices.size(); ++v) {
-      if(v == e || v == t || ik[v][along] <= lo || ik[v][along] >= hi) continue;
-      if(sign * (ik[v][across] - ik[e][across]) >= 1) continue;
+      if(v == e || v == t) continue;
       if(CGAL::orientation(boundary.vertices[e].point, boundary.vertices[t].point, boundary.vertices[v].point) !=
          CGAL::LEFT_TURN)
         continue;
-      found.push_back(sign > 0 ? Separation{v, e, across} : Separation{e, v, across});
+      std::vector<int> shifts{0};
+      if(period > 0 && along == 0) { // every copy of v inside the range
+        shifts.clear();
+        for(int m = floor_div(lo - ik[v][0], period); ik[v][0] + m * period < hi; ++m) shifts.push_back(m);
+      } else if(period > 0) { // the copy of v nearest to e, across it
+        shifts = {-floor_div(sign * (ik[v][0] - ik[e][0]) + period / 2, period) * sign};
+      }
+      for(int m : shifts) {
+        const int v_along = ik[v][along] + (along == 0 ? m * period : 0);
+        const int v_across = ik[v][across] + (across == 0 ? m * period : 0);
+        if(v_along <= lo || v_along >= hi || sign * (v_across - ik[e][across]) >= 1) continue;
+        const int periods = across == 0 ? m : 0;
+        found.push_back(sign > 0 ? Separation{v, e, across, periods} : Separation{e, v, across, -periods});
+      }
     }
   }
   return found;
@@ -89,7 +112,7 @@ std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, cons
 // (logical coordinates walked with the goals), applied to the hole. Feeds a weak placement
 // objective; the separations, not this, keep the holes inside.
 template <class K>
-std::vector<std::array<double, 2>> estimate_origins(const Submap_boundary_2<K>& b)
+std::vector<std::array<double, 2>> estimate_origins(const Submap_boundary_2<K>& b, double size)
 {
   std::vector<std::array<double, 2>> estimate(b.number_of_loops(), {{0, 0}});
   if(b.number_of_loops() < 2) return estimate;
@@ -105,6 +128,30 @@ std::vector<std::array<double, 2>> estimate_origins(const Submap_boundary_2<K>& 
     for(int a = 0; a < 2; ++a) { si[a] += walk[a]; sxi[a] += x * walk[a]; syi[a] += y * walk[a]; }
     const auto step = logical_step(b.edges[v].direction);
     for(int a = 0; a < 2; ++a) walk[a] += step[a] * b.edges[v].goal;
+  }
+  if(b.embedding == Map_embedding::O_GRID) {
+    // Polar: the hole's first vertex sits across from the outer vertex nearest to it in angle
+    // around the hole, its distance in sizes further in k. Its i is a fraction of the period
+    // (the walk with the goals does not know the period the program will choose).
+    double cx = 0, cy = 0;
+    const std::size_t h = b.loop_begin[1], nh = b.loop_begin[2] - h;
+    for(std::size_t v = h; v < h + nh; ++v) { cx += CGAL::to_double(b.vertices[v].point.x()) / nh; cy += CGAL::to_double(b.vertices[v].point.y()) / nh; }
+    const auto angle = [&](std::size_t v) { return std::atan2(CGAL::to_double(b.vertices[v].point.y()) - cy, CGAL::to_double(b.vertices[v].point.x()) - cx); };
+    std::array<double, 2> at{{0, 0}};
+    double gap = 1e300;
+    walk = {{0, 0}};
+    for(std::size_t v = 0; v < m; ++v) {
+      const double d = std::abs(std::remainder(angle(v) - angle(h), 2 * CGAL_PI));
+      if(d < gap) {
+        gap = d;
+        at = walk;
+        at[1] += std::sqrt(CGAL::to_double(CGAL::squared_distance(b.vertices[v].point, b.vertices[h].point))) / size;
+      }
+      const auto step = logical_step(b.edges[v].direction);
+      for(int a = 0; a < 2; ++a) walk[a] += step[a] * b.edges[v].goal;
+    }
+    estimate[1] = {{walk[0] > 0 ? at[0] / walk[0] : 0.0, at[1]}};
+    return estimate;
   }
   const double det = sxx * syy - sxy * sxy;
   if(!(std::abs(det) > 0)) return estimate;
@@ -173,11 +220,15 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
     objective->add_coefficient(up2, 1.0 / g);
     objective->add_coefficient(down, 1.0 / g);
   }
+  // An O-grid's outer loop goes once round the period P in +i, its hole once in -i.
+  const bool o_grid = boundary.embedding == Map_embedding::O_GRID;
+  Variable* period = o_grid ? program.create_variable(Variable::INTEGER, 3, 1e8, "period") : nullptr;
   for(std::size_t l = 0; l < boundary.number_of_loops(); ++l)
     for(int axis = 0; axis < 2; ++axis) {
       auto* closure = program.create_constraint(0, 0);
       for(std::size_t e = boundary.loop_begin[l]; e < boundary.loop_begin[l + 1]; ++e)
         if(const int s = logical_step(boundary.edges[e].direction)[axis]) closure->add_coefficient(x[e], s);
+      if(o_grid && axis == 0 && l <= 1) closure->add_coefficient(period, l == 0 ? -1.0 : 1.0);
     }
   // The placement of each hole: integer origins, pulled (weakly) toward the least-squares
   // estimate from the geometry so that the mesh is not sheared.
@@ -187,10 +238,12 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
       origin[l][axis] = program.create_variable(Variable::INTEGER, -1e8, 1e8, "origin" + std::to_string(l) + "_" + std::to_string(axis));
       if(!minimise) continue;
       Variable* gap = program.create_variable(Variable::CONTINUOUS, 0, Variable::infinity());
+      const bool of_period = o_grid && l == 1 && axis == 0; // the estimate is a fraction of the period
       for(double sign : {1.0, -1.0}) { // gap >= |origin - estimate|
-        auto* row = program.create_constraint(-sign * estimate[l][axis], Variable::infinity());
+        auto* row = program.create_constraint(of_period ? 0.0 : -sign * estimate[l][axis], Variable::infinity());
         row->add_coefficient(gap, 1.0);
         row->add_coefficient(origin[l][axis], -sign);
+        if(of_period) row->add_coefficient(period, sign * estimate[l][axis]);
       }
       objective->add_coefficient(gap, 1e-3);
     }
@@ -205,11 +258,13 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
     }
     for(const auto& [e, value] : coefficient)
       if(value != 0) c->add_coefficient(x[e], value);
+    if(s.periods != 0) c->add_coefficient(period, s.periods);
   }
   std::string message;
   ++report.solver_calls;
   if(!solve_program(program, report.seconds, message)) return false;
   for(std::size_t e = 0; e < n; ++e) boundary.edges[e].intervals = integer_value(x[e]);
+  boundary.period = o_grid ? integer_value(period) : 0;
   boundary.loop_origin.assign(boundary.number_of_loops(), {{0, 0}});
   for(std::size_t l = 1; l < boundary.number_of_loops(); ++l)
     for(int axis = 0; axis < 2; ++axis) boundary.loop_origin[l][axis] = integer_value(origin[l][axis]);
@@ -285,7 +340,7 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
                           std::to_string(where.second));
   }
 
-  const auto estimate = internal::estimate_origins(boundary);
+  const auto estimate = internal::estimate_origins(boundary, parameters.size);
   std::vector<internal::Separation> separations;
   for(report.rounds = 1; report.rounds <= parameters.max_embedding_rounds; ++report.rounds) {
     const double z = internal::smallest_feasible_deviation<MIPTraits>(boundary, separations, estimate, report);
@@ -296,7 +351,7 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
                             "match" + std::string(separations.empty() ? "" : " without the logical polygon overlapping itself") +
                             (parameters.fixed_intervals.empty() ? "" : " with the fixed intervals"));
     const auto ik = internal::logical_coordinates(boundary);
-    const auto overlaps = internal::find_overlaps(boundary, ik);
+    const auto overlaps = internal::find_overlaps(boundary, ik, boundary.period);
     if(overlaps.empty()) {
       for(std::size_t e = 0; e < n; ++e) boundary.edges[e].logical_source = ik[e];
       report.status = "optimal";

@@ -21,15 +21,33 @@ namespace internal {
 // The logical region as lattice cells. Boundary steps are counted per lattice edge and
 // direction, so a slit (a REVERSAL, where the region touches itself) is an edge walked both
 // ways, with the face on both sides.
+// In an O-grid (`periodic`) i is taken modulo `width`, the period, and min_i is 0.
 struct Logical_lattice
 {
   int min_i = INT_MAX, min_k = INT_MAX, width = 0, height = 0;
+  bool periodic = false;
   std::vector<std::uint8_t> h_plus, h_minus, v_plus, v_minus, inside;
 
-  std::size_t cell(int i, int k) const { return std::size_t(k) * width + i; }
-  std::size_t h_edge(int i, int k) const { return std::size_t(k) * width + i; }        // (i,k)-(i+1,k)
-  std::size_t v_edge(int i, int k) const { return std::size_t(k) * (width + 1) + i; }  // (i,k)-(i,k+1)
-  bool in(int i, int k) const { return i >= 0 && k >= 0 && i < width && k < height && inside[cell(i, k)]; }
+  int wrap(int i) const { return periodic ? ((i % width) + width) % width : i; }
+  std::size_t cell(int i, int k) const { return std::size_t(k) * width + wrap(i); }
+  std::size_t h_edge(int i, int k) const { return std::size_t(k) * width + wrap(i); }        // (i,k)-(i+1,k)
+  std::size_t v_edge(int i, int k) const { return std::size_t(k) * (width + 1) + wrap(i); }  // (i,k)-(i,k+1)
+  bool in(int i, int k) const
+  {
+    i = wrap(i);
+    return i >= 0 && k >= 0 && i < width && k < height && inside[cell(i, k)];
+  }
+  // Lattice coordinates of a node's logical position.
+  std::array<int, 2> local(const std::array<int, 2>& ik) const { return {{wrap(ik[0] - min_i), ik[1] - min_k}}; }
+  // The unit step between two consecutive boundary nodes, (0, 0) if they are not one apart.
+  std::array<int, 2> step(const std::array<int, 2>& from, const std::array<int, 2>& to) const
+  {
+    int di = to[0] - from[0];
+    if(periodic) di = ((di + 1) % width + width) % width - 1;
+    const int dk = to[1] - from[1];
+    if(std::abs(di) + std::abs(dk) != 1) return {{0, 0}};
+    return {{di, dk}};
+  }
   bool h_boundary(int i, int k) const { return h_plus[h_edge(i, k)] || h_minus[h_edge(i, k)]; }
   bool v_boundary(int i, int k) const { return v_plus[v_edge(i, k)] || v_minus[v_edge(i, k)]; }
 };
@@ -40,10 +58,10 @@ inline Not_submappable overlap_error(int i, int k)
                          ", " + std::to_string(k) + "); the interval assignment found no embedding");
 }
 
-// Direction (0..3, as Logical_direction) of the unit step between two boundary nodes.
-inline int step_direction(const std::array<int, 2>& from, const std::array<int, 2>& to)
+// Direction (0..3, as Logical_direction) of a unit step.
+inline int step_direction(const std::array<int, 2>& step)
 {
-  return to[0] > from[0] ? 0 : to[1] > from[1] ? 1 : to[0] < from[0] ? 2 : 3;
+  return step[0] > 0 ? 0 : step[1] > 0 ? 1 : step[0] < 0 ? 2 : 3;
 }
 
 // Cell to the left of a unit step from lattice point (i,k) in direction d, and the corner
@@ -59,7 +77,7 @@ inline std::array<int, 3> left_cell(int i, int k, int d)
 }
 
 template <class K>
-Logical_lattice rasterize(const std::vector<std::vector<Boundary_node_2<K>>>& loops)
+Logical_lattice rasterize(const std::vector<std::vector<Boundary_node_2<K>>>& loops, int period)
 {
   Logical_lattice L;
   int max_i = INT_MIN, max_k = INT_MIN;
@@ -70,6 +88,7 @@ Logical_lattice rasterize(const std::vector<std::vector<Boundary_node_2<K>>>& lo
     }
   L.width = max_i - L.min_i;
   L.height = max_k - L.min_k;
+  if(period > 0) { L.periodic = true; L.min_i = 0; L.width = period; }
   if(double(L.width + 1) * double(L.height + 1) > 4e8)
     throw Not_submappable("interior fill: the logical region spans " + std::to_string(L.width) + " x " +
                           std::to_string(L.height) + " intervals, more than this build meshes; use a larger size");
@@ -79,21 +98,20 @@ Logical_lattice rasterize(const std::vector<std::vector<Boundary_node_2<K>>>& lo
   L.v_minus = L.v_plus;
   for(const auto& loop : loops)
     for(std::size_t s = 0; s < loop.size(); ++s) {
-      const int i = loop[s].logical[0] - L.min_i, k = loop[s].logical[1] - L.min_k;
-      const auto& to = loop[(s + 1) % loop.size()].logical;
-      const int di = to[0] - L.min_i - i, dk = to[1] - L.min_k - k;
-      if(std::abs(di) + std::abs(dk) != 1) throw overlap_error(i + L.min_i, k + L.min_k);
+      const auto [i, k] = L.local(loop[s].logical);
+      const auto [di, dk] = L.step(loop[s].logical, loop[(s + 1) % loop.size()].logical);
+      if(std::abs(di) + std::abs(dk) != 1) throw overlap_error(loop[s].logical[0], loop[s].logical[1]);
       std::uint8_t* count = di == 1 ? &L.h_plus[L.h_edge(i, k)] : di == -1 ? &L.h_minus[L.h_edge(i - 1, k)]
                           : dk == 1 ? &L.v_plus[L.v_edge(i, k)] : &L.v_minus[L.v_edge(i, k - 1)];
-      if(++*count > 1) throw overlap_error(i + L.min_i, k + L.min_k); // an edge walked twice the same way
+      if(++*count > 1) throw overlap_error(loop[s].logical[0], loop[s].logical[1]); // an edge walked twice the same way
     }
-  // Winding number of every cell, from the vertical steps left of it.
+  // Winding number of every cell, from the horizontal steps below it (k is never periodic).
   L.inside.assign(std::size_t(L.width) * L.height, 0);
-  for(int k = 0; k < L.height; ++k) {
+  for(int i = 0; i < L.width; ++i) {
     int w = 0;
-    for(int i = 0; i <= L.width; ++i) {
-      w += L.v_minus[L.v_edge(i, k)] - L.v_plus[L.v_edge(i, k)];
-      if(i == L.width) { if(w != 0) throw overlap_error(i + L.min_i, k + L.min_k); break; }
+    for(int k = 0; k <= L.height; ++k) {
+      w += L.h_plus[L.h_edge(i, k)] - L.h_minus[L.h_edge(i, k)];
+      if(k == L.height) { if(w != 0) throw overlap_error(i + L.min_i, k + L.min_k); break; }
       if(w != 0 && w != 1) throw overlap_error(i + L.min_i, k + L.min_k);
       L.inside[L.cell(i, k)] = static_cast<std::uint8_t>(w);
     }
@@ -101,13 +119,14 @@ Logical_lattice rasterize(const std::vector<std::vector<Boundary_node_2<K>>>& lo
   // Every step has the face on its left, and on its right only where it is walked both ways.
   for(const auto& loop : loops)
     for(std::size_t s = 0; s < loop.size(); ++s) {
-      const int i = loop[s].logical[0] - L.min_i, k = loop[s].logical[1] - L.min_k;
-      const int d = step_direction(loop[s].logical, loop[(s + 1) % loop.size()].logical);
-      const auto step = logical_step(Logical_direction(d));
+      const auto [i, k] = L.local(loop[s].logical);
+      const auto step = L.step(loop[s].logical, loop[(s + 1) % loop.size()].logical);
+      const int d = step_direction(step);
       const auto left = left_cell(i, k, d), right = left_cell(i + step[0], k + step[1], (d + 2) % 4);
       const std::size_t e = d == 0 ? L.h_edge(i, k) : d == 2 ? L.h_edge(i - 1, k) : d == 1 ? L.v_edge(i, k) : L.v_edge(i, k - 1);
       const bool both_ways = d % 2 == 0 ? L.h_plus[e] && L.h_minus[e] : L.v_plus[e] && L.v_minus[e];
-      if(!L.in(left[0], left[1]) || L.in(right[0], right[1]) != both_ways) throw overlap_error(i + L.min_i, k + L.min_k);
+      if(!L.in(left[0], left[1]) || L.in(right[0], right[1]) != both_ways)
+        throw overlap_error(loop[s].logical[0], loop[s].logical[1]);
     }
   return L;
 }
@@ -122,15 +141,18 @@ Logical_lattice rasterize(const std::vector<std::vector<Boundary_node_2<K>>>& lo
 /// Boundary nodes take the positions of the boundary discretization; interior nodes are
 /// interpolated along their logical row and column, between the boundary nodes that the row
 /// and the column reach first, each weighted by the inverse square of its span (exact for
-/// affine maps, and a transfinite-like blend elsewhere).
+/// affine maps, and a transfinite-like blend elsewhere). With `period` > 0 (an O-grid) i is
+/// periodic: the cells of the last column are glued to those of the first, so the mesh has no
+/// seam, and interior nodes are interpolated along their column only (a row may run round the
+/// hole without meeting the boundary).
 ///
 /// \throws Not_submappable if the logical polygon overlaps itself.
 template <class K>
-Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>& loops)
+Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>& loops, int period = 0)
 {
   using FT = typename K::FT;
   using Point = typename K::Point_2;
-  const internal::Logical_lattice L = internal::rasterize(loops);
+  const internal::Logical_lattice L = internal::rasterize(loops, period);
   const int W = L.width, H = L.height;
   Quad_mesh_2<K> mesh;
 
@@ -143,13 +165,14 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
   mesh.logical.reserve(cells + steps);
   full.reserve(cells + steps);
   mesh.quads.reserve(cells);
+  const int last_i = L.periodic ? W - 1 : W; // lattice points per row: a period, or W + 1
   for(int k = 0; k <= H; ++k)
-    for(int i = 0; i <= W; ++i) {
+    for(int i = 0; i <= last_i; ++i) {
       const std::array<std::array<int, 2>, 4> cells{{{i, k}, {i - 1, k}, {i - 1, k - 1}, {i, k - 1}}};
       const bool in[4] = {L.in(i, k), L.in(i - 1, k), L.in(i - 1, k - 1), L.in(i, k - 1)};
       if(!(in[0] || in[1] || in[2] || in[3])) continue;
-      const bool edge_free[4] = {k < H && !L.v_boundary(i, k), i > 0 && !L.h_boundary(i - 1, k),
-                                 k > 0 && !L.v_boundary(i, k - 1), i < W && !L.h_boundary(i, k)};
+      const bool edge_free[4] = {k < H && !L.v_boundary(i, k), (L.periodic || i > 0) && !L.h_boundary(i - 1, k),
+                                 k > 0 && !L.v_boundary(i, k - 1), (L.periodic || i < W) && !L.h_boundary(i, k)};
       bool glue[4];
       for(int c = 0; c < 4; ++c) glue[c] = in[c] && in[(c + 1) % 4] && edge_free[c];
       const auto new_node = [&](bool interior) {
@@ -201,8 +224,8 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
     std::vector<std::uint32_t> ids;
     std::uint32_t expected = 0;
     for(std::size_t s = 0; s < loop.size(); ++s) {
-      const int i = loop[s].logical[0] - L.min_i, k = loop[s].logical[1] - L.min_k;
-      const int d = internal::step_direction(loop[s].logical, loop[(s + 1) % loop.size()].logical);
+      const auto [i, k] = L.local(loop[s].logical);
+      const int d = internal::step_direction(L.step(loop[s].logical, loop[(s + 1) % loop.size()].logical));
       const auto left = internal::left_cell(i, k, d);
       const auto& cell_corners = corner[L.cell(left[0], left[1])];
       const std::uint32_t n = cell_corners[left[2]];
@@ -240,16 +263,19 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
     hit[n][d] = hit[m][d];
     dist[n][d] = dist[m][d] + 1;
   };
-  for(std::size_t n = 0; n < n_nodes; ++n) { propagate(n, 2); propagate(n, 3); }
-  for(std::size_t n = n_nodes; n-- > 0;) { propagate(n, 0); propagate(n, 1); }
+  const bool rows = !L.periodic;
+  for(std::size_t n = 0; n < n_nodes; ++n) { if(rows) propagate(n, 2); propagate(n, 3); }
+  for(std::size_t n = n_nodes; n-- > 0;) { if(rows) propagate(n, 0); propagate(n, 1); }
   for(std::size_t n = 0; n < n_nodes; ++n) {
     if(mesh.on_boundary[n]) continue;
-    const Point& a = mesh.points[hit[n][2]]; const Point& b = mesh.points[hit[n][0]]; // row ends (-i, +i)
     const Point& c = mesh.points[hit[n][3]]; const Point& d = mesh.points[hit[n][1]]; // column ends
-    const FT da = dist[n][2], db = dist[n][0], dc = dist[n][3], dd = dist[n][1];
+    const FT dc = dist[n][3], dd = dist[n][1];
+    const FT cx = (dd * c.x() + dc * d.x()) / (dc + dd), cy = (dd * c.y() + dc * d.y()) / (dc + dd);
+    if(!rows) { mesh.points[n] = Point(cx, cy); continue; }
+    const Point& a = mesh.points[hit[n][2]]; const Point& b = mesh.points[hit[n][0]]; // row ends (-i, +i)
+    const FT da = dist[n][2], db = dist[n][0];
     const FT wr = FT(1) / ((da + db) * (da + db)), wc = FT(1) / ((dc + dd) * (dc + dd));
     const FT rx = (db * a.x() + da * b.x()) / (da + db), ry = (db * a.y() + da * b.y()) / (da + db);
-    const FT cx = (dd * c.x() + dc * d.x()) / (dc + dd), cy = (dd * c.y() + dc * d.y()) / (dc + dd);
     mesh.points[n] = Point((wr * rx + wc * cx) / (wr + wc), (wr * ry + wc * cy) / (wr + wc));
   }
   return mesh;

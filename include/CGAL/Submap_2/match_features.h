@@ -201,7 +201,8 @@ struct Chamfer_template
 ///   a degenerate quad. Those vertices see the angle 180 - T/k (90 for a round: END; 270 for a
 ///   fillet: CORNER), with the admissible types of Eqs. 6-8 for it; the other chain vertices are
 ///   SIDE. The corner program still decides: the templates only restrict it.
-/// - a chamfer keeps its two vertices and their angles, each restricted to END or SIDE: an END
+/// - a chamfer keeps its two vertices and their angles, each restricted to END or SIDE (CORNER
+///   or SIDE where the chamfer cuts a reflex corner): an END
 ///   in the middle of a straight chamfer (the paper's Fig. 5e) would again be a 180-degree corner.
 ///   Its angle-based types (for the angle-only classifier) are END at the sharper vertex, SIDE
 ///   at the other.
@@ -220,15 +221,18 @@ bool apply_feature(Submap_boundary_2<K>& b, Feature_2& f, std::size_t index)
     return true;
   }
   if(f.kind == Feature_kind::CHAMFER) {
-    // For the angle-only classifier, which decides nothing, the sharper vertex is the END.
-    const std::size_t sharper = b.vertices[f.chain[1]].angle_deg < b.vertices[f.chain[0]].angle_deg ? 1 : 0;
+    // For the angle-only classifier, which decides nothing, the sharper vertex is the END (the
+    // CORNER of a concave chamfer).
+    const bool concave = f.turning_deg < 0;
+    const auto bend = [&](std::size_t i) { return std::abs(180.0 - b.vertices[f.chain[i]].angle_deg); };
+    const std::size_t sharper = bend(1) > bend(0) ? 1 : 0;
     for(std::size_t i = 0; i < f.chain.size(); ++i) {
       auto& x = b.vertices[f.chain[i]];
       x.feature = static_cast<long>(index);
       if(x.user_fixed) continue;
-      x.min_type = 0;
-      x.max_type = std::min(x.max_type, 1);
-      x.angle_type = i == sharper ? 1 : 0;
+      x.min_type = concave ? std::max(x.min_type, -1) : 0;
+      x.max_type = concave ? 0 : std::min(x.max_type, 1);
+      x.angle_type = i == sharper ? (concave ? -1 : 1) : 0;
     }
     return true;
   }
@@ -256,6 +260,7 @@ bool apply_feature(Submap_boundary_2<K>& b, Feature_2& f, std::size_t index)
     const bool corner = std::find(picked.begin(), picked.end(), i) != picked.end();
     if(corner) f.virtual_vertices.push_back(f.chain[i]);
     x.template_corner = corner;
+    x.on_round_loop = f.whole_loop;
     if(x.user_fixed) continue;
     x.effective_angle_deg = corner ? corner_angle : 180.0;
     x.angle_type = corner ? (f.turning_deg > 0 ? 1 : -1) : 0;

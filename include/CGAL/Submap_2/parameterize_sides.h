@@ -15,7 +15,8 @@ namespace Submap_2 {
 /// Walks every loop and gives each edge one of +i, +k, -i, -k: the direction turns by `alpha`
 /// quarter turns at each vertex. Of the four rotations of a loop's directions, the one that best
 /// matches the physical edge directions (length-weighted) is taken, so that +i points roughly
-/// along +x. Edges joined by SIDE vertices share a logical side; sides are numbered over all
+/// along +x; in an O-grid, the one that best matches the polar frame around the hole (+i
+/// counter-clockwise, +k toward the hole). Edges joined by SIDE vertices share a logical side; sides are numbered over all
 /// loops. Returns the number of sides.
 ///
 /// \throws Not_submappable if a loop's types do not make its directions close (sum not 0 mod 4).
@@ -23,6 +24,14 @@ template <class K>
 std::size_t parameterize_sides(Submap_boundary_2<K>& boundary)
 {
   std::size_t sides = 0;
+  std::array<double, 2> center{{0, 0}}; // O-grid: the centroid of the hole's vertices
+  if(boundary.embedding == Map_embedding::O_GRID) {
+    const std::size_t n = boundary.loop_begin[2] - boundary.loop_begin[1];
+    for(std::size_t v = boundary.loop_begin[1]; v < boundary.loop_begin[2]; ++v) {
+      center[0] += CGAL::to_double(boundary.vertices[v].point.x()) / n;
+      center[1] += CGAL::to_double(boundary.vertices[v].point.y()) / n;
+    }
+  }
   for(std::size_t l = 0; l < boundary.number_of_loops(); ++l) {
     const std::size_t first = boundary.loop_begin[l], end = boundary.loop_begin[l + 1];
     int turns = 0, sum = 0;
@@ -35,6 +44,8 @@ std::size_t parameterize_sides(Submap_boundary_2<K>& boundary)
     if(((sum % 4) + 4) % 4 != 0)
       throw Not_submappable("side parameterization: the vertex types of ring " + std::to_string(l) + " sum to " +
                             std::to_string(sum) + ", which does not close the loop (must be a multiple of 4)");
+    // In an O-grid the frame is polar around the hole: +i counter-clockwise, +k toward the hole.
+    const bool polar = boundary.embedding == Map_embedding::O_GRID && l <= 1;
     double best = -1e300;
     int rotation = 0;
     for(int r = 0; r < 4; ++r) {
@@ -42,9 +53,14 @@ std::size_t parameterize_sides(Submap_boundary_2<K>& boundary)
       for(std::size_t e = first; e < end; ++e) {
         const auto& p = boundary.vertices[e].point;
         const auto& q = boundary.vertices[boundary.next(e)].point;
+        const double dx = CGAL::to_double(q.x()) - CGAL::to_double(p.x()), dy = CGAL::to_double(q.y()) - CGAL::to_double(p.y());
         const auto step = logical_step(turn(Logical_direction::PLUS_I, relative[e - first] + r));
-        score += step[0] * (CGAL::to_double(q.x()) - CGAL::to_double(p.x())) +
-                 step[1] * (CGAL::to_double(q.y()) - CGAL::to_double(p.y()));
+        if(!polar) { score += step[0] * dx + step[1] * dy; continue; }
+        const double rx = center[0] - 0.5 * (CGAL::to_double(p.x()) + CGAL::to_double(q.x()));
+        const double ry = center[1] - 0.5 * (CGAL::to_double(p.y()) + CGAL::to_double(q.y()));
+        const double norm = std::max(std::hypot(rx, ry), 1e-300);
+        // +i along (ry, -rx) / norm (counter-clockwise around the centre), +k along (rx, ry) / norm
+        score += (step[0] * (ry * dx - rx * dy) + step[1] * (rx * dx + ry * dy)) / norm;
       }
       if(score > best) { best = score; rotation = r; }
     }

@@ -37,7 +37,9 @@ struct Sampled_curve_polygon_2
 /// Samples the arcs of `face` for the element size `size`: an arc of radius r turning by
 /// sweep gets n = max(2, round(r |sweep| / size), |sweep| / 45 degrees) segments, rounded up to
 /// a multiple of 2k with k = max(1, round(|sweep| / 90 degrees)), so that the template's virtual
-/// vertices (at arc-length fractions (2j-1)/(2k)) fall on sample points. Points are placed by
+/// vertices (at arc-length fractions (2j-1)/(2k)) fall on sample points; when the outer ring is
+/// a full circle, every full-circle ring gets the largest of their counts, so that an O-grid
+/// can join them node to node. Points are placed by
 /// arc length on the circle; vertex indices of the result count the sampled points. With
 /// `corner_span_deg` > 0, the two chords at each of those corners span that angle instead (at
 /// most the angle whose chord stays within a quarter of `size` of the circle), so that the quad
@@ -47,6 +49,21 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
 {
   using Point = typename K::Point_2;
   Sampled_curve_polygon_2<K> out;
+  const auto chords_for = [&](double r, double sweep) {
+    const int k = std::max(1, static_cast<int>(std::lround(std::abs(sweep) / (CGAL_PI / 2))));
+    const int n = std::max({2, static_cast<int>(std::lround(r * std::abs(sweep) / size)),
+                            static_cast<int>(std::ceil(std::abs(sweep) / (CGAL_PI / 4)))});
+    return (n + 2 * k - 1) / (2 * k) * (2 * k);
+  };
+  // A round face with round holes: every circle gets the chords of the largest, so that an
+  // O-grid can join them node to node (each chord is one interval).
+  const auto is_circle = [&](std::size_t ring) {
+    return face.rings[ring].size() == 1 && face.rings[ring][0].is_arc;
+  };
+  int circle_chords = 0;
+  for(std::size_t ring = 0; !face.rings.empty() && is_circle(0) && ring < face.rings.size(); ++ring)
+    if(is_circle(ring))
+      circle_chords = std::max(circle_chords, chords_for(std::sqrt(CGAL::to_double(circle_center_and_radius(face.rings[ring][0]).second)), 2 * CGAL_PI));
   for(std::size_t ring = 0; ring < face.rings.size(); ++ring) {
     CGAL::Polygon_2<K> polygon;
     std::vector<std::pair<std::size_t, std::size_t>> arc_ranges; // first sample, chord count
@@ -67,9 +84,7 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
       }
       if(!ccw) sweep = -sweep;
       const int k = std::max(1, static_cast<int>(std::lround(std::abs(sweep) / (CGAL_PI / 2))));
-      int n = std::max({2, static_cast<int>(std::lround(r * std::abs(sweep) / size)),
-                        static_cast<int>(std::ceil(std::abs(sweep) / (CGAL_PI / 4)))});
-      n = (n + 2 * k - 1) / (2 * k) * (2 * k);
+      const int n = circle_chords > 0 && is_circle(ring) ? circle_chords : chords_for(r, sweep);
       // Fractions of the sweep: uniform, or with the chords on both sides of each template
       // corner (2j-1)/(2k) widened to `corner_span_deg`.
       std::vector<double> t;
