@@ -107,6 +107,44 @@ TEST(FillInterior, OverlappingLogicalPolygonIsRefused)
   }
 }
 
+TEST(FillInterior, PeriodicLatticeIsACylinderWithNoSeam)
+{
+  // Period 8: the outer loop at k = 0 in +i, the hole at k = 3 in -i, both round the cylinder,
+  // placed on circles of radius 4 and 2. 8 x 3 quads, 8 x 4 nodes, none duplicated at the seam.
+  std::vector<std::vector<S2::Boundary_node_2<K>>> loops(2);
+  const int P = 8;
+  for(int j = 0; j < P; ++j) {
+    const double a = 2 * CGAL_PI * j / P;
+    loops[0].push_back({Point(4 * std::cos(a), 4 * std::sin(a)), {{j, 0}}, -1, 0});
+    const double b = -2 * CGAL_PI * j / P;
+    loops[1].push_back({Point(2 * std::cos(b), 2 * std::sin(b)), {{-j, 3}}, -1, 0});
+  }
+  const auto m = S2::fill_interior(loops, P);
+  EXPECT_EQ(m.number_of_quads(), 24u);
+  EXPECT_EQ(m.number_of_nodes(), 32u);
+  const auto none = S2::Quad_mesh_2<K>::no_neighbor;
+  for(std::size_t q = 0; q < m.number_of_quads(); ++q) { // east and west always; south and north inside
+    const int k = m.logical[m.quads[q][0]][1];
+    EXPECT_NE(m.neighbors[q][1], none);
+    EXPECT_NE(m.neighbors[q][3], none);
+    EXPECT_EQ(m.neighbors[q][0] == none, k == 0);
+    EXPECT_EQ(m.neighbors[q][2] == none, k == 2);
+  }
+  std::size_t glued_across_the_seam = 0; // quads of column P-1 whose east neighbour is in column 0
+  for(std::size_t q = 0; q < m.number_of_quads(); ++q)
+    if(m.logical[m.quads[q][0]][0] == P - 1) glued_across_the_seam += m.logical[m.quads[q][1]][0] == 0;
+  EXPECT_EQ(glued_across_the_seam, 3u);
+  // Column interpolation: the middle nodes of each column lie on the radial segment between the loops.
+  for(std::size_t n = 0; n < m.number_of_nodes(); ++n) {
+    if(m.on_boundary[n]) continue;
+    const double a = 2 * CGAL_PI * m.logical[n][0] / P, r = 4 - 2.0 * m.logical[n][1] / 3;
+    EXPECT_NEAR(m.points[n].x(), r * std::cos(a), 1e-12);
+    EXPECT_NEAR(m.points[n].y(), r * std::sin(a), 1e-12);
+  }
+  // The same loops without the period are no planar region: refused, not meshed.
+  EXPECT_THROW(S2::fill_interior(loops), S2::Not_submappable);
+}
+
 TEST(FillInterior, TinyAndHugeCoordinates)
 {
   for(double s : {1e-9, 1e-30, 1e9, 1e30}) {

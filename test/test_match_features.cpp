@@ -205,6 +205,23 @@ TEST(MatchFeatures, Figure14MixOfChamferFilletAndRound)
   EXPECT_EQ(k, (std::vector<Kind>{Kind::ROUND, Kind::FILLET, Kind::CHAMFER}));
 }
 
+TEST(MatchFeatures, ChamferAcrossAReflexCornerMayBeCornerOrSide)
+{
+  // An L whose reflex corner is cut by a short edge: its two vertices (about 225 degrees) may
+  // be CORNER or SIDE, not END; the face meshes with one CORNER there.
+  const Polygon p = polygon({{0, 0}, {6, 0}, {6, 2}, {2.5, 2}, {2, 2.5}, {2, 6}, {0, 6}});
+  const auto r = mesh(Polygon_with_holes(p), 0.25);
+  expect_valid_structured_mesh(r);
+  ASSERT_EQ(kinds(r), std::vector<Kind>{Kind::CHAMFER});
+  int corners = 0;
+  for(std::size_t v : r.features[0].chain) {
+    EXPECT_EQ(r.boundary.vertices[v].min_type, -1);
+    EXPECT_EQ(r.boundary.vertices[v].max_type, 0);
+    corners += r.boundary.vertices[v].type == -1;
+  }
+  EXPECT_EQ(corners, 1);
+}
+
 TEST(MatchFeatures, MarkedByHandAndUserTemplates)
 {
   // Templates off: a hand mark on the fillet's chain still gets its treatment.
