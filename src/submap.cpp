@@ -34,7 +34,8 @@ const char* usage =
   "usage: submap INPUT.wkt --size H --output OUT.{off,obj,ply,vtk} [--report R.json] [--svg P.svg]\n"
   "              [--classifier optimal|angle|restricted] [--embedding auto|holes|o-grid] [--eps DEG]\n"
   "              [--vertex-type N=END|SIDE|CORNER|REVERSAL]...\n"
-  "              [--intervals N=COUNT]... [--no-templates] [--no-smooth] [--smoothing-iterations N] [--quiet]\n"
+  "              [--intervals N=COUNT]... [--no-templates] [--no-smooth] [--smoothing-iterations N]\n"
+  "              [--corner-attempts N] [--quiet]\n"
   "  N is a vertex index of the outer ring as written in the input (0-based), or RING:INDEX.\n"
   "  exit 0: mesh written; 2: bad input or usage; 3: valid input that cannot be submapped.\n";
 
@@ -101,6 +102,7 @@ Options parse(int argc, char** argv)
     else if(a == "--no-smooth") o.parameters.smooth = false;
     else if(a == "--no-templates") o.parameters.use_templates = false;
     else if(a == "--smoothing-iterations") o.parameters.smoothing_iterations = parse_count(a, value(), 0);
+    else if(a == "--corner-attempts") o.parameters.corner_attempts = parse_count(a, value(), 1);
     else if(a == "--quiet" || a == "-q") o.quiet = true;
     else if(a == "--classifier") {
       const std::string c = value();

@@ -98,15 +98,20 @@ inline void check_parameters(const Submap_parameters& p)
     throw Invalid_input("eps must be in [0, 90) degrees, got " + std::to_string(p.eps_deg));
   if(p.smoothing_iterations < 0)
     throw Invalid_input("the number of smoothing iterations must not be negative");
+  if(p.corner_attempts < 1)
+    throw Invalid_input("the number of corner attempts must be at least 1, got " + std::to_string(p.corner_attempts));
 }
+
+inline const char* ordinal_suffix(int n) { return n % 100 / 10 == 1 ? "th" : n % 10 == 1 ? "st" : n % 10 == 2 ? "nd" : n % 10 == 3 ? "rd" : "th"; }
 
 // Stages 3 to 7, from the classified boundary and its features in `r`. Throws Not_submappable
 // if any stage fails or the mesh fails the self-check.
 template <class MIPTraits, class K>
-void submap_from_corners(Submap_result_2<K>& r, const Submap_parameters& parameters)
+void submap_from_corners(Submap_result_2<K>& r, const Submap_parameters& parameters,
+                         const std::vector<Corner_assignment>& excluded)
 {
   Stage_timer time(r.seconds);
-  r.corners = time("assign_corners", [&] { return assign_corners<MIPTraits>(r.boundary, parameters); });
+  r.corners = time("assign_corners", [&] { return assign_corners<MIPTraits>(r.boundary, parameters, excluded); });
   if(r.boundary.embedding == Map_embedding::O_GRID) // round loops run around the O-grid, with no corners
     for(auto& f : r.features) if(f.whole_loop) f.virtual_vertices.clear();
   r.number_of_sides = time("parameterize_sides", [&] { return parameterize_sides(r.boundary); });
@@ -128,9 +133,10 @@ void submap_from_corners(Submap_result_2<K>& r, const Submap_parameters& paramet
 /// Meshes a polygon with holes by submapping: validate, classify the vertices, match feature
 /// templates, assign corners
 /// (MIP), parameterize the sides, assign intervals (MIP), discretize the boundary, fill,
-/// smooth, measure and check. The returned mesh has passed `check_mesh()`. A face with one
-/// hole whose automatic embedding is an O-grid that a later stage cannot build is meshed with a
-/// logical hole instead, with a warning.
+/// smooth, measure and check. The returned mesh has passed `check_mesh()`. If the best corner
+/// assignment does not mesh (a later stage refuses it), the next best is tried, up to
+/// `parameters.corner_attempts` in all, with a warning; an O-grid that cannot be built thus
+/// gives way to a logical hole.
 ///
 /// \tparam MIPTraits a model of `MixedIntegerProgramTraits`; GLPK by default.
 /// \throws Invalid_input for a bad polygon or bad parameters, Not_submappable for a valid
@@ -151,24 +157,34 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& poly
                         std::to_string(static_cast<long long>(estimate)) + " quads; the limit is 2e8");
   time("classify", [&] { classify_vertices(r.boundary, parameters); });
   r.features = time("match_features", [&] { return match_features(r.boundary, parameters, r.warnings); });
-  if(parameters.embedding != Embedding_choice::AUTOMATIC || r.boundary.number_of_holes() != 1) {
-    internal::submap_from_corners<MIPTraits>(r, parameters);
-    return r;
-  }
-  // The corner objective may prefer an O-grid that a later stage cannot build (intervals fixed
-  // on its two loops that cannot match, say): then the face is meshed with a logical hole.
-  Submap_result_2<K> first = r;
-  try {
-    internal::submap_from_corners<MIPTraits>(first, parameters);
-    return first;
-  } catch(const Not_submappable& e) {
-    if(first.boundary.embedding != Map_embedding::O_GRID) throw;
-    Submap_parameters holes = parameters;
-    holes.embedding = Embedding_choice::LOGICAL_HOLES;
-    internal::submap_from_corners<MIPTraits>(r, holes);
-    r.warnings.push_back(std::string("the O-grid that the corner assignment preferred failed (") + e.what() +
-                         "); meshed with a logical hole");
-    return r;
+  // The corner objective does not see the later stages: when the best assignment does not mesh
+  // (no embedding of the intervals, a fold the untangler cannot undo, an O-grid whose loops
+  // cannot share one period), it is excluded and the next best is tried.
+  std::vector<Corner_assignment> failed;
+  std::string first_error;
+  for(int attempt = 1;; ++attempt) {
+    Submap_result_2<K> t = r;
+    try {
+      internal::submap_from_corners<MIPTraits>(t, parameters, failed);
+      if(!failed.empty())
+        t.warnings.push_back("the best corner assignment did not mesh (" + first_error + "); meshed with the " +
+                             std::to_string(attempt) + internal::ordinal_suffix(attempt) + " best (" +
+                             (t.boundary.number_of_holes() == 1 ? t.corners.embedding + ", " : std::string()) + "beta " +
+                             std::to_string(t.corners.max_deviation_deg) + " deg)");
+      return t;
+    } catch(const Not_submappable& e) {
+      if(failed.empty()) first_error = e.what();
+      const bool corners_failed = t.corners.status == "not run"; // nothing was assigned to exclude
+      if(corners_failed || attempt >= parameters.corner_attempts) {
+        if(attempt == 1) throw;
+        const int others = corners_failed ? attempt - 2 : attempt - 1; // tried after the best
+        throw Not_submappable(first_error + " (" +
+                              (others > 0 ? "the next " + std::to_string(others) + " best corner assignments did not mesh either" : "") +
+                              (others > 0 && corners_failed ? ", and " : "") +
+                              (corners_failed ? "no other corner assignment is admissible" : "") + ")");
+      }
+      failed.push_back(corner_assignment_of(t.boundary));
+    }
   }
 }
 

@@ -61,6 +61,8 @@ struct Submap_parameters
   double smoothing_tolerance = 1e-2;
   /// Upper bound of solve / add-embedding-constraint rounds of the interval assignment.
   int max_embedding_rounds = 50;
+  /// Corner assignments tried, best first, until one meshes (`submap_2()`); at least 1.
+  int corner_attempts = 6;
 };
 
 } // namespace Submap_2

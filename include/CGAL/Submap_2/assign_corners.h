@@ -35,6 +35,25 @@ struct Corner_assignment_report
   int corners = 0;                ///< vertices that are not SIDE
 };
 
+/// \ingroup PkgSubmap2Ref
+/// A corner assignment: the embedding and the type of every boundary vertex, in the order of
+/// `Submap_boundary_2::vertices`.
+struct Corner_assignment
+{
+  Map_embedding embedding = Map_embedding::LOGICAL_HOLES;
+  std::vector<int> types;
+  bool operator==(const Corner_assignment& o) const { return embedding == o.embedding && types == o.types; }
+};
+
+template <class K>
+Corner_assignment corner_assignment_of(const Submap_boundary_2<K>& b)
+{
+  Corner_assignment a;
+  a.embedding = b.embedding;
+  for(const auto& v : b.vertices) a.types.push_back(v.type);
+  return a;
+}
+
 /// Deviation of the angle `theta` from the ideal angle of type `alpha`.
 inline double angle_deviation_deg(double theta, int alpha) { return std::abs(theta - (180.0 - 90.0 * alpha)); }
 
@@ -86,9 +105,12 @@ inline double smallest_feasible_beta(const std::vector<double>& theta, const std
 // The MIP over one binary per vertex and admissible type (Eq. 27's d_i), one type per vertex
 // and Eq. 9's sum: among the assignments of largest deviation beta, the one with the least sum
 // of deviations. A single coupling row makes its LP relaxation almost integral.
+// Assignments in `excluded` are cut off (no-good cuts: at least one vertex differs). Returns
+// false if no assignment is left at this beta.
 template <class MIPTraits, class K>
-void solve_choice_program(Submap_boundary_2<K>& boundary, const std::vector<double>& theta, const std::vector<int>& lo,
-                          const std::vector<int>& hi, double beta, Corner_assignment_report& report)
+bool solve_choice_program(Submap_boundary_2<K>& boundary, const std::vector<double>& theta, const std::vector<int>& lo,
+                          const std::vector<int>& hi, double beta, const std::vector<std::vector<int>>& excluded,
+                          Corner_assignment_report& report)
 {
   using Variable = typename MIPTraits::Variable;
   const std::size_t n = boundary.vertices.size();
@@ -112,13 +134,24 @@ void solve_choice_program(Submap_boundary_2<K>& boundary, const std::vector<doub
       objective->add_coefficient(y, dev);
     }
   }
+  for(const auto& types : excluded) {
+    std::vector<Variable*> chosen;
+    for(std::size_t i = 0; i < n; ++i)
+      for(const auto& [a, y] : choice[i]) if(a == types[i]) chosen.push_back(y);
+    if(chosen.size() < n) continue; // not admissible at this beta anyway
+    auto* cut = program.create_constraint(-Variable::infinity(), double(n) - 1);
+    for(Variable* y : chosen) cut->add_coefficient(y, 1.0);
+  }
   std::string message;
   ++report.solver_calls;
-  if(!solve_program(program, report.seconds, message))
+  if(!solve_program(program, report.seconds, message)) {
+    if(!excluded.empty()) return false;
     throw Not_submappable("corner assignment: the MIP solver failed (" + message + ")");
+  }
   for(std::size_t i = 0; i < n; ++i)
     for(const auto& [a, y] : choice[i])
       if(integer_value(y) == 1) boundary.vertices[i].type = a;
+  return true;
 }
 
 // The optimal assignments of a separable convex program with one sum constraint are those
@@ -227,9 +260,12 @@ void break_ties(Submap_boundary_2<K>& boundary, const std::vector<std::pair<int,
   for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = best[i];
 }
 
+// Candidate betas searched above the least one, once assignments are excluded.
+constexpr std::size_t max_beta_steps = 24;
+
 template <class MIPTraits, class K>
 void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>& lo, const std::vector<int>& hi,
-                          Corner_assignment_report& report)
+                          const std::vector<std::vector<int>>& excluded, Corner_assignment_report& report)
 {
   const std::size_t n = boundary.vertices.size();
   std::vector<double> theta(n);
@@ -238,22 +274,44 @@ void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
   std::vector<int> target;
   for(std::size_t i = 0; i < n; ++i) loop[i] = boundary.vertices[i].loop;
   for(std::size_t l = 0; l < boundary.number_of_loops(); ++l) target.push_back(boundary.required_loop_sum(l));
-  const double beta = smallest_feasible_beta(theta, lo, hi, loop, target);
-  solve_choice_program<MIPTraits>(boundary, theta, lo, hi, beta, report);
-  report.status = "optimal";
+  double beta = smallest_feasible_beta(theta, lo, hi, loop, target);
+  // With assignments excluded, the best one left may need a larger beta: the next candidates.
+  std::vector<double> larger;
+  for(std::size_t i = 0; i < n && !excluded.empty(); ++i)
+    for(int a = lo[i]; a <= hi[i]; ++a)
+      if(angle_deviation_deg(theta[i], a) > beta && !within_beta(angle_deviation_deg(theta[i], a), beta))
+        larger.push_back(angle_deviation_deg(theta[i], a));
+  std::sort(larger.begin(), larger.end());
+  larger.erase(std::unique(larger.begin(), larger.end(), [](double a, double b) { return within_beta(b, a); }), larger.end());
+  for(std::size_t step = 0; !solve_choice_program<MIPTraits>(boundary, theta, lo, hi, beta, excluded, report); ++step) {
+    if(step >= larger.size() || step >= max_beta_steps)
+      throw Not_submappable("corner assignment: no admissible assignment is left once the " +
+                            std::to_string(excluded.size()) + " that did not mesh are excluded");
+    beta = larger[step];
+  }
+  report.status = excluded.empty() ? "optimal" : "optimal among those not excluded";
   std::vector<int> type(n);
   for(std::size_t i = 0; i < n; ++i) type[i] = boundary.vertices[i].type;
   const auto range = tied_types(theta, type, lo, hi, beta);
   if(range.empty()) return;
-  if(boundary.number_of_loops() > 1) { report.status = "optimal (ties left to the solver)"; return; }
+  if(boundary.number_of_loops() > 1) { report.status += " (ties left to the solver)"; return; }
   break_ties(boundary, range, boundary.required_type_sum());
-  report.status = "optimal, ties broken by edge directions";
+  std::vector<int> broken(n);
+  for(std::size_t i = 0; i < n; ++i) broken[i] = boundary.vertices[i].type;
+  if(std::find(excluded.begin(), excluded.end(), broken) != excluded.end()) { // keep the solver's
+    for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = type[i];
+    return;
+  }
+  report.status += ", ties broken by edge directions";
 }
 
 // The corner assignment for the embedding already set in `boundary`.
 template <class MIPTraits, class K>
-Corner_assignment_report assign_corners_in(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters)
+Corner_assignment_report assign_corners_in(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters,
+                                           const std::vector<Corner_assignment>& excluded)
 {
+  std::vector<std::vector<int>> cut;
+  for(const auto& a : excluded) if(a.embedding == boundary.embedding) cut.push_back(a.types);
   Corner_assignment_report report;
   report.embedding = embedding_name(boundary.embedding);
   report.classifier = internal::classifier_name(parameters.classifier);
@@ -304,10 +362,12 @@ Corner_assignment_report assign_corners_in(Submap_boundary_2<K>& boundary, const
   }
 
   if(parameters.classifier == Corner_classifier::ANGLE) {
+    if(std::find(cut.begin(), cut.end(), lo) != cut.end())
+      throw Not_submappable("corner assignment (angle): the angle-based types are the only assignment, and they did not mesh");
     for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = lo[i];
     report.status = "angle-based types are valid";
   } else {
-    internal::solve_corner_program<MIPTraits>(boundary, lo, hi, report);
+    internal::solve_corner_program<MIPTraits>(boundary, lo, hi, cut, report);
   }
 
   int sum = 0;
@@ -368,12 +428,16 @@ inline std::string describe(const Corner_assignment_report& r)
 /// the smaller sum of deviations, then fewer non-SIDE vertices (fewer singular points in the
 /// mesh), then the O-grid, which has no corners to place. `boundary.embedding` says which.
 ///
+/// The assignments in `excluded` (those that did not mesh, in `submap_2()`) are not returned:
+/// the best of the others is, at the least beta that admits one.
+///
 /// \tparam MIPTraits a model of `MixedIntegerProgramTraits`, e.g.
 ///         `CGAL::GLPK_mixed_integer_program_traits<double>`.
 /// \throws Not_submappable when no admissible assignment sums to 4 - 4g in any embedding, with
 ///         the reason of the logical-holes embedding (and the O-grid's, for one hole).
 template <class MIPTraits, class K>
-Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters)
+Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters,
+                                        const std::vector<Corner_assignment>& excluded = {})
 {
   boundary.embedding = Map_embedding::LOGICAL_HOLES;
   const Embedding_choice choice = parameters.embedding;
@@ -382,16 +446,16 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Su
                           std::to_string(boundary.number_of_holes()));
   if(choice == Embedding_choice::O_GRID) {
     boundary = internal::as_o_grid(std::move(boundary));
-    return internal::assign_corners_in<MIPTraits>(boundary, parameters);
+    return internal::assign_corners_in<MIPTraits>(boundary, parameters, excluded);
   }
   if(boundary.number_of_holes() != 1 || choice == Embedding_choice::LOGICAL_HOLES)
-    return internal::assign_corners_in<MIPTraits>(boundary, parameters);
+    return internal::assign_corners_in<MIPTraits>(boundary, parameters, excluded);
   std::optional<Corner_assignment_report> holes, o_grid;
   std::string holes_error, o_grid_error;
   Submap_boundary_2<K> grid = internal::as_o_grid(boundary);
-  try { holes = internal::assign_corners_in<MIPTraits>(boundary, parameters); }
+  try { holes = internal::assign_corners_in<MIPTraits>(boundary, parameters, excluded); }
   catch(const Not_submappable& e) { holes_error = e.what(); }
-  try { o_grid = internal::assign_corners_in<MIPTraits>(grid, parameters); }
+  try { o_grid = internal::assign_corners_in<MIPTraits>(grid, parameters, excluded); }
   catch(const Not_submappable& e) { o_grid_error = e.what(); }
   if(!holes && !o_grid)
     throw Not_submappable(holes_error + "; as an O-grid: " + o_grid_error);
