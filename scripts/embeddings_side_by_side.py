@@ -2,7 +2,7 @@
 """The two embeddings of a face with one hole, side by side (doc/pipeline.md, section 3).
 
 usage: embeddings_side_by_side.py SUBMAP_BINARY OUTPUT.svg
-Meshes the annulus (test/corpus/ring_100) and the gear with a bore (examples/data) with
+Meshes the annulus (test/corpus/ring_100), the gear with a bore and the flange (examples/data) with
 --embedding holes and --embedding o-grid, and lays out the four pictures of the CLI with their
 beta, minimum scaled Jacobian and quad count (or the refusal), marking the one --embedding auto
 picks.
@@ -17,7 +17,8 @@ import tempfile
 binary, output = sys.argv[1], sys.argv[2]
 root = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
 cases = [("annulus (ring_100)", os.path.join(root, "test", "corpus", "ring_100.wkt"), 0.4),
-         ("gear with a bore", os.path.join(root, "examples", "data", "gear_with_bore.wkt"), 0.3)]
+         ("gear with a bore", os.path.join(root, "examples", "data", "gear_with_bore.wkt"), 0.3),
+         ("flange, bore and 4 bolt holes", os.path.join(root, "examples", "data", "flange.wkt"), 0.25)]
 runs = [("logical hole", "holes"), ("O-grid", "o-grid")]
 tmp = tempfile.mkdtemp()
 cell, pad, caption = 330, 10, 70
@@ -33,7 +34,7 @@ for i, (label, wkt, size) in enumerate(cases):
                               stem + ".json", "--svg", stem + ".svg", "-q"], capture_output=True, text=True)
         x, y = pad + j * cell, pad + i * (cell + caption)
         if run.returncode != 0:
-            svg.append(f'<text x="{x + 8}" y="{y + cell + 16}" font-weight="bold">{label}: {name}: refused</text>')
+            svg.append(f'<text x="{x + 8}" y="{y + cell + 16}" font-weight="bold">{name}: refused</text>')
             words, lines = run.stderr.strip()[len("error: "):].split(), [""]
             for w in words:
                 if len(lines[-1]) + len(w) > 60: lines.append("")

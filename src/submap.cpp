@@ -232,7 +232,7 @@ int main(int argc, char** argv)
                   r.number_of_sides, r.intervals.total_intervals, r.mesh.number_of_nodes(), r.mesh.number_of_quads(),
                   r.quality.min, r.quality.mean);
       if(r.boundary.embedding == S2::Map_embedding::O_GRID)
-        std::printf("  O-grid, %d intervals around the hole%s\n", r.boundary.period,
+        std::printf("  O-grid, %d intervals around hole %zu%s\n", r.boundary.period, r.boundary.o_grid_hole,
                     r.corners.alternative.empty() ? "" : (" (other embedding: " + r.corners.alternative + ")").c_str());
       std::printf("  meshed in %.3f s; wrote %s\n", r.meshing_seconds(), o.output.c_str());
     }

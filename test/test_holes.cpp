@@ -189,6 +189,37 @@ TEST(Holes, AnnulusIsASeamlessOGrid)
   EXPECT_GT(r.quality.min, 0.95);
 }
 
+TEST(Holes, FlangeIsAnOGridAroundItsBoreWithTheBoltHolesAsLogicalHoles)
+{
+  // A round flange (48-gon), a central bore (24-gon) and four bolt holes (12-gons): periodic
+  // around the largest hole, each bolt hole a hole of the map inside the cylinder (four
+  // template CORNERs each). As logical holes only, the fill folds beyond repair.
+  Polygon_with_holes flange(circle(0, 0, 5, 48));
+  Polygon bore = circle(0, 0, 1.5, 24);
+  bore.reverse_orientation();
+  flange.add_hole(bore);
+  for(int b = 0; b < 4; ++b) {
+    const double a = CGAL_PI / 4 + b * CGAL_PI / 2;
+    Polygon bolt = circle(3.3 * std::cos(a), 3.3 * std::sin(a), 0.45, 12);
+    bolt.reverse_orientation();
+    flange.add_hole(bolt);
+  }
+  const auto r = mesh(flange, 0.25, S2::Embedding_choice::AUTOMATIC);
+  expect_valid_structured_mesh(r);
+  EXPECT_EQ(r.boundary.embedding, S2::Map_embedding::O_GRID);
+  EXPECT_EQ(r.boundary.o_grid_hole, 1u);
+  ASSERT_EQ(r.mesh.boundary_loops.size(), 6u);
+  for(std::size_t l = 0; l < r.boundary.number_of_loops(); ++l) {
+    int sum = 0;
+    for(std::size_t v = r.boundary.loop_begin[l]; v < r.boundary.loop_begin[l + 1]; ++v) sum += r.boundary.vertices[v].type;
+    EXPECT_EQ(sum, l <= 1 ? 0 : -4) << "loop " << l;
+  }
+  std::set<std::pair<double, double>> places;
+  for(const auto& p : r.mesh.points) places.emplace(p.x(), p.y());
+  EXPECT_EQ(places.size(), r.mesh.number_of_nodes()); // no seam
+  EXPECT_THROW(mesh(flange, 0.25, S2::Embedding_choice::LOGICAL_HOLES), S2::Not_submappable);
+}
+
 TEST(Holes, EmbeddingChosenByTheCornerObjective)
 {
   // A square plate with a round hole: a logical hole (beta 0), not an O-grid, whose square
@@ -202,11 +233,11 @@ TEST(Holes, EmbeddingChosenByTheCornerObjective)
   expect_valid_structured_mesh(forced);
   expect_seamless_o_grid(forced);
   EXPECT_NEAR(forced.corners.max_deviation_deg, 90.0, 1e-9);
-  // Only a face with one hole has an O-grid.
+  // Only a face with a hole has an O-grid.
   try {
-    mesh(rectangle(0, 0, 10, 4, false), {rectangle(1, 1, 3, 3), rectangle(6, 1, 8, 3)}, 0.5, S2::Embedding_choice::O_GRID);
-    FAIL() << "an O-grid with two holes";
+    mesh(rectangle(0, 0, 10, 4, false), {}, 0.5, S2::Embedding_choice::O_GRID);
+    FAIL() << "an O-grid without a hole";
   } catch(const S2::Not_submappable& e) {
-    EXPECT_STREQ(e.what(), "an O-grid needs a face with exactly one hole; this one has 2");
+    EXPECT_STREQ(e.what(), "an O-grid needs a face with a hole; this one has none");
   }
 }

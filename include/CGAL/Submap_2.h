@@ -112,8 +112,8 @@ void submap_from_corners(Submap_result_2<K>& r, const Submap_parameters& paramet
 {
   Stage_timer time(r.seconds);
   r.corners = time("assign_corners", [&] { return assign_corners<MIPTraits>(r.boundary, parameters, excluded); });
-  if(r.boundary.embedding == Map_embedding::O_GRID) // round loops run around the O-grid, with no corners
-    for(auto& f : r.features) if(f.whole_loop) f.virtual_vertices.clear();
+  for(auto& f : r.features) // round loops run around the O-grid, with no corners
+    if(f.whole_loop && r.boundary.is_periodic_loop(f.loop)) f.virtual_vertices.clear();
   r.number_of_sides = time("parameterize_sides", [&] { return parameterize_sides(r.boundary); });
   r.intervals = time("assign_intervals", [&] { return assign_intervals<MIPTraits>(r.boundary, parameters); });
   const auto nodes = time("discretize", [&] { return discretize_boundary(r.boundary); });
@@ -169,7 +169,7 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& poly
       if(!failed.empty())
         t.warnings.push_back("the best corner assignment did not mesh (" + first_error + "); meshed with the " +
                              std::to_string(attempt) + internal::ordinal_suffix(attempt) + " best (" +
-                             (t.boundary.number_of_holes() == 1 ? t.corners.embedding + ", " : std::string()) + "beta " +
+                             (t.boundary.number_of_holes() > 0 ? t.corners.embedding + ", " : std::string()) + "beta " +
                              std::to_string(t.corners.max_deviation_deg) + " deg)");
       return t;
     } catch(const Not_submappable& e) {

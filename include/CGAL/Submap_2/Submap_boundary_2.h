@@ -46,8 +46,9 @@ struct Boundary_vertex_2
 /// \ingroup PkgSubmap2Ref
 /// How the loops of a face with holes sit in the logical (i,k) space (Eq. 9's sum split per
 /// loop). `LOGICAL_HOLES`: each hole is a hole of the map, the outer loop turns by 4 quarter
-/// turns and each hole by -4. `O_GRID` (one hole): i is periodic around the hole, the outer
-/// loop and the hole each turn by 0, and the mesh has no seam (the paper's Fig. 7d).
+/// turns and each hole by -4. `O_GRID`: i is periodic around one hole (`Submap_boundary_2::
+/// o_grid_hole`), that hole and the outer loop each turn by 0, any other hole by -4 (a hole of
+/// the map inside the O-grid), and the mesh has no seam (the paper's Fig. 7d).
 enum class Map_embedding { LOGICAL_HOLES, O_GRID };
 
 inline const char* embedding_name(Map_embedding e) { return e == Map_embedding::O_GRID ? "O-grid" : "logical holes"; }
@@ -80,8 +81,9 @@ struct Submap_boundary_2
   /// assign_intervals(): the (i,k) of every loop's first vertex; (0,0) for the outer loop, the
   /// logical placement of each hole.
   std::vector<std::array<int, 2>> loop_origin;
-  /// assign_corners(): the embedding of the loops.
+  /// assign_corners(): the embedding of the loops, and for an O-grid the hole it runs around.
   Map_embedding embedding = Map_embedding::LOGICAL_HOLES;
+  std::size_t o_grid_hole = 0;
   /// assign_intervals(): for an O-grid, the number of intervals once around the hole (i is
   /// taken modulo it); 0 for a planar map.
   int period = 0;
@@ -112,10 +114,16 @@ struct Submap_boundary_2
   }
   /// Sum of the vertex types that the face needs: 4 - 4g (Eq. 9).
   int required_type_sum() const { return 4 - 4 * static_cast<int>(number_of_holes()); }
+  /// Whether loop `l` goes once round the periodic direction of an O-grid (the outer loop in +i,
+  /// the O-grid's hole in -i).
+  bool is_periodic_loop(std::size_t l) const
+  {
+    return embedding == Map_embedding::O_GRID && (l == 0 || l == o_grid_hole);
+  }
   /// How Eq. 9's sum splits between the loops, by `embedding`.
   int required_loop_sum(std::size_t l) const
   {
-    if(embedding == Map_embedding::O_GRID && l <= 1) return 0;
+    if(is_periodic_loop(l)) return 0;
     return l == 0 ? 4 : -4;
   }
 };

@@ -26,9 +26,9 @@ enum class Corner_classifier {
 /// \ingroup PkgSubmap2Ref
 /// Which embedding of the loops (`Map_embedding`) the corner assignment may use.
 enum class Embedding_choice {
-  AUTOMATIC,     ///< a face with one hole: the better of both by the corner objective
+  AUTOMATIC,     ///< a face with holes: the best by the corner objective
   LOGICAL_HOLES, ///< every hole a hole of the map
-  O_GRID         ///< one hole, i periodic around it (refused for any other number of holes)
+  O_GRID         ///< i periodic around one hole, the best of them (refused without a hole)
 };
 
 /// A boundary vertex or edge named by its ring (0 = outer boundary, h = hole h) and its index

@@ -41,8 +41,12 @@ struct Corner_assignment_report
 struct Corner_assignment
 {
   Map_embedding embedding = Map_embedding::LOGICAL_HOLES;
+  std::size_t o_grid_hole = 0;
   std::vector<int> types;
-  bool operator==(const Corner_assignment& o) const { return embedding == o.embedding && types == o.types; }
+  bool operator==(const Corner_assignment& o) const
+  {
+    return embedding == o.embedding && o_grid_hole == o.o_grid_hole && types == o.types;
+  }
 };
 
 template <class K>
@@ -50,6 +54,7 @@ Corner_assignment corner_assignment_of(const Submap_boundary_2<K>& b)
 {
   Corner_assignment a;
   a.embedding = b.embedding;
+  a.o_grid_hole = b.o_grid_hole;
   for(const auto& v : b.vertices) a.types.push_back(v.type);
   return a;
 }
@@ -311,9 +316,12 @@ Corner_assignment_report assign_corners_in(Submap_boundary_2<K>& boundary, const
                                            const std::vector<Corner_assignment>& excluded)
 {
   std::vector<std::vector<int>> cut;
-  for(const auto& a : excluded) if(a.embedding == boundary.embedding) cut.push_back(a.types);
+  for(const auto& a : excluded)
+    if(a.embedding == boundary.embedding && a.o_grid_hole == boundary.o_grid_hole) cut.push_back(a.types);
   Corner_assignment_report report;
   report.embedding = embedding_name(boundary.embedding);
+  if(boundary.embedding == Map_embedding::O_GRID && boundary.number_of_holes() > 1)
+    report.embedding += " around hole " + std::to_string(boundary.o_grid_hole);
   report.classifier = internal::classifier_name(parameters.classifier);
   const std::size_t n = boundary.vertices.size();
   const int target = boundary.required_type_sum();
@@ -337,7 +345,7 @@ Corner_assignment_report assign_corners_in(Submap_boundary_2<K>& boundary, const
     for(std::size_t i = boundary.loop_begin[l]; i < boundary.loop_begin[l + 1]; ++i) { sum_lo += lo[i]; sum_hi += hi[i]; }
     const int loop_target = boundary.required_loop_sum(l);
     const bool holes = boundary.number_of_holes() > 0;
-    const bool o_grid = boundary.embedding == Map_embedding::O_GRID && l <= 1;
+    const bool o_grid = boundary.is_periodic_loop(l);
     const std::string need = !holes ? "a face with 0 hole(s) needs 4"
                            : o_grid ? "a loop of an O-grid needs 0"
                            : l == 0 ? "the outer boundary of a map with holes needs 4" : "a hole of the map needs -4";
@@ -388,16 +396,39 @@ Corner_assignment_report assign_corners_in(Submap_boundary_2<K>& boundary, const
 // The O-grid version of a boundary: an arc that is a whole loop (a round hole, a disk's rim)
 // runs around the periodic direction, so its template corners go and it is all SIDE.
 template <class K>
-Submap_boundary_2<K> as_o_grid(Submap_boundary_2<K> b)
+Submap_boundary_2<K> as_o_grid(Submap_boundary_2<K> b, std::size_t hole)
 {
   b.embedding = Map_embedding::O_GRID;
+  b.o_grid_hole = hole;
   for(auto& v : b.vertices)
-    if(v.on_round_loop && !v.user_fixed) {
+    if(v.on_round_loop && !v.user_fixed && b.is_periodic_loop(v.loop)) {
       v.template_corner = false;
       v.effective_angle_deg = 180.0;
       v.angle_type = v.min_type = v.max_type = 0;
     }
   return b;
+}
+
+// Holes tried as the axis of an O-grid: the largest by area.
+constexpr std::size_t max_o_grid_holes = 8;
+
+template <class K>
+std::vector<std::size_t> largest_holes(const Submap_boundary_2<K>& b)
+{
+  std::vector<std::pair<double, std::size_t>> by_area;
+  for(std::size_t l = 1; l < b.number_of_loops(); ++l) {
+    double area = 0;
+    for(std::size_t v = b.loop_begin[l]; v < b.loop_begin[l + 1]; ++v) {
+      const auto& p = b.vertices[v].point;
+      const auto& q = b.vertices[b.next(v)].point;
+      area -= CGAL::to_double(p.x()) * CGAL::to_double(q.y()) - CGAL::to_double(q.x()) * CGAL::to_double(p.y());
+    }
+    by_area.emplace_back(-area, l);
+  }
+  std::sort(by_area.begin(), by_area.end());
+  std::vector<std::size_t> holes;
+  for(std::size_t i = 0; i < by_area.size() && i < max_o_grid_holes; ++i) holes.push_back(by_area[i].second);
+  return holes;
 }
 
 inline std::string describe(const Corner_assignment_report& r)
@@ -422,11 +453,13 @@ inline std::string describe(const Corner_assignment_report& r)
 /// - `RESTRICTED`: the same program with every type within one of its angle-based type.
 /// - `ANGLE`: the angle-based types as they are.
 ///
-/// With `parameters.embedding` automatic, a face with one hole is solved in both embeddings
-/// (`Map_embedding`): logical holes (outer
-/// 4, hole -4) and the O-grid (both 0, whole-loop arcs all SIDE). The smaller beta wins, then
-/// the smaller sum of deviations, then fewer non-SIDE vertices (fewer singular points in the
-/// mesh), then the O-grid, which has no corners to place. `boundary.embedding` says which.
+/// With `parameters.embedding` automatic, a face with holes is solved in each embedding
+/// (`Map_embedding`): logical holes (outer 4, each hole -4), and an O-grid around each of its
+/// `max_o_grid_holes` largest holes (that hole and the outer loop 0, whole-loop arcs on them
+/// all SIDE, other holes -4). The smaller beta wins, then the smaller sum of deviations, then
+/// fewer non-SIDE vertices (fewer singular points in the mesh), then an O-grid (it has no
+/// corners to place), around the largest hole. `boundary.embedding` and
+/// `boundary.o_grid_hole` say which; the report's `alternative` how the runner-up scored.
 ///
 /// The assignments in `excluded` (those that did not mesh, in `submap_2()`) are not returned:
 /// the best of the others is, at the least beta that admits one.
@@ -434,44 +467,54 @@ inline std::string describe(const Corner_assignment_report& r)
 /// \tparam MIPTraits a model of `MixedIntegerProgramTraits`, e.g.
 ///         `CGAL::GLPK_mixed_integer_program_traits<double>`.
 /// \throws Not_submappable when no admissible assignment sums to 4 - 4g in any embedding, with
-///         the reason of the logical-holes embedding (and the O-grid's, for one hole).
+///         the reason of the logical-holes embedding (and of the first O-grid's).
 template <class MIPTraits, class K>
 Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters,
                                         const std::vector<Corner_assignment>& excluded = {})
 {
   boundary.embedding = Map_embedding::LOGICAL_HOLES;
+  boundary.o_grid_hole = 0;
   const Embedding_choice choice = parameters.embedding;
-  if(choice == Embedding_choice::O_GRID && boundary.number_of_holes() != 1)
-    throw Not_submappable("an O-grid needs a face with exactly one hole; this one has " +
-                          std::to_string(boundary.number_of_holes()));
-  if(choice == Embedding_choice::O_GRID) {
-    boundary = internal::as_o_grid(std::move(boundary));
+  const std::size_t g = boundary.number_of_holes();
+  if(choice == Embedding_choice::O_GRID && g == 0)
+    throw Not_submappable("an O-grid needs a face with a hole; this one has none");
+  std::vector<Submap_boundary_2<K>> candidates;
+  if(choice != Embedding_choice::O_GRID) candidates.push_back(boundary);
+  if(choice != Embedding_choice::LOGICAL_HOLES)
+    for(std::size_t h : internal::largest_holes(boundary)) candidates.push_back(internal::as_o_grid(boundary, h));
+  if(candidates.size() == 1) {
+    boundary = std::move(candidates.front());
     return internal::assign_corners_in<MIPTraits>(boundary, parameters, excluded);
   }
-  if(boundary.number_of_holes() != 1 || choice == Embedding_choice::LOGICAL_HOLES)
-    return internal::assign_corners_in<MIPTraits>(boundary, parameters, excluded);
-  std::optional<Corner_assignment_report> holes, o_grid;
-  std::string holes_error, o_grid_error;
-  Submap_boundary_2<K> grid = internal::as_o_grid(boundary);
-  try { holes = internal::assign_corners_in<MIPTraits>(boundary, parameters, excluded); }
-  catch(const Not_submappable& e) { holes_error = e.what(); }
-  try { o_grid = internal::assign_corners_in<MIPTraits>(grid, parameters, excluded); }
-  catch(const Not_submappable& e) { o_grid_error = e.what(); }
-  if(!holes && !o_grid)
-    throw Not_submappable(holes_error + "; as an O-grid: " + o_grid_error);
+  std::vector<std::optional<Corner_assignment_report>> reports(candidates.size());
+  std::vector<std::string> errors(candidates.size());
+  for(std::size_t c = 0; c < candidates.size(); ++c) {
+    try { reports[c] = internal::assign_corners_in<MIPTraits>(candidates[c], parameters, excluded); }
+    catch(const Not_submappable& e) { errors[c] = e.what(); }
+  }
+  // Lexicographic: beta, sum (both to rounding), corners, an O-grid before logical holes, the
+  // candidates' order (largest hole first).
   const auto tol = [](double a) { return 1e-9 * (1 + std::abs(a)); };
-  const auto better = [&](const Corner_assignment_report& g, const Corner_assignment_report& h) {
-    if(std::abs(g.max_deviation_deg - h.max_deviation_deg) > tol(h.max_deviation_deg)) return g.max_deviation_deg < h.max_deviation_deg;
-    if(std::abs(g.sum_deviation_deg - h.sum_deviation_deg) > tol(h.sum_deviation_deg)) return g.sum_deviation_deg < h.sum_deviation_deg;
-    return g.corners <= h.corners;
+  const auto better = [&](std::size_t a, std::size_t b) {
+    const auto& x = *reports[a];
+    const auto& y = *reports[b];
+    if(std::abs(x.max_deviation_deg - y.max_deviation_deg) > tol(y.max_deviation_deg)) return x.max_deviation_deg < y.max_deviation_deg;
+    if(std::abs(x.sum_deviation_deg - y.sum_deviation_deg) > tol(y.sum_deviation_deg)) return x.sum_deviation_deg < y.sum_deviation_deg;
+    if(x.corners != y.corners) return x.corners < y.corners;
+    const bool xo = candidates[a].embedding == Map_embedding::O_GRID, yo = candidates[b].embedding == Map_embedding::O_GRID;
+    return xo != yo ? xo : a < b;
   };
-  if(o_grid && (!holes || better(*o_grid, *holes))) {
-    boundary = std::move(grid);
-    o_grid->alternative = holes ? internal::describe(*holes) : "logical holes: " + holes_error;
-    return *o_grid;
-  }
-  holes->alternative = o_grid ? internal::describe(*o_grid) : "O-grid: " + o_grid_error;
-  return *holes;
+  std::vector<std::size_t> order;
+  for(std::size_t c = 0; c < candidates.size(); ++c) if(reports[c]) order.push_back(c);
+  if(order.empty())
+    throw Not_submappable(errors[0] + (choice == Embedding_choice::O_GRID ? "" : "; as an O-grid: " + errors[1]));
+  std::sort(order.begin(), order.end(), better);
+  Corner_assignment_report best = *reports[order[0]];
+  if(order.size() > 1) best.alternative = internal::describe(*reports[order[1]]);
+  else best.alternative = (candidates[order[0]].embedding == Map_embedding::O_GRID ? "logical holes: " + errors[0]
+                                                                                   : "O-grid: " + errors[1]);
+  boundary = std::move(candidates[order[0]]);
+  return best;
 }
 
 } // namespace Submap_2

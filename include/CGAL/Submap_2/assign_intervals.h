@@ -80,8 +80,9 @@ std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, cons
     const auto inward = logical_step(turn(dir, 1)); // the face is on the left
     const int sign = inward[across];
     // In an O-grid the loop's last edge ends one period on from its first vertex.
-    const int t_along = ik[t][along] + (period > 0 && along == 0 && t == boundary.loop_begin[boundary.loop_of(e)] && boundary.loop_of(e) <= 1
-                                          ? (boundary.loop_of(e) == 0 ? period : -period) : 0);
+    const std::size_t l = boundary.loop_of(e);
+    const int t_along = ik[t][along] + (period > 0 && along == 0 && t == boundary.loop_begin[l] && boundary.is_periodic_loop(l)
+                                          ? (l == 0 ? period : -period) : 0);
     const int lo = std::min(ik[e][along], t_along), hi = std::max(ik[e][along], t_along);
     for(std::size_t v = 0; v < boundary.vertices.size(); ++v) {
       if(v == e || v == t) continue;
@@ -130,27 +131,31 @@ std::vector<std::array<double, 2>> estimate_origins(const Submap_boundary_2<K>& 
     for(int a = 0; a < 2; ++a) walk[a] += step[a] * b.edges[v].goal;
   }
   if(b.embedding == Map_embedding::O_GRID) {
-    // Polar: the hole's first vertex sits across from the outer vertex nearest to it in angle
-    // around the hole, its distance in sizes further in k. Its i is a fraction of the period
-    // (the walk with the goals does not know the period the program will choose).
+    // Polar, around the O-grid's hole: each hole's first vertex sits across from the outer
+    // vertex nearest to it in angle, its distance in sizes further in k. Its i is a fraction of
+    // the period (the walk with the goals does not know the period the program will choose).
     double cx = 0, cy = 0;
-    const std::size_t h = b.loop_begin[1], nh = b.loop_begin[2] - h;
-    for(std::size_t v = h; v < h + nh; ++v) { cx += CGAL::to_double(b.vertices[v].point.x()) / nh; cy += CGAL::to_double(b.vertices[v].point.y()) / nh; }
+    const std::size_t first = b.loop_begin[b.o_grid_hole], nh = b.loop_begin[b.o_grid_hole + 1] - first;
+    for(std::size_t v = first; v < first + nh; ++v) { cx += CGAL::to_double(b.vertices[v].point.x()) / nh; cy += CGAL::to_double(b.vertices[v].point.y()) / nh; }
     const auto angle = [&](std::size_t v) { return std::atan2(CGAL::to_double(b.vertices[v].point.y()) - cy, CGAL::to_double(b.vertices[v].point.x()) - cx); };
-    std::array<double, 2> at{{0, 0}};
-    double gap = 1e300;
+    std::vector<std::array<double, 2>> outer_walk(m);
     walk = {{0, 0}};
     for(std::size_t v = 0; v < m; ++v) {
-      const double d = std::abs(std::remainder(angle(v) - angle(h), 2 * CGAL_PI));
-      if(d < gap) {
-        gap = d;
-        at = walk;
-        at[1] += std::sqrt(CGAL::to_double(CGAL::squared_distance(b.vertices[v].point, b.vertices[h].point))) / size;
-      }
+      outer_walk[v] = walk;
       const auto step = logical_step(b.edges[v].direction);
       for(int a = 0; a < 2; ++a) walk[a] += step[a] * b.edges[v].goal;
     }
-    estimate[1] = {{walk[0] > 0 ? at[0] / walk[0] : 0.0, at[1]}};
+    for(std::size_t l = 1; l < b.number_of_loops(); ++l) {
+      const std::size_t h = b.loop_begin[l];
+      std::size_t nearest = 0;
+      double gap = 1e300;
+      for(std::size_t v = 0; v < m; ++v) {
+        const double d = std::abs(std::remainder(angle(v) - angle(h), 2 * CGAL_PI));
+        if(d < gap) { gap = d; nearest = v; }
+      }
+      const double depth = std::sqrt(CGAL::to_double(CGAL::squared_distance(b.vertices[nearest].point, b.vertices[h].point))) / size;
+      estimate[l] = {{walk[0] > 0 ? outer_walk[nearest][0] / walk[0] : 0.0, outer_walk[nearest][1] + depth}};
+    }
     return estimate;
   }
   const double det = sxx * syy - sxy * sxy;
@@ -228,7 +233,7 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
       auto* closure = program.create_constraint(0, 0);
       for(std::size_t e = boundary.loop_begin[l]; e < boundary.loop_begin[l + 1]; ++e)
         if(const int s = logical_step(boundary.edges[e].direction)[axis]) closure->add_coefficient(x[e], s);
-      if(o_grid && axis == 0 && l <= 1) closure->add_coefficient(period, l == 0 ? -1.0 : 1.0);
+      if(axis == 0 && boundary.is_periodic_loop(l)) closure->add_coefficient(period, l == 0 ? -1.0 : 1.0);
     }
   // The placement of each hole: integer origins, pulled (weakly) toward the least-squares
   // estimate from the geometry so that the mesh is not sheared.
@@ -238,7 +243,7 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
       origin[l][axis] = program.create_variable(Variable::INTEGER, -1e8, 1e8, "origin" + std::to_string(l) + "_" + std::to_string(axis));
       if(!minimise) continue;
       Variable* gap = program.create_variable(Variable::CONTINUOUS, 0, Variable::infinity());
-      const bool of_period = o_grid && l == 1 && axis == 0; // the estimate is a fraction of the period
+      const bool of_period = o_grid && axis == 0; // the estimate is a fraction of the period
       for(double sign : {1.0, -1.0}) { // gap >= |origin - estimate|
         auto* row = program.create_constraint(of_period ? 0.0 : -sign * estimate[l][axis], Variable::infinity());
         row->add_coefficient(gap, 1.0);

@@ -24,10 +24,10 @@ template <class K>
 std::size_t parameterize_sides(Submap_boundary_2<K>& boundary)
 {
   std::size_t sides = 0;
-  std::array<double, 2> center{{0, 0}}; // O-grid: the centroid of the hole's vertices
+  std::array<double, 2> center{{0, 0}}; // O-grid: the centroid of its hole's vertices
   if(boundary.embedding == Map_embedding::O_GRID) {
-    const std::size_t n = boundary.loop_begin[2] - boundary.loop_begin[1];
-    for(std::size_t v = boundary.loop_begin[1]; v < boundary.loop_begin[2]; ++v) {
+    const std::size_t h = boundary.o_grid_hole, n = boundary.loop_begin[h + 1] - boundary.loop_begin[h];
+    for(std::size_t v = boundary.loop_begin[h]; v < boundary.loop_begin[h + 1]; ++v) {
       center[0] += CGAL::to_double(boundary.vertices[v].point.x()) / n;
       center[1] += CGAL::to_double(boundary.vertices[v].point.y()) / n;
     }
@@ -45,7 +45,7 @@ std::size_t parameterize_sides(Submap_boundary_2<K>& boundary)
       throw Not_submappable("side parameterization: the vertex types of ring " + std::to_string(l) + " sum to " +
                             std::to_string(sum) + ", which does not close the loop (must be a multiple of 4)");
     // In an O-grid the frame is polar around the hole: +i counter-clockwise, +k toward the hole.
-    const bool polar = boundary.embedding == Map_embedding::O_GRID && l <= 1;
+    const bool polar = boundary.embedding == Map_embedding::O_GRID; // every loop: other holes sit in the cylinder
     double best = -1e300;
     int rotation = 0;
     for(int r = 0; r < 4; ++r) {

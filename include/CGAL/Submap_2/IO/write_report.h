@@ -63,7 +63,7 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Sub
     out << (l ? ", " : "") << "{\"loop\": " << l << ", \"vertices\": " << b.loop_begin[l + 1] - b.loop_begin[l]
         << ", \"type_sum\": " << sum << ", \"origin\": [" << b.loop_origin[l][0] << ", " << b.loop_origin[l][1] << "]}";
   }
-  out << "],\n  \"embedding\": " << json_string(embedding_name(b.embedding)) << ",\n  \"period\": " << b.period
+  out << "],\n  \"embedding\": " << json_string(embedding_name(b.embedding)) << ",\n  \"o_grid_hole\": " << b.o_grid_hole << ",\n  \"period\": " << b.period
       << ",\n  \"embedding_alternative\": " << json_string(r.corners.alternative);
   out << ",\n  \"templates\": " << (p.use_templates ? "true" : "false") << ",\n  \"features\": [";
   for(std::size_t i = 0; i < r.features.size(); ++i) {
