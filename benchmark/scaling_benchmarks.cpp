@@ -192,8 +192,64 @@ void BM_smooth_mesh_E_1M(benchmark::State& state)
   smooth(state, S2::fill_interior(nodes), parameters);
 }
 
+// A regular n-gon of radius r about (cx, cy), counter-clockwise or (a hole) clockwise.
+Polygon ngon(std::size_t n, double cx, double cy, double r, bool clockwise)
+{
+  Polygon p;
+  for(std::size_t i = 0; i < n; ++i) {
+    const double phi = 2 * CGAL_PI * i / n;
+    p.push_back(Point(cx + r * std::cos(phi), cy + r * std::sin(phi)));
+  }
+  if(clockwise) p.reverse_orientation();
+  return p;
+}
+
+// The corner stage on a strip with `holes` round holes (12-gons) in a row: logical holes, and an
+// O-grid around each of the 8 largest holes, each a corner program of its own.
+void BM_assign_corners_plate_with_holes(benchmark::State& state)
+{
+  const std::size_t holes = std::size_t(state.range(0));
+  CGAL::Polygon_with_holes_2<K> plate(rectangle(3.0 * holes + 1, 3));
+  for(std::size_t j = 0; j < holes; ++j) plate.add_hole(ngon(12, 3.0 * j + 2, 1.5, 1, true));
+  S2::Submap_parameters parameters;
+  parameters.size = 0.25;
+  Boundary b;
+  try {
+    std::vector<std::string> warnings;
+    b = S2::validate_polygon(plate, warnings);
+    S2::classify_vertices(b, parameters);
+    S2::match_features(b, parameters, warnings);
+  } catch(const S2::Submap_error& error) {
+    state.SkipWithError(error.what());
+    return;
+  }
+  S2::Corner_assignment_report report;
+  time_or_skip(state, [&] { Boundary copy = b; return report = S2::assign_corners<MIP>(copy, parameters); });
+  state.counters["vertices"] = double(b.vertices.size());
+  state.counters["solver_calls"] = report.solver_calls;
+}
+
+// submap_2() end to end on an annulus (radii 2 and 1, polygons with edges of about the size):
+// the O-grid, from the corner choice to the checked mesh.
+void BM_submap_2_annulus(benchmark::State& state)
+{
+  const double size = 1.0 / double(state.range(0));
+  const std::size_t n = std::size_t(std::lround(2 * CGAL_PI * 2 / size));
+  CGAL::Polygon_with_holes_2<K> annulus(ngon(n, 0, 0, 2, false));
+  annulus.add_hole(ngon(n, 0, 0, 1, true));
+  S2::Submap_parameters parameters;
+  parameters.size = size;
+  S2::Submap_result_2<K> r;
+  time_or_skip(state, [&] { return r = S2::submap_2<MIP>(annulus, parameters); });
+  state.counters["quads"] = double(r.mesh.number_of_quads());
+  state.counters["o_grid"] = r.boundary.embedding == S2::Map_embedding::O_GRID;
+  state.counters["sj_min"] = r.quality.min;
+}
+
 } // namespace
 
+BENCHMARK(BM_assign_corners_plate_with_holes)->Arg(1)->Arg(8)->Arg(64)->Arg(512)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_submap_2_annulus)->Arg(10)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_assign_corners_ngon)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_assign_intervals_comb)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond);
 // At least 1 s each, so that the 10^6-quad cases average several iterations, not one cold one.

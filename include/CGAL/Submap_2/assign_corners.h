@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -268,9 +269,13 @@ void break_ties(Submap_boundary_2<K>& boundary, const std::vector<std::pair<int,
 // Candidate betas searched above the least one, once assignments are excluded.
 constexpr std::size_t max_beta_steps = 24;
 
+// Thrown when an embedding's least beta is above the best another embedding reached: the
+// comparison is decided without the choice program.
+struct Beaten { double beta; };
+
 template <class MIPTraits, class K>
 void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>& lo, const std::vector<int>& hi,
-                          const std::vector<std::vector<int>>& excluded, Corner_assignment_report& report)
+                          const std::vector<std::vector<int>>& excluded, double beta_limit, Corner_assignment_report& report)
 {
   const std::size_t n = boundary.vertices.size();
   std::vector<double> theta(n);
@@ -280,6 +285,8 @@ void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
   for(std::size_t i = 0; i < n; ++i) loop[i] = boundary.vertices[i].loop;
   for(std::size_t l = 0; l < boundary.number_of_loops(); ++l) target.push_back(boundary.required_loop_sum(l));
   double beta = smallest_feasible_beta(theta, lo, hi, loop, target);
+  const auto check_limit = [&] { if(!within_beta(beta, beta_limit)) throw Beaten{beta}; };
+  check_limit();
   // With assignments excluded, the best one left may need a larger beta: the next candidates.
   std::vector<double> larger;
   for(std::size_t i = 0; i < n && !excluded.empty(); ++i)
@@ -293,6 +300,7 @@ void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
       throw Not_submappable("corner assignment: no admissible assignment is left once the " +
                             std::to_string(excluded.size()) + " that did not mesh are excluded");
     beta = larger[step];
+    check_limit();
   }
   report.status = excluded.empty() ? "optimal" : "optimal among those not excluded";
   std::vector<int> type(n);
@@ -313,7 +321,8 @@ void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
 // The corner assignment for the embedding already set in `boundary`.
 template <class MIPTraits, class K>
 Corner_assignment_report assign_corners_in(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters,
-                                           const std::vector<Corner_assignment>& excluded)
+                                           const std::vector<Corner_assignment>& excluded,
+                                           double beta_limit = std::numeric_limits<double>::infinity())
 {
   std::vector<std::vector<int>> cut;
   for(const auto& a : excluded)
@@ -375,7 +384,7 @@ Corner_assignment_report assign_corners_in(Submap_boundary_2<K>& boundary, const
     for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = lo[i];
     report.status = "angle-based types are valid";
   } else {
-    internal::solve_corner_program<MIPTraits>(boundary, lo, hi, cut, report);
+    internal::solve_corner_program<MIPTraits>(boundary, lo, hi, cut, beta_limit, report);
   }
 
   int sum = 0;
@@ -486,11 +495,23 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Su
     boundary = std::move(candidates.front());
     return internal::assign_corners_in<MIPTraits>(boundary, parameters, excluded);
   }
+  // Each candidate is solved only if its least beta does not exceed the best so far.
   std::vector<std::optional<Corner_assignment_report>> reports(candidates.size());
   std::vector<std::string> errors(candidates.size());
+  double best_beta = std::numeric_limits<double>::infinity();
   for(std::size_t c = 0; c < candidates.size(); ++c) {
-    try { reports[c] = internal::assign_corners_in<MIPTraits>(candidates[c], parameters, excluded); }
-    catch(const Not_submappable& e) { errors[c] = e.what(); }
+    try {
+      reports[c] = internal::assign_corners_in<MIPTraits>(candidates[c], parameters, excluded, best_beta);
+      best_beta = std::min(best_beta, reports[c]->max_deviation_deg);
+    } catch(const internal::Beaten& b) {
+      std::ostringstream s;
+      s.setf(std::ios::fixed);
+      s.precision(1);
+      s << (candidates[c].embedding == Map_embedding::O_GRID ? "O-grid" : "logical holes") << ": beta " << b.beta << " deg";
+      errors[c] = s.str();
+    } catch(const Not_submappable& e) {
+      errors[c] = e.what();
+    }
   }
   // Lexicographic: beta, sum (both to rounding), corners, an O-grid before logical holes, the
   // candidates' order (largest hole first).
@@ -510,9 +531,14 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Su
     throw Not_submappable(errors[0] + (choice == Embedding_choice::O_GRID ? "" : "; as an O-grid: " + errors[1]));
   std::sort(order.begin(), order.end(), better);
   Corner_assignment_report best = *reports[order[0]];
-  if(order.size() > 1) best.alternative = internal::describe(*reports[order[1]]);
-  else best.alternative = (candidates[order[0]].embedding == Map_embedding::O_GRID ? "logical holes: " + errors[0]
-                                                                                   : "O-grid: " + errors[1]);
+  if(order.size() > 1) {
+    best.alternative = internal::describe(*reports[order[1]]);
+  } else { // the runner-up: the other kind of embedding, beaten on beta or infeasible
+    const bool o_grid = candidates[order[0]].embedding == Map_embedding::O_GRID;
+    const std::size_t other = o_grid ? 0 : 1;
+    const bool beaten = errors[other].rfind(o_grid ? "logical holes: beta" : "O-grid: beta", 0) == 0;
+    best.alternative = beaten ? errors[other] : (o_grid ? "logical holes: " : "O-grid: ") + errors[other];
+  }
   boundary = std::move(candidates[order[0]]);
   return best;
 }
