@@ -206,3 +206,31 @@ TEST(Curves, HoleBetweenAnArcAndItsChordsIsRefusedAtThatSize)
       << e.what();
   }
 }
+
+TEST(Curves, TreatmentChosenPerArc)
+{
+  // A plate with a rounded corner and a round hole: the corner's chords widened, the hole's
+  // not; better than both treatments for all arcs. A stadium: both half-circle ends widened.
+  const auto quality = [](const S2::Curve_polygon_2<K>& face, double size, const std::vector<double>& spans) {
+    const auto s = S2::sample_arcs(face, size, spans);
+    S2::Submap_parameters p;
+    p.size = size;
+    p.marked_features.insert(p.marked_features.end(), s.arcs.begin(), s.arcs.end());
+    p.fixed_intervals.insert(s.chord_intervals.begin(), s.chord_intervals.end());
+    return S2::submap_2(s.polygon, p).quality.min;
+  };
+  S2::Submap_parameters params;
+  params.size = 0.4;
+  const auto plate = curve("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 8 0), CIRCULARSTRING (8 0, 9.414213562373096 0.5857864376269049, 10 2), "
+                           "(10 2, 10 6, 0 6, 0 0)), CIRCULARSTRING (6 3, 3 3, 6 3))");
+  const auto r = S2::submap_2(plate, params);
+  expect_valid_structured_mesh(r);
+  EXPECT_EQ(r.arc_corner_spans_deg, (std::vector<double>{30, 0}));
+  EXPECT_GT(r.quality.min, quality(plate, 0.4, {0, 0}) + 0.2);
+  EXPECT_GT(r.quality.min, quality(plate, 0.4, {30, 30}));
+  const auto stadium = S2::submap_2(curve("CURVEPOLYGON (COMPOUNDCURVE ((2 0, 8 0), CIRCULARSTRING (8 0, 10 2, 8 4), (8 4, 2 4), "
+                                          "CIRCULARSTRING (2 4, 0 2, 2 0)))"), params);
+  expect_valid_structured_mesh(stadium);
+  EXPECT_EQ(stadium.arc_corner_spans_deg, (std::vector<double>{30, 30}));
+  EXPECT_GT(stadium.quality.min, 0.45);
+}

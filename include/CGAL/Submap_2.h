@@ -57,8 +57,9 @@ struct Submap_result_2
   Quality_report quality;
   Mesh_check check;
   std::vector<std::string> warnings;
-  /// Curved input: the angle spanned by the chords at template corners (0: uniform sampling).
-  double arc_corner_span_deg = 0;
+  /// Curved input, per arc (in ring order): the angle spanned by the chords at its template
+  /// corners, 0 for uniform sampling.
+  std::vector<double> arc_corner_spans_deg;
   /// Wall time of every stage, in pipeline order, in seconds.
   std::vector<std::pair<std::string, double>> seconds;
 
@@ -100,6 +101,31 @@ inline void check_parameters(const Submap_parameters& p)
     throw Invalid_input("the number of smoothing iterations must not be negative");
   if(p.corner_attempts < 1)
     throw Invalid_input("the number of corner attempts must be at least 1, got " + std::to_string(p.corner_attempts));
+}
+
+// Curved faces: the chord angle at widened template corners.
+constexpr double widened_corner_span_deg = 30;
+
+// The worst scaled Jacobian of the quads that touch the vertices of an arc (a marked chain).
+template <class K>
+double worst_quad_along(const Submap_result_2<K>& r, const Feature_mark& arc)
+{
+  const std::size_t first = arc.first, last = arc.last;
+  const auto on_arc = [&](long v) {
+    if(v < 0 || r.boundary.vertices[v].loop != arc.loop) return false;
+    const std::size_t i = r.boundary.vertices[v].input_index;
+    return first == last || (first < last ? i >= first && i <= last : i >= first || i <= last);
+  };
+  double worst = 1;
+  for(std::size_t q = 0; q < r.mesh.number_of_quads(); ++q) {
+    bool touches = false;
+    for(std::uint32_t n : r.mesh.quads[q]) touches |= on_arc(r.mesh.boundary_vertex[n]);
+    if(!touches) continue;
+    std::array<double, 4> x, y;
+    quad_coordinates(r.mesh, q, x, y);
+    worst = std::min(worst, scaled_jacobian(x, y));
+  }
+  return worst;
 }
 
 inline const char* ordinal_suffix(int n) { return n % 100 / 10 == 1 ? "th" : n % 10 == 1 ? "st" : n % 10 == 2 ? "nd" : n % 10 == 3 ? "rd" : "th"; }
@@ -209,17 +235,18 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
 {
   internal::check_parameters(parameters);
   validate_curve_polygon(face);
-  // Two treatments of the arcs, measured: uniform sampling, or the chords at template corners
-  // widened to 30 degrees; the mesh with the better worst quad is kept (doc/pipeline.md).
-  std::optional<Submap_result_2<K>> best;
+  // Two treatments per arc, measured: uniform sampling, or the chords at its template corners
+  // widened. Both are meshed; each arc takes the one whose quads along it are better, and the
+  // mixed choice is meshed too; the best worst quad of the three wins (doc/pipeline.md).
+  bool uniform = true;
   std::optional<Submap_error> first_error;
-  for(double span : {0.0, 30.0}) {
-    const Sampled_curve_polygon_2<K> sampled = sample_arcs(face, parameters.size, span);
-    if(span > 0 && !sampled.widened) break; // the same sampling as the uniform one
+  const auto attempt = [&](const Sampled_curve_polygon_2<K>& sampled,
+                           const std::vector<double>& spans) -> std::optional<Submap_result_2<K>> {
     try {
       std::vector<std::string> ignored;
       validate_polygon(sampled.polygon, ignored);
     } catch(const Invalid_input& e) {
+      if(!uniform) return std::nullopt; // widened chords that cross: that treatment is out
       throw Not_submappable("at element size " + std::to_string(parameters.size) +
                             " the chords that sample the arcs do not bound a valid polygon (" + e.what() +
                             "); a smaller size follows the arcs more closely");
@@ -229,13 +256,34 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
     p.fixed_intervals.insert(sampled.chord_intervals.begin(), sampled.chord_intervals.end());
     try {
       auto r = submap_2<MIPTraits>(sampled.polygon, p);
-      r.arc_corner_span_deg = span;
-      if(!best || r.quality.min > best->quality.min) best = std::move(r);
+      r.arc_corner_spans_deg = spans;
+      return r;
     } catch(const Invalid_input&) {
       throw;
     } catch(const Submap_error& e) {
       if(!first_error) first_error = e;
+      return std::nullopt;
     }
+  };
+  const Sampled_curve_polygon_2<K> plain = sample_arcs(face, parameters.size);
+  const std::size_t arcs = plain.arcs.size();
+  auto best = attempt(plain, std::vector<double>(arcs, 0.0));
+  uniform = false;
+  const std::vector<double> all(arcs, internal::widened_corner_span_deg);
+  const Sampled_curve_polygon_2<K> wide = sample_arcs(face, parameters.size, all);
+  if(std::any_of(wide.widened.begin(), wide.widened.end(), [](bool w) { return w; })) {
+    auto widened = attempt(wide, all);
+    if(best && widened) {
+      std::vector<double> mixed(arcs, 0.0);
+      for(std::size_t a = 0; a < arcs; ++a)
+        if(wide.widened[a] && internal::worst_quad_along(*widened, wide.arcs[a]) > internal::worst_quad_along(*best, plain.arcs[a]))
+          mixed[a] = internal::widened_corner_span_deg;
+      if(mixed != all && std::any_of(mixed.begin(), mixed.end(), [](double d) { return d > 0; })) {
+        auto r = attempt(sample_arcs(face, parameters.size, mixed), mixed);
+        if(r && r->quality.min > best->quality.min && r->quality.min >= widened->quality.min) best = std::move(r);
+      }
+    }
+    if(widened && (!best || widened->quality.min > best->quality.min)) best = std::move(widened);
   }
   if(!best) throw Not_submappable(first_error->what());
   return *best;

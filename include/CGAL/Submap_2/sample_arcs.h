@@ -30,7 +30,7 @@ struct Sampled_curve_polygon_2
   std::map<Loop_index, int> chord_intervals;
   struct Circle { std::size_t ring; double cx, cy, r; };
   std::vector<Circle> circles; ///< the circle of each arc, for checking the nodes
-  bool widened = false;        ///< some corner chords were widened (`corner_span_deg`)
+  std::vector<bool> widened;   ///< per arc: its corner chords were widened (`corner_spans_deg`)
 };
 
 /// \ingroup PkgSubmap2Stages
@@ -43,9 +43,11 @@ struct Sampled_curve_polygon_2
 /// arc length on the circle; vertex indices of the result count the sampled points. With
 /// `corner_span_deg` > 0, the two chords at each of those corners span that angle instead (at
 /// most the angle whose chord stays within a quarter of `size` of the circle), so that the quad
-/// there has a corner of 180 - span degrees rather than nearly 180.
+/// there has a corner of 180 - span degrees rather than nearly 180. `corner_spans_deg` gives
+/// that angle per arc, in ring order (missing entries: 0, uniform sampling).
 template <class K>
-Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double size, double corner_span_deg = 0)
+Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double size,
+                                       const std::vector<double>& corner_spans_deg = {})
 {
   using Point = typename K::Point_2;
   Sampled_curve_polygon_2<K> out;
@@ -90,9 +92,11 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
       std::vector<double> t;
       // No wider than what keeps the chord within a quarter of the size of the circle.
       const double max_span = 2 * std::acos(std::max(-1.0, 1 - 0.25 * size / r));
+      const std::size_t arc = out.widened.size();
+      const double corner_span_deg = arc < corner_spans_deg.size() ? corner_spans_deg[arc] : 0.0;
       const double span = std::min(corner_span_deg * CGAL_PI / 180, max_span) / std::abs(sweep);
       const bool widen = corner_span_deg > 0 && span > 1.0 / n && span < 0.45 / k;
-      out.widened |= widen;
+      out.widened.push_back(widen);
       for(int j = 1; j < n; ++j) {
         bool near_corner = false;
         for(int c = 1; widen && c <= k; ++c) near_corner |= std::abs(double(j) / n - (2.0 * c - 1) / (2 * k)) < span + 0.5 / n;

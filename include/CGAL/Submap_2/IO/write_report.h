@@ -35,6 +35,13 @@ inline std::string json_number(double x)
 /// \ingroup PkgSubmap2IO
 /// Writes the report of a successful run. `extra_seconds` (file reading and writing) are
 /// reported beside the stages; `meshing_total` counts the stages only.
+inline std::string json_numbers(const std::vector<double>& xs)
+{
+  std::string s = "[";
+  for(std::size_t i = 0; i < xs.size(); ++i) s += (i ? ", " : "") + json_number(xs[i]);
+  return s + "]";
+}
+
 template <class K>
 void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Submap_parameters& p,
                        const std::vector<std::pair<std::string, double>>& extra_seconds = {})
@@ -42,7 +49,7 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Sub
   const auto& b = r.boundary;
   int type_sum = 0;
   out << "{\n  \"status\": \"ok\",\n  \"size\": " << json_number(p.size) << ",\n  \"eps_deg\": " << json_number(p.eps_deg)
-      << ",\n  \"classifier\": " << json_string(r.corners.classifier) << ",\n  \"arc_corner_span_deg\": " << json_number(r.arc_corner_span_deg) << ",\n  \"holes\": " << b.number_of_holes()
+      << ",\n  \"classifier\": " << json_string(r.corners.classifier) << ",\n  \"arc_corner_spans_deg\": " << json_numbers(r.arc_corner_spans_deg) << ",\n  \"holes\": " << b.number_of_holes()
       << ",\n  \"vertices\": [\n";
   for(std::size_t v = 0; v < b.vertices.size(); ++v) {
     const auto& x = b.vertices[v];
