@@ -40,6 +40,10 @@ TEST(Curves, ArcsMeshWithTheirNodesOnTheCircles)
     {"CURVEPOLYGON ((0 0, 10 0, 10 6, 0 6, 0 0), CIRCULARSTRING (6.5 3, 3.5 3, 6.5 3))", 0.4, 60 - 2.25 * pi, 1},
     {"CURVEPOLYGON (COMPOUNDCURVE ((0 0, 6 0, 6 2, 3 2), CIRCULARSTRING (3 2, 2.2928932188134525 2.2928932188134525, 2 3), "
      "(2 3, 2 8, 0 8, 0 0)))", 0.25, 24 + (1 - pi / 4), 1},
+    // A quarter concentric ring (Fig. 7a): its arcs are a ring, with no virtual vertex, and get
+    // the same chords, so that they can face each other.
+    {"CURVEPOLYGON (COMPOUNDCURVE (CIRCULARSTRING (4 0, 2.8284271247461903 2.8284271247461903, 0 4), (0 4, 0 2), "
+     "CIRCULARSTRING (0 2, 1.4142135623730951 1.4142135623730951, 2 0), (2 0, 4 0)))", 0.4, 3 * pi, 2},
   };
   for(const auto& c : cases) {
     SCOPED_TRACE(c.wkt);
@@ -233,4 +237,30 @@ TEST(Curves, TreatmentChosenPerArc)
   expect_valid_structured_mesh(stadium);
   EXPECT_EQ(stadium.arc_corner_spans_deg, (std::vector<double>{30, 30}));
   EXPECT_GT(stadium.quality.min, 0.45);
+}
+
+TEST(Curves, ConcentricRingAndThreeQuarterKnobAsTrueArcs)
+{
+  S2::Submap_parameters params;
+  params.size = 0.4;
+  const auto ring = S2::submap_2(curve("CURVEPOLYGON (COMPOUNDCURVE (CIRCULARSTRING (4 0, 2.8284271247461903 2.8284271247461903, 0 4), "
+                                       "(0 4, 0 2), CIRCULARSTRING (0 2, 1.4142135623730951 1.4142135623730951, 2 0), (2 0, 4 0)))"),
+                                 params);
+  ASSERT_EQ(ring.features.size(), 2u);
+  for(const auto& f : ring.features) {
+    EXPECT_EQ(f.kind, S2::Feature_kind::RING);
+    EXPECT_TRUE(f.virtual_vertices.empty());
+    EXPECT_NEAR(std::abs(f.turning_deg), 90, 1e-9); // the arc's sweep, not the corners at its ends
+  }
+  EXPECT_GT(ring.quality.min, 0.95);
+  // The Fig. 10 knob (three quarters of a circle of radius 2): three virtual vertices, at 1/6,
+  // 1/2 and 5/6 of the arc.
+  params.size = 0.3;
+  const auto knob = S2::submap_2(curve("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 6 0, 6 4), "
+                                       "CIRCULARSTRING (6 4, 7.414213562373095 7.414213562373095, 4 6), (4 6, 0 6, 0 0)))"), params);
+  expect_valid_structured_mesh(knob);
+  ASSERT_EQ(knob.features.size(), 1u);
+  EXPECT_EQ(knob.features[0].virtual_vertices.size(), 3u);
+  EXPECT_NEAR(knob.features[0].turning_deg, 270, 1e-9);
+  EXPECT_NEAR(polygon_area(knob.boundary), 36 + 3 * CGAL_PI, 0.05 * (36 + 3 * CGAL_PI));
 }

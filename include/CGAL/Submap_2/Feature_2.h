@@ -49,7 +49,8 @@ struct Feature_2
 /// \ingroup PkgSubmap2Ref
 /// A feature marked by hand: the chain from vertex `first` to vertex `last` of ring `loop`
 /// (input indices, walking the ring forward; `first == last` marks the whole ring). Its
-/// treatment is that of an arc.
+/// treatment is that of an arc, or of a ring with a marked arc of the other turn on the same
+/// ring and about the same centre (the paper's Fig. 7).
 struct Feature_mark
 {
   std::size_t loop = 0, first = 0, last = 0;

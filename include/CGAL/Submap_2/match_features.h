@@ -53,6 +53,41 @@ void describe_chain(const Submap_boundary_2<K>& b, Feature_2& f)
   if(f.chain.size() >= 3) fit_circle(b, f.chain, f.center, f.radius);
 }
 
+// A marked chain on a circle (as `sample_arcs()` makes them) may end at corners, where the
+// boundary turns by more than the arc: its turning is then the arc's own, the signed angle it
+// sweeps about the centre. Chains off their circle keep the turning of their vertices.
+template <class K>
+void use_sweep_of_marked_arc(const Submap_boundary_2<K>& b, Feature_2& f)
+{
+  if(f.chain.size() < 3 || !(f.radius > 0)) return;
+  double sweep = 0;
+  const std::size_t m = f.chain.size();
+  for(std::size_t i = 0; i < m; ++i) {
+    const auto p = xy(b, f.chain[i]);
+    if(std::abs(std::hypot(p[0] - f.center[0], p[1] - f.center[1]) - f.radius) > 1e-3 * f.radius) return;
+    if(i + 1 == m && !f.whole_loop) break;
+    const auto q = xy(b, f.chain[(i + 1) % m]);
+    const double ux = p[0] - f.center[0], uy = p[1] - f.center[1], vx = q[0] - f.center[0], vy = q[1] - f.center[1];
+    sweep += std::atan2(ux * vy - uy * vx, ux * vx + uy * vy) * 180.0 / CGAL_PI;
+  }
+  f.turning_deg = sweep;
+  f.corners = std::max(1, static_cast<int>(std::lround(std::abs(sweep) / 90.0)));
+  f.kind = sweep > 0 ? Feature_kind::ROUND : Feature_kind::FILLET;
+}
+
+// Concentric arcs of one loop, one convex and one concave, are the two sides of a ring: no
+// virtual vertices (Fig. 7). Among out[first...], centres within `tolerance` of the radius.
+inline void pair_concentric_arcs(std::vector<Feature_2>& out, std::size_t first, double tolerance)
+{
+  for(std::size_t i = first; i < out.size(); ++i)
+    for(std::size_t j = i + 1; j < out.size(); ++j)
+      if(out[i].loop == out[j].loop && out[i].kind != out[j].kind && out[i].kind != Feature_kind::CHAMFER &&
+         out[j].kind != Feature_kind::CHAMFER && out[i].radius > 0 && out[j].radius > 0 &&
+         std::hypot(out[i].center[0] - out[j].center[0], out[i].center[1] - out[j].center[1]) <=
+           tolerance * std::max(out[i].radius, out[j].radius))
+        out[i].kind = out[j].kind = Feature_kind::RING;
+}
+
 } // namespace internal
 
 /// \ingroup PkgSubmap2Concepts
@@ -121,13 +156,7 @@ struct Arc_template
         consider(b, f, out);
       }
     }
-    // Concentric arcs of one loop are the two sides of a ring: no virtual vertices (Fig. 7).
-    for(std::size_t i = first_found; i < out.size(); ++i)
-      for(std::size_t j = i + 1; j < out.size(); ++j)
-        if(out[i].loop == out[j].loop && out[i].kind != out[j].kind &&
-           std::hypot(out[i].center[0] - out[j].center[0], out[i].center[1] - out[j].center[1]) <=
-             circle_tolerance * std::max(out[i].radius, out[j].radius))
-          out[i].kind = out[j].kind = Feature_kind::RING;
+    internal::pair_concentric_arcs(out, first_found, circle_tolerance);
   }
 
 private:
@@ -299,8 +328,10 @@ std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Submap_para
       if(b.next(v) == (f.whole_loop ? first : b.next(last))) break;
     }
     internal::describe_chain(b, f);
+    internal::use_sweep_of_marked_arc(b, f);
     found.push_back(f);
   }
+  internal::pair_concentric_arcs(found, 0, Arc_template().circle_tolerance); // marked rings too
   if(parameters.use_templates) {
     if constexpr(sizeof...(Templates) == 0) {
       Arc_template().detect(b, found);

@@ -33,13 +33,44 @@ struct Sampled_curve_polygon_2
   std::vector<bool> widened;   ///< per arc: its corner chords were widened (`corner_spans_deg`)
 };
 
+namespace internal {
+
+// Where an arc is: its circle, the angle of its source and its signed sweep (radians).
+struct Arc_geometry
+{
+  double cx, cy, r, a0, sweep;
+};
+
+template <class K>
+Arc_geometry arc_geometry(const Curve_segment_2<K>& segment)
+{
+  const auto [center, squared_radius] = circle_center_and_radius(segment);
+  Arc_geometry g;
+  g.cx = CGAL::to_double(center.x());
+  g.cy = CGAL::to_double(center.y());
+  g.r = std::sqrt(CGAL::to_double(squared_radius));
+  g.a0 = std::atan2(CGAL::to_double(segment.source.y()) - g.cy, CGAL::to_double(segment.source.x()) - g.cx);
+  const double a1 = std::atan2(CGAL::to_double(segment.target.y()) - g.cy, CGAL::to_double(segment.target.x()) - g.cx);
+  const bool ccw = arc_is_counterclockwise(segment);
+  g.sweep = 2 * CGAL_PI;
+  if(!(segment.source == segment.target)) {
+    g.sweep = std::fmod(ccw ? a1 - g.a0 : g.a0 - a1, 2 * CGAL_PI);
+    if(g.sweep <= 0) g.sweep += 2 * CGAL_PI;
+  }
+  if(!ccw) g.sweep = -g.sweep;
+  return g;
+}
+
+} // namespace internal
+
 /// \ingroup PkgSubmap2Stages
 /// Samples the arcs of `face` for the element size `size`: an arc of radius r turning by
 /// sweep gets n = max(2, round(r |sweep| / size), |sweep| / 45 degrees) segments, rounded up to
 /// a multiple of 2k with k = max(1, round(|sweep| / 90 degrees)), so that the template's virtual
-/// vertices (at arc-length fractions (2j-1)/(2k)) fall on sample points; when the outer ring is
-/// a full circle, every full-circle ring gets the largest of their counts, so that an O-grid
-/// can join them node to node. Points are placed by
+/// vertices (at arc-length fractions (2j-1)/(2k)) fall on sample points. Concentric arcs of
+/// equal sweep (the sides of a ring) get the largest of their counts, and so does every
+/// full-circle ring when the outer ring is one, so that the map can join them node to node.
+/// Points are placed by
 /// arc length on the circle; vertex indices of the result count the sampled points. With
 /// `corner_span_deg` > 0, the two chords at each of those corners span that angle instead (at
 /// most the angle whose chord stays within a quarter of `size` of the circle), so that the quad
@@ -51,21 +82,39 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
 {
   using Point = typename K::Point_2;
   Sampled_curve_polygon_2<K> out;
-  const auto chords_for = [&](double r, double sweep) {
-    const int k = std::max(1, static_cast<int>(std::lround(std::abs(sweep) / (CGAL_PI / 2))));
-    const int n = std::max({2, static_cast<int>(std::lround(r * std::abs(sweep) / size)),
-                            static_cast<int>(std::ceil(std::abs(sweep) / (CGAL_PI / 4)))});
-    return (n + 2 * k - 1) / (2 * k) * (2 * k);
-  };
-  // A round face with round holes: every circle gets the chords of the largest, so that an
-  // O-grid can join them node to node (each chord is one interval).
-  const auto is_circle = [&](std::size_t ring) {
-    return face.rings[ring].size() == 1 && face.rings[ring][0].is_arc;
-  };
-  int circle_chords = 0;
-  for(std::size_t ring = 0; !face.rings.empty() && is_circle(0) && ring < face.rings.size(); ++ring)
-    if(is_circle(ring))
-      circle_chords = std::max(circle_chords, chords_for(std::sqrt(CGAL::to_double(circle_center_and_radius(face.rings[ring][0]).second)), 2 * CGAL_PI));
+  // Every arc, in ring order, with its number of chords.
+  std::vector<internal::Arc_geometry> geometry;
+  std::vector<std::size_t> ring_of;
+  std::vector<int> chords;
+  for(std::size_t ring = 0; ring < face.rings.size(); ++ring)
+    for(const auto& segment : face.rings[ring]) {
+      if(!segment.is_arc) continue;
+      const internal::Arc_geometry g = internal::arc_geometry(segment);
+      const double turn = std::abs(g.sweep);
+      const int k = std::max(1, static_cast<int>(std::lround(turn / (CGAL_PI / 2))));
+      const int n = std::max({2, static_cast<int>(std::lround(g.r * turn / size)), static_cast<int>(std::ceil(turn / (CGAL_PI / 4)))});
+      geometry.push_back(g);
+      ring_of.push_back(ring);
+      chords.push_back((n + 2 * k - 1) / (2 * k) * (2 * k));
+    }
+  // Arcs that a map would make opposite sides get the same chords (the most of them), since
+  // each chord is one interval: concentric arcs of equal sweep (the two sides of a ring), and,
+  // when the outer ring is one full circle, every full-circle ring (so an O-grid can join
+  // them node to node).
+  const auto is_circle = [&](std::size_t ring) { return face.rings[ring].size() == 1 && face.rings[ring][0].is_arc; };
+  const bool round_face = !face.rings.empty() && is_circle(0);
+  std::vector<int> shared = chords;
+  for(std::size_t a = 0; a < geometry.size(); ++a)
+    for(std::size_t b = 0; b < geometry.size(); ++b) {
+      const auto& x = geometry[a];
+      const auto& y = geometry[b];
+      const double scale = std::max(x.r, y.r);
+      const bool concentric = std::hypot(x.cx - y.cx, x.cy - y.cy) <= 1e-9 * scale &&
+                              std::abs(std::abs(x.sweep) - std::abs(y.sweep)) <= 1e-9;
+      const bool circles = round_face && is_circle(ring_of[a]) && is_circle(ring_of[b]);
+      if(concentric || circles) shared[a] = std::max(shared[a], chords[b]);
+    }
+  std::size_t arc = 0;
   for(std::size_t ring = 0; ring < face.rings.size(); ++ring) {
     CGAL::Polygon_2<K> polygon;
     std::vector<std::pair<std::size_t, std::size_t>> arc_ranges; // first sample, chord count
@@ -73,28 +122,16 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
       const std::size_t first = polygon.size();
       polygon.push_back(segment.source);
       if(!segment.is_arc) continue;
-      const auto [center, squared_radius] = circle_center_and_radius(segment);
-      const double cx = CGAL::to_double(center.x()), cy = CGAL::to_double(center.y());
-      const double r = std::sqrt(CGAL::to_double(squared_radius));
-      const double a0 = std::atan2(CGAL::to_double(segment.source.y()) - cy, CGAL::to_double(segment.source.x()) - cx);
-      const double a1 = std::atan2(CGAL::to_double(segment.target.y()) - cy, CGAL::to_double(segment.target.x()) - cx);
-      const bool ccw = arc_is_counterclockwise(segment);
-      double sweep = 2 * CGAL_PI;
-      if(!(segment.source == segment.target)) {
-        sweep = std::fmod(ccw ? a1 - a0 : a0 - a1, 2 * CGAL_PI);
-        if(sweep <= 0) sweep += 2 * CGAL_PI;
-      }
-      if(!ccw) sweep = -sweep;
-      const int k = std::max(1, static_cast<int>(std::lround(std::abs(sweep) / (CGAL_PI / 2))));
-      const int n = circle_chords > 0 && is_circle(ring) ? circle_chords : chords_for(r, sweep);
+      const auto& g = geometry[arc];
+      const int k = std::max(1, static_cast<int>(std::lround(std::abs(g.sweep) / (CGAL_PI / 2))));
+      const int n = shared[arc];
       // Fractions of the sweep: uniform, or with the chords on both sides of each template
       // corner (2j-1)/(2k) widened to `corner_span_deg`.
       std::vector<double> t;
       // No wider than what keeps the chord within a quarter of the size of the circle.
-      const double max_span = 2 * std::acos(std::max(-1.0, 1 - 0.25 * size / r));
-      const std::size_t arc = out.widened.size();
+      const double max_span = 2 * std::acos(std::max(-1.0, 1 - 0.25 * size / g.r));
       const double corner_span_deg = arc < corner_spans_deg.size() ? corner_spans_deg[arc] : 0.0;
-      const double span = std::min(corner_span_deg * CGAL_PI / 180, max_span) / std::abs(sweep);
+      const double span = std::min(corner_span_deg * CGAL_PI / 180, max_span) / std::abs(g.sweep);
       const bool widen = corner_span_deg > 0 && span > 1.0 / n && span < 0.45 / k;
       out.widened.push_back(widen);
       for(int j = 1; j < n; ++j) {
@@ -106,15 +143,16 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
         for(double d : {-span, 0.0, span}) t.push_back((2.0 * c - 1) / (2 * k) + d);
       std::sort(t.begin(), t.end());
       for(double f : t) {
-        const double a = a0 + sweep * f;
-        polygon.push_back(Point(cx + r * std::cos(a), cy + r * std::sin(a)));
+        const double a = g.a0 + g.sweep * f;
+        polygon.push_back(Point(g.cx + g.r * std::cos(a), g.cy + g.r * std::sin(a)));
       }
       arc_ranges.emplace_back(first, t.size() + 1);
-      out.circles.push_back({ring, cx, cy, r});
+      out.circles.push_back({ring, g.cx, g.cy, g.r});
+      ++arc;
     }
-    for(const auto& [first, chords] : arc_ranges) {
-      out.arcs.push_back({ring, first, (first + chords) % polygon.size()});
-      for(std::size_t c = 0; c < chords; ++c) out.chord_intervals[{ring, first + c}] = 1;
+    for(const auto& [first, count] : arc_ranges) {
+      out.arcs.push_back({ring, first, (first + count) % polygon.size()});
+      for(std::size_t c = 0; c < count; ++c) out.chord_intervals[{ring, first + c}] = 1;
     }
     if(ring == 0) out.polygon = CGAL::Polygon_with_holes_2<K>(polygon);
     else out.polygon.add_hole(polygon);
