@@ -5,6 +5,8 @@
 
 #include <CGAL/Submap_2/IO/read_curve_WKT.h>
 
+#include <climits>
+
 using namespace submap_test;
 
 namespace {
@@ -193,7 +195,7 @@ TEST(Holes, FlangeIsAnOGridAroundItsBoreWithTheBoltHolesAsLogicalHoles)
 {
   // A round flange (48-gon), a central bore (24-gon) and four bolt holes (12-gons): periodic
   // around the largest hole, each bolt hole a hole of the map inside the cylinder (four
-  // template CORNERs each). As logical holes only, the fill folds beyond repair.
+  // template CORNERs each).
   Polygon_with_holes flange(circle(0, 0, 5, 48));
   Polygon bore = circle(0, 0, 1.5, 24);
   bore.reverse_orientation();
@@ -217,7 +219,26 @@ TEST(Holes, FlangeIsAnOGridAroundItsBoreWithTheBoltHolesAsLogicalHoles)
   std::set<std::pair<double, double>> places;
   for(const auto& p : r.mesh.points) places.emplace(p.x(), p.y());
   EXPECT_EQ(places.size(), r.mesh.number_of_nodes()); // no seam
-  EXPECT_THROW(mesh(flange, 0.25, S2::Embedding_choice::LOGICAL_HOLES), S2::Not_submappable);
+}
+
+TEST(Holes, HolesCloserThanTheSizeAreKeptApartInLogicalSpace)
+{
+  // Two square holes one above the other, 0.1 apart at size 0.5, with the same x range: the
+  // top side of one and the bottom side of the other start and end at the same i, so no
+  // vertex lies strictly inside the other's edge; touching counts, and they stay one interval apart.
+  const auto r = mesh(rectangle(0, 0, 6, 4, false), {rectangle(2, 1, 4, 1.9), rectangle(2, 2, 4, 3)}, 0.5);
+  expect_valid_structured_mesh(r);
+  expect_loops(r);
+  const auto k_range = [&](std::size_t l) {
+    int lo = INT_MAX, hi = INT_MIN;
+    for(std::size_t v = r.boundary.loop_begin[l]; v < r.boundary.loop_begin[l + 1]; ++v) {
+      lo = std::min(lo, r.boundary.edges[v].logical_source[1]);
+      hi = std::max(hi, r.boundary.edges[v].logical_source[1]);
+    }
+    return std::make_pair(lo, hi);
+  };
+  EXPECT_GE(k_range(2).first - k_range(1).second, 1); // the upper hole starts a row above the lower one's top
+  EXPECT_GT(r.intervals.embedding_constraints, 0);
 }
 
 TEST(Holes, EmbeddingChosenByTheCornerObjective)

@@ -61,12 +61,33 @@ std::vector<std::array<int, 2>> logical_coordinates(const Submap_boundary_2<K>& 
   return ik;
 }
 
+// Whether vertex v sees edge e across the face: the segment from v to the nearest point of e
+// crosses no other boundary edge. (A vertex on the face side of e's line may lie behind another
+// part of the boundary; then e is no constraint on it.)
+template <class K>
+bool sees_edge(const Submap_boundary_2<K>& b, std::size_t v, std::size_t e)
+{
+  using Segment = typename K::Segment_2;
+  const auto& p = b.vertices[e].point;
+  const auto& q = b.vertices[b.next(e)].point;
+  const auto& x = b.vertices[v].point;
+  const double dx = CGAL::to_double(q.x()) - CGAL::to_double(p.x()), dy = CGAL::to_double(q.y()) - CGAL::to_double(p.y());
+  const double t = std::clamp(((CGAL::to_double(x.x()) - CGAL::to_double(p.x())) * dx +
+                               (CGAL::to_double(x.y()) - CGAL::to_double(p.y())) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
+  const Segment sight(x, typename K::Point_2(CGAL::to_double(p.x()) + t * dx, CGAL::to_double(p.y()) + t * dy));
+  for(std::size_t f = 0; f < b.edges.size(); ++f) {
+    if(f == e || f == v || b.next(f) == v || b.next(f) == e || f == b.next(e)) continue;
+    if(CGAL::do_intersect(sight, Segment(b.vertices[f].point, b.vertices[b.next(f)].point))) return false;
+  }
+  return true;
+}
+
 // The logical polygon must not overlap itself where the physical one does not. For every edge
-// e and vertex v (of any loop) with v strictly inside e's logical range and physically on the
-// face side of e, v must be at least one interval into the face from e. In an O-grid (period
-// P > 0) i is taken modulo P: against an i edge every copy of v counts, against a k edge the
-// nearest. The source of e is e's own vertex, its target `next(e)`. Returns the violated
-// separations.
+// e and vertex v (of any loop, not an end of e) strictly inside e's logical range or on one of
+// its ends (touching: sides of unit-interval chords have no vertex strictly inside any edge),
+// physically on the face side of e and in sight of it (`sees_edge()`), v must be at least one
+// interval into the face from e. In an O-grid (period P > 0) i is taken modulo P: against an i
+// edge every copy of v counts, against a k edge the nearest. Returns the violated separations.
 template <class K>
 std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, const std::vector<std::array<int, 2>>& ik,
                                       int period)
@@ -75,31 +96,33 @@ std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, cons
   for(std::size_t e = 0; e < boundary.edges.size(); ++e) {
     const std::size_t t = boundary.next(e);
     const auto dir = boundary.edges[e].direction;
-    const int along = (dir == Logical_direction::PLUS_I || dir == Logical_direction::MINUS_I) ? 0 : 1;
+    const auto step = logical_step(dir);
+    const int along = step[0] != 0 ? 0 : 1;
     const int across = 1 - along;
-    const auto inward = logical_step(turn(dir, 1)); // the face is on the left
-    const int sign = inward[across];
-    // In an O-grid the loop's last edge ends one period on from its first vertex.
-    const std::size_t l = boundary.loop_of(e);
-    const int t_along = ik[t][along] + (period > 0 && along == 0 && t == boundary.loop_begin[l] && boundary.is_periodic_loop(l)
-                                          ? (l == 0 ? period : -period) : 0);
-    const int lo = std::min(ik[e][along], t_along), hi = std::max(ik[e][along], t_along);
+    const int sign = logical_step(turn(dir, 1))[across]; // the face is on the left
+    // Walked from e's source, so that an O-grid loop's last edge is not cut by the period.
+    const int end = ik[e][along] + step[along] * boundary.edges[e].intervals;
+    const int lo = std::min(ik[e][along], end), hi = std::max(ik[e][along], end);
     for(std::size_t v = 0; v < boundary.vertices.size(); ++v) {
       if(v == e || v == t) continue;
-      if(CGAL::orientation(boundary.vertices[e].point, boundary.vertices[t].point, boundary.vertices[v].point) !=
-         CGAL::LEFT_TURN)
-        continue;
       std::vector<int> shifts{0};
       if(period > 0 && along == 0) { // every copy of v inside the range
         shifts.clear();
-        for(int m = floor_div(lo - ik[v][0], period); ik[v][0] + m * period < hi; ++m) shifts.push_back(m);
+        for(int m = floor_div(lo - ik[v][0], period); ik[v][0] + m * period <= hi; ++m) shifts.push_back(m);
       } else if(period > 0) { // the copy of v nearest to e, across it
         shifts = {-floor_div(sign * (ik[v][0] - ik[e][0]) + period / 2, period) * sign};
       }
       for(int m : shifts) {
         const int v_along = ik[v][along] + (along == 0 ? m * period : 0);
         const int v_across = ik[v][across] + (across == 0 ? m * period : 0);
-        if(v_along <= lo || v_along >= hi || sign * (v_across - ik[e][across]) >= 1) continue;
+        // Strictly inside the range, or on an end of e itself: touching it.
+        const bool inside = v_along > lo && v_along < hi;
+        const bool touching = (v_along == lo || v_along == hi) && v_across == ik[e][across];
+        if(!(inside || touching) || sign * (v_across - ik[e][across]) >= 1) continue;
+        if(CGAL::orientation(boundary.vertices[e].point, boundary.vertices[t].point, boundary.vertices[v].point) !=
+             CGAL::LEFT_TURN ||
+           !sees_edge(boundary, v, e))
+          continue;
         const int periods = across == 0 ? m : 0;
         found.push_back(sign > 0 ? Separation{v, e, across, periods} : Separation{e, v, across, -periods});
       }
