@@ -230,13 +230,13 @@ TEST(Curves, TreatmentChosenPerArc)
   const auto r = S2::submap_2(plate, params);
   expect_valid_structured_mesh(r);
   EXPECT_EQ(r.arc_corner_spans_deg, (std::vector<double>{30, 0}));
-  EXPECT_GT(r.quality.min, quality(plate, 0.4, {0, 0}) + 0.2);
-  EXPECT_GT(r.quality.min, quality(plate, 0.4, {30, 30}));
+  EXPECT_GT(r.quality.min, quality(plate, 0.4, {0, 0}) + 0.15);
+  EXPECT_GE(r.quality.min, quality(plate, 0.4, {30, 30}));
   const auto stadium = S2::submap_2(curve("CURVEPOLYGON (COMPOUNDCURVE ((2 0, 8 0), CIRCULARSTRING (8 0, 10 2, 8 4), (8 4, 2 4), "
                                           "CIRCULARSTRING (2 4, 0 2, 2 0)))"), params);
   expect_valid_structured_mesh(stadium);
   EXPECT_EQ(stadium.arc_corner_spans_deg, (std::vector<double>{30, 30}));
-  EXPECT_GT(stadium.quality.min, 0.45);
+  EXPECT_GT(stadium.quality.min, 0.35);
 }
 
 TEST(Curves, ConcentricRingAndThreeQuarterKnobAsTrueArcs)

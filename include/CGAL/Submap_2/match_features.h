@@ -229,7 +229,9 @@ struct Chamfer_template
 ///   vertex: a new vertex in the middle of a straight segment would be a corner at 180 degrees,
 ///   a degenerate quad. Those vertices see the angle 180 - T/k (90 for a round: END; 270 for a
 ///   fillet: CORNER), with the admissible types of Eqs. 6-8 for it; the other chain vertices are
-///   SIDE. The corner program still decides: the templates only restrict it.
+///   SIDE, but for an end whose angle-based type is not SIDE (an arc meeting its neighbour edge
+///   at a corner, as true arcs may), which keeps its classification. The corner program still
+///   decides: the templates only restrict it.
 /// - a chamfer keeps its two vertices and their angles, each restricted to END or SIDE (CORNER
 ///   or SIDE where the chamfer cuts a reflex corner): an END
 ///   in the middle of a straight chamfer (the paper's Fig. 5e) would again be a 180-degree corner.
@@ -290,7 +292,10 @@ bool apply_feature(Submap_boundary_2<K>& b, Feature_2& f, std::size_t index)
     if(corner) f.virtual_vertices.push_back(f.chain[i]);
     x.template_corner = corner;
     x.on_round_loop = f.whole_loop;
-    if(x.user_fixed) continue;
+    // An end where the arc meets its neighbour edge at a corner (not tangentially, as a fillet
+    // does) keeps its own classification.
+    const bool corner_end = !f.whole_loop && !corner && (i == 0 || i + 1 == m) && x.angle_type != 0;
+    if(x.user_fixed || corner_end) continue;
     x.effective_angle_deg = corner ? corner_angle : 180.0;
     x.angle_type = corner ? (f.turning_deg > 0 ? 1 : -1) : 0;
     x.min_type = corner ? -2 : 0;

@@ -74,7 +74,8 @@ Arc_geometry arc_geometry(const Curve_segment_2<K>& segment)
 /// arc length on the circle; vertex indices of the result count the sampled points. With
 /// `corner_span_deg` > 0, the two chords at each of those corners span that angle instead (at
 /// most the angle whose chord stays within a quarter of `size` of the circle), so that the quad
-/// there has a corner of 180 - span degrees rather than nearly 180. `corner_spans_deg` gives
+/// there has a corner of 180 - span degrees rather than nearly 180 (at most the angle whose
+/// chord is twice `size`). `corner_spans_deg` gives
 /// that angle per arc, in ring order (missing entries: 0, uniform sampling).
 template <class K>
 Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double size,
@@ -129,7 +130,10 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
       // corner (2j-1)/(2k) widened to `corner_span_deg`.
       std::vector<double> t;
       // No wider than what keeps the chord within a quarter of the size of the circle.
-      const double max_span = 2 * std::acos(std::max(-1.0, 1 - 0.25 * size / g.r));
+      // and whose chord is at most twice the size (each chord is one interval: longer ones would
+      // coarsen the mesh across from them).
+      const double max_span = std::min(2 * std::acos(std::max(-1.0, 1 - 0.25 * size / g.r)),
+                                       2 * std::asin(std::min(1.0, size / g.r)));
       const double corner_span_deg = arc < corner_spans_deg.size() ? corner_spans_deg[arc] : 0.0;
       const double span = std::min(corner_span_deg * CGAL_PI / 180, max_span) / std::abs(g.sweep);
       const bool widen = corner_span_deg > 0 && span > 1.0 / n && span < 0.45 / k;

@@ -23,7 +23,7 @@ struct Smoothing_report
 };
 
 /// Quads with a scaled Jacobian below this get their nodes optimised after the sweeps.
-constexpr double poor_quality = 0.3;
+constexpr double poor_quality = 0.7;
 
 /// Sweeps stop at about 5e7 node updates (at least 10 sweeps): the fill is already close to
 /// smooth, and Gauss-Seidel's last sweeps on a large grid move nodes by little (doc/benchmarks.md).
@@ -37,7 +37,7 @@ inline int max_smoothing_sweeps(std::size_t nodes)
 /// fixed. Winslow's equations (the inverse Laplace map) keep grid lines from folding in
 /// non-convex regions where plain Laplace smoothing pulls nodes across a reflex corner. A move
 /// is kept only if the worst scaled Jacobian of the node's four quads stays positive and not
-/// below the smaller of its old value and 0.3, so smoothing never inverts a quad. Sweeps stop
+/// below the smaller of its old value and `poor_quality`, so smoothing never inverts a quad. Sweeps stop
 /// after `parameters.smoothing_iterations` (and `max_smoothing_sweeps()`), or once no node
 /// moves more than `parameters.smoothing_tolerance * size`.
 /// Then the nodes of quads still below `poor_quality` are moved, one at a time, to maximise the
@@ -60,7 +60,7 @@ Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const Submap_parameters& para
       const double before = g.patch_quality(v), ox = g.x[v], oy = g.y[v];
       g.x[v] = nx; g.y[v] = ny;
       const double after = g.patch_quality(v);
-      if(!(after > 0 && after >= std::min(before, 0.3))) { g.x[v] = ox; g.y[v] = oy; ++report.moves_rejected; continue; }
+      if(!(after > 0 && after >= std::min(before, poor_quality))) { g.x[v] = ox; g.y[v] = oy; ++report.moves_rejected; continue; }
       max_move = std::max(max_move, move);
     }
     report.last_max_move = max_move;
