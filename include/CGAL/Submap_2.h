@@ -153,6 +153,49 @@ void submap_from_corners(Submap_result_2<K>& r, const Submap_parameters& paramet
                           "); the corner and interval assignment admit no valid mesh with this fill");
 }
 
+// Stages 1 to 7 from the validated boundary in `r`, with the retries of the corner assignment.
+template <class MIPTraits, class K>
+Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameters& parameters)
+{
+  Stage_timer time(r.seconds);
+  // Refuse sizes that would make an unreasonably large mesh before any work is done.
+  const double estimate = r.boundary.signed_area() / (parameters.size * parameters.size);
+  if(estimate > 2e8)
+    throw Invalid_input("the element size " + std::to_string(parameters.size) + " would give about " +
+                        std::to_string(static_cast<long long>(estimate)) + " quads; the limit is 2e8");
+  time("classify", [&] { classify_vertices(r.boundary, parameters); });
+  r.features = time("match_features", [&] { return match_features(r.boundary, parameters, r.warnings); });
+  // The corner objective does not see the later stages: when the best assignment does not mesh
+  // (no embedding of the intervals, a fold the untangler cannot undo, an O-grid whose loops
+  // cannot share one period), it is excluded and the next best is tried.
+  std::vector<Corner_assignment> failed;
+  std::string first_error;
+  for(int attempt = 1;; ++attempt) {
+    Submap_result_2<K> t = r;
+    try {
+      submap_from_corners<MIPTraits>(t, parameters, failed);
+      if(!failed.empty())
+        t.warnings.push_back("the best corner assignment did not mesh (" + first_error + "); meshed with the " +
+                             std::to_string(attempt) + ordinal_suffix(attempt) + " best (" +
+                             (t.boundary.number_of_holes() > 0 ? t.corners.embedding + ", " : std::string()) + "beta " +
+                             std::to_string(t.corners.max_deviation_deg) + " deg)");
+      return t;
+    } catch(const Not_submappable& e) {
+      if(failed.empty()) first_error = e.what();
+      const bool corners_failed = t.corners.status == "not run"; // nothing was assigned to exclude
+      if(corners_failed || attempt >= parameters.corner_attempts) {
+        if(attempt == 1) throw;
+        const int others = corners_failed ? attempt - 2 : attempt - 1; // tried after the best
+        throw Not_submappable(first_error + " (" +
+                              (others > 0 ? "the next " + std::to_string(others) + " best corner assignments did not mesh either" : "") +
+                              (others > 0 && corners_failed ? ", and " : "") +
+                              (corners_failed ? "no other corner assignment is admissible" : "") + ")");
+      }
+      failed.push_back(corner_assignment_of(t.boundary));
+    }
+  }
+}
+
 } // namespace internal
 
 /// \ingroup PkgSubmap2Ref
@@ -174,44 +217,11 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& poly
 {
   internal::check_parameters(parameters);
   Submap_result_2<K> r;
-  internal::Stage_timer time(r.seconds);
-  r.boundary = time("validate", [&] { return validate_polygon(polygon, r.warnings); });
-  // Refuse sizes that would make an unreasonably large mesh before any work is done.
-  const double estimate = r.boundary.signed_area() / (parameters.size * parameters.size);
-  if(estimate > 2e8)
-    throw Invalid_input("the element size " + std::to_string(parameters.size) + " would give about " +
-                        std::to_string(static_cast<long long>(estimate)) + " quads; the limit is 2e8");
-  time("classify", [&] { classify_vertices(r.boundary, parameters); });
-  r.features = time("match_features", [&] { return match_features(r.boundary, parameters, r.warnings); });
-  // The corner objective does not see the later stages: when the best assignment does not mesh
-  // (no embedding of the intervals, a fold the untangler cannot undo, an O-grid whose loops
-  // cannot share one period), it is excluded and the next best is tried.
-  std::vector<Corner_assignment> failed;
-  std::string first_error;
-  for(int attempt = 1;; ++attempt) {
-    Submap_result_2<K> t = r;
-    try {
-      internal::submap_from_corners<MIPTraits>(t, parameters, failed);
-      if(!failed.empty())
-        t.warnings.push_back("the best corner assignment did not mesh (" + first_error + "); meshed with the " +
-                             std::to_string(attempt) + internal::ordinal_suffix(attempt) + " best (" +
-                             (t.boundary.number_of_holes() > 0 ? t.corners.embedding + ", " : std::string()) + "beta " +
-                             std::to_string(t.corners.max_deviation_deg) + " deg)");
-      return t;
-    } catch(const Not_submappable& e) {
-      if(failed.empty()) first_error = e.what();
-      const bool corners_failed = t.corners.status == "not run"; // nothing was assigned to exclude
-      if(corners_failed || attempt >= parameters.corner_attempts) {
-        if(attempt == 1) throw;
-        const int others = corners_failed ? attempt - 2 : attempt - 1; // tried after the best
-        throw Not_submappable(first_error + " (" +
-                              (others > 0 ? "the next " + std::to_string(others) + " best corner assignments did not mesh either" : "") +
-                              (others > 0 && corners_failed ? ", and " : "") +
-                              (corners_failed ? "no other corner assignment is admissible" : "") + ")");
-      }
-      failed.push_back(corner_assignment_of(t.boundary));
-    }
+  {
+    internal::Stage_timer time(r.seconds);
+    r.boundary = time("validate", [&] { return validate_polygon(polygon, r.warnings); });
   }
+  return internal::submap_validated<MIPTraits>(std::move(r), parameters);
 }
 
 /// \ingroup PkgSubmap2Ref
@@ -238,13 +248,14 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
   // Two treatments per arc, measured: uniform sampling, or the chords at its template corners
   // widened. Both are meshed; each arc takes the one whose quads along it are better, and the
   // mixed choice is meshed too; the best worst quad of the three wins (doc/pipeline.md).
-  bool uniform = true;
   std::optional<Submap_error> first_error;
   const auto attempt = [&](const Sampled_curve_polygon_2<K>& sampled,
                            const std::vector<double>& spans) -> std::optional<Submap_result_2<K>> {
+    const bool uniform = std::none_of(spans.begin(), spans.end(), [](double d) { return d > 0; });
+    Submap_result_2<K> validated;
     try {
-      std::vector<std::string> ignored;
-      validate_polygon(sampled.polygon, ignored);
+      internal::Stage_timer time(validated.seconds);
+      validated.boundary = time("validate", [&] { return validate_polygon(sampled.polygon, validated.warnings); });
     } catch(const Invalid_input& e) {
       if(!uniform) return std::nullopt; // widened chords that cross: that treatment is out
       throw Not_submappable("at element size " + std::to_string(parameters.size) +
@@ -255,7 +266,7 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
     p.marked_features.insert(p.marked_features.end(), sampled.arcs.begin(), sampled.arcs.end());
     p.fixed_intervals.insert(sampled.chord_intervals.begin(), sampled.chord_intervals.end());
     try {
-      auto r = submap_2<MIPTraits>(sampled.polygon, p);
+      auto r = internal::submap_validated<MIPTraits>(std::move(validated), p);
       r.arc_corner_spans_deg = spans;
       return r;
     } catch(const Invalid_input&) {
@@ -268,7 +279,6 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
   const Sampled_curve_polygon_2<K> plain = sample_arcs(face, parameters.size);
   const std::size_t arcs = plain.arcs.size();
   auto best = attempt(plain, std::vector<double>(arcs, 0.0));
-  uniform = false;
   const std::vector<double> all(arcs, internal::widened_corner_span_deg);
   const Sampled_curve_polygon_2<K> wide = sample_arcs(face, parameters.size, all);
   if(std::any_of(wide.widened.begin(), wide.widened.end(), [](bool w) { return w; })) {

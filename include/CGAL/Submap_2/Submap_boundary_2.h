@@ -105,12 +105,30 @@ struct Submap_boundary_2
   double signed_area() const
   {
     double area = 0;
-    for(std::size_t v = 0; v < vertices.size(); ++v) {
+    for(std::size_t l = 0; l < number_of_loops(); ++l) area += loop_signed_area(l);
+    return area;
+  }
+  /// Signed area of loop `l` (negative for a hole), in double precision.
+  double loop_signed_area(std::size_t l) const
+  {
+    double area = 0;
+    for(std::size_t v = loop_begin[l]; v < loop_begin[l + 1]; ++v) {
       const auto& p = vertices[v].point;
       const auto& q = vertices[next(v)].point;
       area += 0.5 * (CGAL::to_double(p.x()) * CGAL::to_double(q.y()) - CGAL::to_double(q.x()) * CGAL::to_double(p.y()));
     }
     return area;
+  }
+  /// Mean of the vertices of loop `l`: the centre of an O-grid's polar frame.
+  std::array<double, 2> loop_centroid(std::size_t l) const
+  {
+    std::array<double, 2> c{{0, 0}};
+    const double n = double(loop_begin[l + 1] - loop_begin[l]);
+    for(std::size_t v = loop_begin[l]; v < loop_begin[l + 1]; ++v) {
+      c[0] += CGAL::to_double(vertices[v].point.x()) / n;
+      c[1] += CGAL::to_double(vertices[v].point.y()) / n;
+    }
+    return c;
   }
   /// Sum of the vertex types that the face needs: 4 - 4g (Eq. 9).
   int required_type_sum() const { return 4 - 4 * static_cast<int>(number_of_holes()); }

@@ -318,6 +318,16 @@ void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
   report.status += ", ties broken by edge directions";
 }
 
+// How reports name an embedding: "logical holes", "O-grid", or "O-grid around hole h" when
+// the face has several holes.
+template <class K>
+std::string embedding_label(const Submap_boundary_2<K>& b)
+{
+  std::string label = embedding_name(b.embedding);
+  if(b.embedding == Map_embedding::O_GRID && b.number_of_holes() > 1) label += " around hole " + std::to_string(b.o_grid_hole);
+  return label;
+}
+
 // The corner assignment for the embedding already set in `boundary`.
 template <class MIPTraits, class K>
 Corner_assignment_report assign_corners_in(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters,
@@ -328,9 +338,7 @@ Corner_assignment_report assign_corners_in(Submap_boundary_2<K>& boundary, const
   for(const auto& a : excluded)
     if(a.embedding == boundary.embedding && a.o_grid_hole == boundary.o_grid_hole) cut.push_back(a.types);
   Corner_assignment_report report;
-  report.embedding = embedding_name(boundary.embedding);
-  if(boundary.embedding == Map_embedding::O_GRID && boundary.number_of_holes() > 1)
-    report.embedding += " around hole " + std::to_string(boundary.o_grid_hole);
+  report.embedding = embedding_label(boundary);
   report.classifier = internal::classifier_name(parameters.classifier);
   const std::size_t n = boundary.vertices.size();
   const int target = boundary.required_type_sum();
@@ -424,30 +432,27 @@ constexpr std::size_t max_o_grid_holes = 8;
 template <class K>
 std::vector<std::size_t> largest_holes(const Submap_boundary_2<K>& b)
 {
-  std::vector<std::pair<double, std::size_t>> by_area;
-  for(std::size_t l = 1; l < b.number_of_loops(); ++l) {
-    double area = 0;
-    for(std::size_t v = b.loop_begin[l]; v < b.loop_begin[l + 1]; ++v) {
-      const auto& p = b.vertices[v].point;
-      const auto& q = b.vertices[b.next(v)].point;
-      area -= CGAL::to_double(p.x()) * CGAL::to_double(q.y()) - CGAL::to_double(q.x()) * CGAL::to_double(p.y());
-    }
-    by_area.emplace_back(-area, l);
-  }
+  std::vector<std::pair<double, std::size_t>> by_area; // holes are clockwise: the largest first
+  for(std::size_t l = 1; l < b.number_of_loops(); ++l) by_area.emplace_back(b.loop_signed_area(l), l);
   std::sort(by_area.begin(), by_area.end());
   std::vector<std::size_t> holes;
   for(std::size_t i = 0; i < by_area.size() && i < max_o_grid_holes; ++i) holes.push_back(by_area[i].second);
   return holes;
 }
 
-inline std::string describe(const Corner_assignment_report& r)
+inline std::string one_decimal(double x)
 {
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s.precision(1);
-  s << r.embedding << ": beta " << r.max_deviation_deg << " deg, sum " << r.sum_deviation_deg << " deg, " << r.corners
-    << " corners";
+  s << x;
   return s.str();
+}
+
+inline std::string describe(const Corner_assignment_report& r)
+{
+  return r.embedding + ": beta " + one_decimal(r.max_deviation_deg) + " deg, sum " + one_decimal(r.sum_deviation_deg) +
+         " deg, " + std::to_string(r.corners) + " corners";
 }
 
 } // namespace internal
@@ -495,32 +500,31 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Su
     boundary = std::move(candidates.front());
     return internal::assign_corners_in<MIPTraits>(boundary, parameters, excluded);
   }
-  // Each candidate is solved only if its least beta does not exceed the best so far.
+  // Each candidate is solved only if its least beta does not exceed the best so far. `scores`
+  // says how each did, for the report's runner-up.
   std::vector<std::optional<Corner_assignment_report>> reports(candidates.size());
-  std::vector<std::string> errors(candidates.size());
+  std::vector<std::string> errors(candidates.size()), scores(candidates.size());
   double best_beta = std::numeric_limits<double>::infinity();
   for(std::size_t c = 0; c < candidates.size(); ++c) {
     try {
       reports[c] = internal::assign_corners_in<MIPTraits>(candidates[c], parameters, excluded, best_beta);
       best_beta = std::min(best_beta, reports[c]->max_deviation_deg);
+      scores[c] = internal::describe(*reports[c]);
     } catch(const internal::Beaten& b) {
-      std::ostringstream s;
-      s.setf(std::ios::fixed);
-      s.precision(1);
-      s << (candidates[c].embedding == Map_embedding::O_GRID ? "O-grid" : "logical holes") << ": beta " << b.beta << " deg";
-      errors[c] = s.str();
+      scores[c] = internal::embedding_label(candidates[c]) + ": beta " + internal::one_decimal(b.beta) + " deg";
     } catch(const Not_submappable& e) {
       errors[c] = e.what();
+      scores[c] = internal::embedding_label(candidates[c]) + ": " + errors[c];
     }
   }
   // Lexicographic: beta, sum (both to rounding), corners, an O-grid before logical holes, the
   // candidates' order (largest hole first).
-  const auto tol = [](double a) { return 1e-9 * (1 + std::abs(a)); };
+  const auto differ = [](double x, double y) { return !internal::within_beta(x, y) || !internal::within_beta(y, x); };
   const auto better = [&](std::size_t a, std::size_t b) {
     const auto& x = *reports[a];
     const auto& y = *reports[b];
-    if(std::abs(x.max_deviation_deg - y.max_deviation_deg) > tol(y.max_deviation_deg)) return x.max_deviation_deg < y.max_deviation_deg;
-    if(std::abs(x.sum_deviation_deg - y.sum_deviation_deg) > tol(y.sum_deviation_deg)) return x.sum_deviation_deg < y.sum_deviation_deg;
+    if(differ(x.max_deviation_deg, y.max_deviation_deg)) return x.max_deviation_deg < y.max_deviation_deg;
+    if(differ(x.sum_deviation_deg, y.sum_deviation_deg)) return x.sum_deviation_deg < y.sum_deviation_deg;
     if(x.corners != y.corners) return x.corners < y.corners;
     const bool xo = candidates[a].embedding == Map_embedding::O_GRID, yo = candidates[b].embedding == Map_embedding::O_GRID;
     return xo != yo ? xo : a < b;
@@ -531,14 +535,8 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Su
     throw Not_submappable(errors[0] + (choice == Embedding_choice::O_GRID ? "" : "; as an O-grid: " + errors[1]));
   std::sort(order.begin(), order.end(), better);
   Corner_assignment_report best = *reports[order[0]];
-  if(order.size() > 1) {
-    best.alternative = internal::describe(*reports[order[1]]);
-  } else { // the runner-up: the other kind of embedding, beaten on beta or infeasible
-    const bool o_grid = candidates[order[0]].embedding == Map_embedding::O_GRID;
-    const std::size_t other = o_grid ? 0 : 1;
-    const bool beaten = errors[other].rfind(o_grid ? "logical holes: beta" : "O-grid: beta", 0) == 0;
-    best.alternative = beaten ? errors[other] : (o_grid ? "logical holes: " : "O-grid: ") + errors[other];
-  }
+  // The runner-up: the next solved one, else the first other candidate (beaten or infeasible).
+  best.alternative = scores[order.size() > 1 ? order[1] : order[0] == 0 ? 1 : 0];
   boundary = std::move(candidates[order[0]]);
   return best;
 }

@@ -157,10 +157,10 @@ std::vector<std::array<double, 2>> estimate_origins(const Submap_boundary_2<K>& 
     // Polar, around the O-grid's hole: each hole's first vertex sits across from the outer
     // vertex nearest to it in angle, its distance in sizes further in k. Its i is a fraction of
     // the period (the walk with the goals does not know the period the program will choose).
-    double cx = 0, cy = 0;
-    const std::size_t first = b.loop_begin[b.o_grid_hole], nh = b.loop_begin[b.o_grid_hole + 1] - first;
-    for(std::size_t v = first; v < first + nh; ++v) { cx += CGAL::to_double(b.vertices[v].point.x()) / nh; cy += CGAL::to_double(b.vertices[v].point.y()) / nh; }
-    const auto angle = [&](std::size_t v) { return std::atan2(CGAL::to_double(b.vertices[v].point.y()) - cy, CGAL::to_double(b.vertices[v].point.x()) - cx); };
+    const std::array<double, 2> c = b.loop_centroid(b.o_grid_hole);
+    const auto angle = [&](std::size_t v) {
+      return std::atan2(CGAL::to_double(b.vertices[v].point.y()) - c[1], CGAL::to_double(b.vertices[v].point.x()) - c[0]);
+    };
     std::vector<std::array<double, 2>> outer_walk(m);
     walk = {{0, 0}};
     for(std::size_t v = 0; v < m; ++v) {

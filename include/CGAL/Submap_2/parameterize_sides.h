@@ -24,14 +24,10 @@ template <class K>
 std::size_t parameterize_sides(Submap_boundary_2<K>& boundary)
 {
   std::size_t sides = 0;
-  std::array<double, 2> center{{0, 0}}; // O-grid: the centroid of its hole's vertices
-  if(boundary.embedding == Map_embedding::O_GRID) {
-    const std::size_t h = boundary.o_grid_hole, n = boundary.loop_begin[h + 1] - boundary.loop_begin[h];
-    for(std::size_t v = boundary.loop_begin[h]; v < boundary.loop_begin[h + 1]; ++v) {
-      center[0] += CGAL::to_double(boundary.vertices[v].point.x()) / n;
-      center[1] += CGAL::to_double(boundary.vertices[v].point.y()) / n;
-    }
-  }
+  // O-grid: the centre of the polar frame.
+  const std::array<double, 2> center = boundary.embedding == Map_embedding::O_GRID
+                                         ? boundary.loop_centroid(boundary.o_grid_hole)
+                                         : std::array<double, 2>{{0, 0}};
   for(std::size_t l = 0; l < boundary.number_of_loops(); ++l) {
     const std::size_t first = boundary.loop_begin[l], end = boundary.loop_begin[l + 1];
     int turns = 0, sum = 0;

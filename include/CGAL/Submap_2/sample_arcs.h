@@ -35,10 +35,12 @@ struct Sampled_curve_polygon_2
 
 namespace internal {
 
-// Where an arc is: its circle, the angle of its source and its signed sweep (radians).
+// Where an arc is: its circle, the angle of its source, its signed sweep (radians), and its
+// template corners k = max(1, round(|sweep| / 90 degrees)).
 struct Arc_geometry
 {
   double cx, cy, r, a0, sweep;
+  int corners;
 };
 
 template <class K>
@@ -58,6 +60,7 @@ Arc_geometry arc_geometry(const Curve_segment_2<K>& segment)
     if(g.sweep <= 0) g.sweep += 2 * CGAL_PI;
   }
   if(!ccw) g.sweep = -g.sweep;
+  g.corners = std::max(1, static_cast<int>(std::lround(std::abs(g.sweep) / (CGAL_PI / 2))));
   return g;
 }
 
@@ -92,7 +95,7 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
       if(!segment.is_arc) continue;
       const internal::Arc_geometry g = internal::arc_geometry(segment);
       const double turn = std::abs(g.sweep);
-      const int k = std::max(1, static_cast<int>(std::lround(turn / (CGAL_PI / 2))));
+      const int k = g.corners;
       const int n = std::max({2, static_cast<int>(std::lround(g.r * turn / size)), static_cast<int>(std::ceil(turn / (CGAL_PI / 4)))});
       geometry.push_back(g);
       ring_of.push_back(ring);
@@ -124,14 +127,14 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
       polygon.push_back(segment.source);
       if(!segment.is_arc) continue;
       const auto& g = geometry[arc];
-      const int k = std::max(1, static_cast<int>(std::lround(std::abs(g.sweep) / (CGAL_PI / 2))));
+      const int k = g.corners;
       const int n = shared[arc];
       // Fractions of the sweep: uniform, or with the chords on both sides of each template
       // corner (2j-1)/(2k) widened to `corner_span_deg`.
       std::vector<double> t;
-      // No wider than what keeps the chord within a quarter of the size of the circle.
-      // and whose chord is at most twice the size (each chord is one interval: longer ones would
-      // coarsen the mesh across from them).
+      // No wider than what keeps the chord within a quarter of the size of the circle, and the
+      // chord at most twice the size (each chord is one interval: longer ones would coarsen the
+      // mesh across from them).
       const double max_span = std::min(2 * std::acos(std::max(-1.0, 1 - 0.25 * size / g.r)),
                                        2 * std::asin(std::min(1.0, size / g.r)));
       const double corner_span_deg = arc < corner_spans_deg.size() ? corner_spans_deg[arc] : 0.0;

@@ -152,12 +152,13 @@ void validate_curve_polygon(const Curve_polygon_2<K>& face)
       ->curve.source();
   };
   for(std::size_t r = 1; r < face.rings.size(); ++r) {
-    if(!internal::ring_contains(pieces, 0, first_point(r)))
+    const internal::Exact_circle_traits::Point_2 p = first_point(r);
+    if(!internal::ring_contains(pieces, 0, p))
       throw Invalid_input(ring_name(r) + " lies outside the outer boundary (its point (" +
-                          internal::shortest_text(CGAL::to_double(first_point(r).x())) + ", " +
-                          internal::shortest_text(CGAL::to_double(first_point(r).y())) + ") is not inside)");
+                          internal::shortest_text(CGAL::to_double(p.x())) + ", " +
+                          internal::shortest_text(CGAL::to_double(p.y())) + ") is not inside)");
     for(std::size_t q = 1; q < face.rings.size(); ++q)
-      if(q != r && internal::ring_contains(pieces, q, first_point(r)))
+      if(q != r && internal::ring_contains(pieces, q, p))
         throw Invalid_input("hole " + std::to_string(r) + " is nested inside hole " + std::to_string(q));
   }
 }
