@@ -11,6 +11,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(SUBMAP_2_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SUBMAP_2_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SUBMAP_2_BUILD_EXAMPLES "Build the examples" ON)
+option(SUBMAP_2_BUILD_FUZZERS "Build the libFuzzer harnesses (clang only; make fuzz)" OFF)
 
 find_package(CGAL 5.5 REQUIRED)
 list(APPEND CMAKE_MODULE_PATH ${CGAL_MODULES_DIR})
@@ -26,7 +27,7 @@ target_link_libraries(Submap_2 INTERFACE CGAL::CGAL CGAL::GLPK_support)
 target_compile_features(Submap_2 INTERFACE cxx_std_17)
 
 # The command-line tool.
-add_executable(submap src/submap.cpp)
+add_executable(submap src/submap.cpp src/output_files.cpp)
 target_link_libraries(submap PRIVATE Submap_2)
 
 if(SUBMAP_2_BUILD_EXAMPLES)
@@ -38,6 +39,9 @@ if(SUBMAP_2_BUILD_TESTS)
 endif()
 if(SUBMAP_2_BUILD_BENCHMARKS)
   add_subdirectory(benchmark)
+endif()
+if(SUBMAP_2_BUILD_FUZZERS)
+  add_subdirectory(test/fuzz)
 endif()
 
 # Installation: headers, the CLI and a CMake package, for find_package(Submap_2).

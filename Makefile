@@ -1,10 +1,14 @@
 # The two commands of the README: `make demo` and `make test`. Both install what is missing.
+SHELL := /bin/bash
 BUILD ?= build
 JOBS ?= 2
 EXAMPLES ?= $(wildcard examples/data/*.wkt)
 SIZE ?= 0.25
 
-.PHONY: all deps build demo test benchmark clean
+FUZZ_SECONDS ?= 60
+SANITIZE_FLAGS = -O1 -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer
+
+.PHONY: all deps build demo test benchmark fuzz sanitize clean
 
 all: build
 
@@ -30,8 +34,32 @@ demo: build
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# The libFuzzer harnesses of test/fuzz (clang, ASan, UBSan), FUZZ_SECONDS each, seeded from the
+# corpus and the regressions; a finding is written to build-fuzz/findings/ and stops the run.
+fuzz:
+	@bash scripts/install-deps.sh fuzz
+	CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DSUBMAP_2_BUILD_FUZZERS=ON \
+	  -DSUBMAP_2_BUILD_TESTS=OFF -DSUBMAP_2_BUILD_BENCHMARKS=OFF -DSUBMAP_2_BUILD_EXAMPLES=OFF >/dev/null
+	cmake --build build-fuzz -j $(JOBS) --target fuzz_read_wkt fuzz_submap
+	@mkdir -p build-fuzz/findings
+	@for h in fuzz_read_wkt fuzz_submap; do \
+	  mkdir -p build-fuzz/corpus/$$h && cp test/corpus/*.wkt test/fuzz/regressions/* build-fuzz/corpus/$$h/ 2>/dev/null; \
+	  echo "== $$h, $(FUZZ_SECONDS) s"; \
+	  build-fuzz/bin/$$h build-fuzz/corpus/$$h -dict=test/fuzz/wkt.dict -max_total_time=$(FUZZ_SECONDS) \
+	    -timeout=30 -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix=build-fuzz/findings/ 2>&1 \
+	    | grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb|==.*ERROR|SUMMARY|artifact_prefix|Test unit written)"; \
+	  test $${PIPESTATUS[0]} -eq 0 || exit 1; \
+	done
+
+# The whole test suite built with ASan and UBSan (float-cast-overflow too), in build-sanitize/.
+sanitize: deps
+	cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="$(SANITIZE_FLAGS)" \
+	  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DSUBMAP_2_BUILD_BENCHMARKS=OFF >/dev/null
+	cmake --build build-sanitize -j $(JOBS)
+	cd build-sanitize && ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j $(JOBS)
+
 benchmark: build
 	$(BUILD)/bin/submap_benchmarks --benchmark_min_time=0.2
 
 clean:
-	rm -rf $(BUILD) out
+	rm -rf $(BUILD) build-fuzz build-sanitize out

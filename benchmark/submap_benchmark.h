@@ -4,7 +4,7 @@
 #define SUBMAP_2_BENCHMARK_SUBMAP_BENCHMARK_H
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/GLPK_mixed_integer_program_traits.h>
+#include <CGAL/Submap_2/GLPK_mixed_integer_program_traits.h>
 #include <CGAL/Submap_2.h>
 
 #include <benchmark/benchmark.h>
@@ -19,7 +19,7 @@ namespace Submap_2_benchmark {
 
 namespace S2 = CGAL::Submap_2;
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-using MIP = CGAL::GLPK_mixed_integer_program_traits<double>;
+using MIP = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>;
 using Point = K::Point_2;
 using Polygon = CGAL::Polygon_2<K>;
 using Boundary = S2::Submap_boundary_2<K>;

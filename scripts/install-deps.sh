@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages that building, testing and the demo need, skipping those
-# already present. Uses sudo when not root.
+# already present. Uses sudo when not root. `install-deps.sh fuzz` adds clang and libFuzzer
+# (make fuzz).
 set -euo pipefail
 packages=(cmake make g++ libcgal-dev libglpk-dev libboost-dev libgmp-dev libmpfr-dev
           libgtest-dev libgmock-dev libbenchmark-dev python3)
+if [ "${1:-}" = fuzz ]; then packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

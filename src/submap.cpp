@@ -4,7 +4,6 @@
 // Usage and exit codes: doc/cli.md.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Submap_2.h>
-#include <CGAL/Submap_2/IO/read_WKT.h>
 #include <CGAL/Submap_2/IO/read_curve_WKT.h>
 #include <CGAL/Submap_2/IO/write_SVG.h>
 #include <CGAL/Submap_2/IO/write_VTK.h>
@@ -15,13 +14,15 @@
 #include <CGAL/boost/graph/IO/OFF.h>
 #include <CGAL/boost/graph/IO/PLY.h>
 
+#include "output_files.h"
+
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <memory>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,7 @@ const char* usage =
   "              [--classifier optimal|angle|restricted] [--embedding auto|holes|o-grid] [--eps DEG]\n"
   "              [--vertex-type N=END|SIDE|CORNER|REVERSAL]...\n"
   "              [--intervals N=COUNT]... [--no-templates] [--no-smooth] [--smoothing-iterations N]\n"
-  "              [--corner-attempts N] [--quiet]\n"
+  "              [--corner-attempts N] [--time-limit SECONDS] [--memory-limit BYTES[K|M|G]] [--quiet]\n"
   "  N is a vertex index of the outer ring as written in the input (0-based), or RING:INDEX.\n"
   "  exit 0: mesh written; 2: bad input or usage; 3: valid input that cannot be submapped.\n";
 
@@ -64,15 +65,31 @@ int parse_count(const std::string& flag, const std::string& text, int min)
   return static_cast<int>(x);
 }
 
+// BYTES, or a number with K, M or G (powers of 1024), as in --memory-limit 4G.
+double parse_bytes(const std::string& flag, const std::string& text)
+{
+  const char unit = text.empty() ? '\0' : static_cast<char>(std::toupper(static_cast<unsigned char>(text.back())));
+  const double scale = unit == 'K' ? 1024.0 : unit == 'M' ? 1048576.0 : unit == 'G' ? 1073741824.0 : 1.0;
+  const double x = parse_number(flag, scale > 1 ? text.substr(0, text.size() - 1) : text) * scale;
+  if(!(x > 0) || !std::isfinite(x)) throw Usage_error(flag + " needs a positive amount of memory (as 512M or 4G), got '" + text + "'");
+  return x;
+}
+
 S2::Loop_index parse_index(const std::string& flag, const std::string& text)
 {
   const auto colon = text.find(':');
   const std::string ring = colon == std::string::npos ? "0" : text.substr(0, colon);
   const std::string index = colon == std::string::npos ? text : text.substr(colon + 1);
-  for(const std::string& s : {ring, index})
-    if(s.empty() || s.find_first_not_of("0123456789") != std::string::npos)
+  std::size_t values[2];
+  for(int k = 0; k < 2; ++k) {
+    const std::string& s = k == 0 ? ring : index;
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), values[k]);
+    if(s.empty() || r.ptr != s.data() + s.size() || s.find_first_not_of("0123456789") != std::string::npos)
       throw Usage_error(flag + ": '" + text + "' is not a vertex index (N or RING:N)");
-  return {std::stoul(ring), std::stoul(index)};
+    if(r.ec == std::errc::result_out_of_range)
+      throw Usage_error(flag + ": '" + text + "' is out of range for a vertex index");
+  }
+  return {values[0], values[1]};
 }
 
 std::string extension(const std::string& path)
@@ -103,6 +120,12 @@ Options parse(int argc, char** argv)
     else if(a == "--no-templates") o.parameters.use_templates = false;
     else if(a == "--smoothing-iterations") o.parameters.smoothing_iterations = parse_count(a, value(), 0);
     else if(a == "--corner-attempts") o.parameters.corner_attempts = parse_count(a, value(), 1);
+    else if(a == "--memory-limit") o.parameters.memory_limit = parse_bytes(a, value());
+    else if(a == "--time-limit") {
+      o.parameters.time_limit = parse_number(a, value());
+      if(!(o.parameters.time_limit > 0))
+        throw Usage_error("--time-limit needs a positive number of seconds (inf for none), got '" + std::string(argv[i]) + "'");
+    }
     else if(a == "--quiet" || a == "-q") o.quiet = true;
     else if(a == "--classifier") {
       const std::string c = value();
@@ -146,18 +169,63 @@ double since(std::chrono::steady_clock::time_point t)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-// Reports a failed run: the message on stderr, the error report, and no mesh or picture left
-// behind (the outputs were opened, hence created, before meshing).
-int fail(const Options& o, const std::string& message, int code)
+// Options that take a value, for reading a command line that does not parse.
+bool takes_value(const std::string& a)
+{
+  for(const char* f : {"--size", "--output", "-o", "--report", "--svg", "--eps", "--smoothing-iterations",
+                       "--corner-attempts", "--time-limit", "--memory-limit", "--classifier", "--embedding", "--vertex-type", "--intervals"})
+    if(a == f) return true;
+  return false;
+}
+
+// The input and the --report of a command line that could not be parsed, so that a usage
+// error is reported there too, and never over the input.
+std::pair<std::string, std::string> input_and_report(int argc, char** argv)
+{
+  std::string input, report;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if(takes_value(a) && i + 1 < argc) { if(a == "--report") report = argv[i + 1]; ++i; }
+    else if(input.empty() && !a.empty() && a[0] != '-') input = a;
+  }
+  return {input, report};
+}
+
+std::string error_report(const std::string& message, int code)
+{
+  return "{\n  \"status\": \"error\",\n  \"exit_code\": " + std::to_string(code) + ",\n  \"error\": " +
+         S2::IO::json_string(message) + "\n}\n";
+}
+
+// Reports a failed run: the message on stderr and the error report (the only output a failed
+// run writes; the other outputs' temporary files go with `files`).
+int fail(submap::Output_files& files, std::ostream* report, const std::string& message, int code)
 {
   std::cerr << "error: " << message << "\n";
-  for(const std::string& path : {o.output, o.svg})
-    if(!path.empty()) std::remove(path.c_str());
-  if(!o.report.empty()) {
-    std::ofstream out(o.report);
-    out << "{\n  \"status\": \"error\",\n  \"exit_code\": " << code << ",\n  \"error\": " << S2::IO::json_string(message) << "\n}\n";
+  if(report) {
+    *report << error_report(message, code);
+    try {
+      files.commit({"--report"});
+    } catch(const submap::Output_error& e) {
+      std::cerr << "error: " << e.what() << "\n";
+    }
   }
   return code;
+}
+
+void print_summary(const Options& o, const S2::Submap_result_2<K>& r)
+{
+  int count[4] = {0, 0, 0, 0};
+  for(const auto& v : r.boundary.vertices) ++count[v.type + 2];
+  std::printf("%s: %zu vertices (END %d, SIDE %d, CORNER %d, REVERSAL %d), max angle deviation %.2f deg\n",
+              o.input.c_str(), r.boundary.vertices.size(), count[3], count[2], count[1], count[0], r.corners.max_deviation_deg);
+  std::printf("  %zu sides, %d boundary intervals, %zu nodes, %zu quads, scaled Jacobian min %.3f mean %.3f\n",
+              r.number_of_sides, r.intervals.total_intervals, r.mesh.number_of_nodes(), r.mesh.number_of_quads(),
+              r.quality.min, r.quality.mean);
+  if(r.boundary.embedding == S2::Map_embedding::O_GRID)
+    std::printf("  O-grid, %d intervals around hole %zu%s\n", r.boundary.period, r.boundary.o_grid_hole,
+                r.corners.alternative.empty() ? "" : (" (other embedding: " + r.corners.alternative + ")").c_str());
+  std::printf("  meshed in %.3f s; wrote %s\n", r.meshing_seconds(), o.output.c_str());
 }
 
 } // namespace
@@ -169,35 +237,35 @@ int main(int argc, char** argv)
     o = parse(argc, argv);
   } catch(const S2::Submap_error& e) {
     std::cerr << "error: " << e.what() << "\n" << usage;
+    const auto [input, report] = input_and_report(argc, argv);
+    if(!report.empty()) {
+      try {
+        submap::Output_files files(input);
+        files.add("--report", report) << error_report(e.what(), 2);
+        files.commit();
+      } catch(const submap::Output_error& f) {
+        std::cerr << "error: " << f.what() << "\n";
+      }
+    }
     return 2;
   }
+  submap::Output_files files(o.input);
+  std::ostream* report_out = nullptr;
   try {
-    // Open every output first, so an unwritable path fails before the meshing work.
-    const auto open = [](const std::string& path) {
-      auto out = std::make_unique<std::ofstream>();
-      if(!path.empty()) {
-        out->open(path);
-        if(!*out) throw S2::Invalid_input("cannot write '" + path + "'");
-      }
-      return out;
-    };
-    const auto mesh_out = open(o.output), svg_out = open(o.svg), report_out = open(o.report);
+    // Every output is opened first, as a temporary file beside its target: a path that cannot
+    // be written fails before the meshing work, and nothing is replaced unless the run succeeds.
+    if(!o.report.empty()) report_out = &files.add("--report", o.report);
+    std::ostream& mesh_out = files.add("--output", o.output);
+    std::ostream* svg_out = o.svg.empty() ? nullptr : &files.add("--svg", o.svg);
 
     std::vector<std::pair<std::string, double>> io_seconds;
     auto start = std::chrono::steady_clock::now();
-    // CURVEPOLYGON (arcs) or POLYGON, by the first word of the text.
-    const std::string text = S2::internal::read_text_file(o.input);
-    std::string keyword;
-    for(char c : text.substr(text.find_first_not_of(" \t\r\n") == std::string::npos ? 0 : text.find_first_not_of(" \t\r\n"), 12))
-      keyword += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-    const bool curved = keyword.rfind("CURVEPOLYGON", 0) == 0;
-    CGAL::Polygon_with_holes_2<K> polygon;
-    S2::Curve_polygon_2<K> curve_polygon;
-    if(curved) S2::IO::read_curve_polygon_WKT_text(text, curve_polygon);
-    else S2::IO::read_polygon_WKT_text(text, polygon);
+    // One reader for POLYGON and CURVEPOLYGON; a face without arcs is meshed as a polygon.
+    S2::Curve_polygon_2<K> face;
+    S2::IO::read_curve_polygon_WKT_file(o.input, face);
     io_seconds.emplace_back("read", since(start));
 
-    const auto r = curved ? S2::submap_2(curve_polygon, o.parameters) : S2::submap_2(polygon, o.parameters);
+    const auto r = face.has_arcs() ? S2::submap_2(face, o.parameters) : S2::submap_2(S2::polygon_with_holes(face), o.parameters);
     for(const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
 
     start = std::chrono::steady_clock::now();
@@ -208,40 +276,28 @@ int main(int argc, char** argv)
     start = std::chrono::steady_clock::now();
     const std::string e = extension(o.output);
     const auto precision = CGAL::parameters::stream_precision(17);
-    const bool ok = e == "vtk" ? S2::IO::write_VTK_legacy(*mesh_out, sm)
-                  : e == "obj" ? CGAL::IO::write_OBJ(*mesh_out, sm, precision)
-                  : e == "ply" ? CGAL::IO::write_PLY(*mesh_out, sm, precision)
-                               : CGAL::IO::write_OFF(*mesh_out, sm, precision);
-    if(!ok || !mesh_out->flush()) throw S2::Invalid_input("cannot write '" + o.output + "'");
-    if(!o.svg.empty()) {
+    const bool ok = e == "vtk" ? S2::IO::write_VTK_legacy(mesh_out, sm)
+                  : e == "obj" ? CGAL::IO::write_OBJ(mesh_out, sm, precision)
+                  : e == "ply" ? CGAL::IO::write_PLY(mesh_out, sm, precision)
+                               : CGAL::IO::write_OFF(mesh_out, sm, precision);
+    if(!ok || !mesh_out.flush()) throw S2::Invalid_input("cannot write '" + o.output + "'");
+    if(svg_out) {
       const std::string title = o.input.substr(o.input.find_last_of('/') + 1);
       if(!S2::IO::write_SVG(*svg_out, r.boundary, r.mesh, title) || !svg_out->flush())
         throw S2::Invalid_input("cannot write '" + o.svg + "'");
     }
     io_seconds.emplace_back("write", since(start));
-    if(!o.report.empty()) {
-      S2::IO::write_report_JSON(*report_out, r, o.parameters, io_seconds);
-      if(!report_out->flush()) throw S2::Invalid_input("cannot write '" + o.report + "'");
-    }
-    if(!o.quiet) {
-      int count[4] = {0, 0, 0, 0};
-      for(const auto& v : r.boundary.vertices) ++count[v.type + 2];
-      std::printf("%s: %zu vertices (END %d, SIDE %d, CORNER %d, REVERSAL %d), max angle deviation %.2f deg\n",
-                  o.input.c_str(), r.boundary.vertices.size(), count[3], count[2], count[1], count[0], r.corners.max_deviation_deg);
-      std::printf("  %zu sides, %d boundary intervals, %zu nodes, %zu quads, scaled Jacobian min %.3f mean %.3f\n",
-                  r.number_of_sides, r.intervals.total_intervals, r.mesh.number_of_nodes(), r.mesh.number_of_quads(),
-                  r.quality.min, r.quality.mean);
-      if(r.boundary.embedding == S2::Map_embedding::O_GRID)
-        std::printf("  O-grid, %d intervals around hole %zu%s\n", r.boundary.period, r.boundary.o_grid_hole,
-                    r.corners.alternative.empty() ? "" : (" (other embedding: " + r.corners.alternative + ")").c_str());
-      std::printf("  meshed in %.3f s; wrote %s\n", r.meshing_seconds(), o.output.c_str());
-    }
+    if(report_out) S2::IO::write_report_JSON(*report_out, r, o.parameters, io_seconds);
+    files.commit();
+    if(!o.quiet) print_summary(o, r);
     return 0;
+  } catch(const submap::Output_error& e) {
+    return fail(files, nullptr, e.what(), 2);
   } catch(const S2::Submap_error& e) {
-    return fail(o, e.what(), e.exit_code());
+    return fail(files, report_out, e.what(), e.exit_code());
   } catch(const std::bad_alloc&) {
-    return fail(o, "out of memory; use a larger --size", 3);
+    return fail(files, report_out, "out of memory; use a larger --size", 3);
   } catch(const std::exception& e) {
-    return fail(o, std::string("internal error: ") + e.what(), 1);
+    return fail(files, report_out, std::string("internal error: ") + e.what(), 1);
   }
 }

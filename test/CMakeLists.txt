@@ -13,7 +13,8 @@ add_executable(submap_tests
   test_holes.cpp
   test_curves.cpp
   test_output.cpp
-  test_read_curve_WKT.cpp)
+  test_read_curve_WKT.cpp
+  test_limits.cpp)
 target_link_libraries(submap_tests PRIVATE Submap_2 GTest::gtest GTest::gtest_main)
 target_precompile_headers(submap_tests PRIVATE test_support.h)
 target_compile_definitions(submap_tests PRIVATE SUBMAP_TEST_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
@@ -23,6 +24,12 @@ gtest_discover_tests(submap_tests DISCOVERY_TIMEOUT 60)
 # The CLI contract, and the copied public corpus judged by the independent checker.
 add_test(NAME cli_contract
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+# Hostile input (exit codes, messages, files left as they were, bounded time), and the corpus
+# moved far from the origin.
+add_test(NAME hostile_input
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_hostile_input.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+add_test(NAME translated_corpus
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_translated_corpus.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 add_test(NAME public_corpus
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/check_corpus.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 

@@ -82,7 +82,7 @@ rc, so, se = run(wkt("arc", "CURVEPOLYGON (COMPOUNDCURVE ((0 0, 8 0), CIRCULARST
                  "--size", "0.4", "--output", out("arc.off"), "--report", out("arc.json"))
 check("CURVEPOLYGON", rc == 0 and json.load(open(out("arc.json")))["features"][0]["source"] == "user", (rc, se))
 rc, so, se = run(wkt("badarc", "CURVEPOLYGON (CIRCULARSTRING (0 0, 1 1, 2 2, 0 0))"), "--size", "0.4", "--output", out("x.off"))
-check("bad CURVEPOLYGON", rc == 2 and se.startswith("error: curve WKT: "), (rc, se))
+check("bad CURVEPOLYGON", rc == 2 and se.startswith("error: WKT, line 1, column 15: the CIRCULARSTRING of ring 0 has 4 points"), (rc, se))
 
 # Options.
 rc, so, se = run(data("hexagon"), "--size", "0.5", "--output", out("h.off"), "--classifier", "angle")
@@ -105,19 +105,19 @@ check("--eps in report", rc == 0 and json.load(open(out("r.json")))["eps_deg"] =
 # Bad input: exit 2, message naming the problem.
 bad = {
     "bad_bowtie": "error: self-intersection: outer boundary edge 0 (0, 0)-(4, 4) crosses outer boundary edge 2",
-    "bad_empty": "error: the POLYGON is empty",
-    "bad_garbage": "error: not a POLYGON",
+    "bad_empty": "error: WKT, line 1, column 9: the POLYGON is empty",
+    "bad_garbage": "error: WKT, line 1, column 1: the input is a THIS; only POLYGON and CURVEPOLYGON are read",
     "bad_hole_outside": "error: hole 1 lies outside the outer boundary",
 }
 for name, message in bad.items():
     rc, so, se = run(data(name), "--size", "0.5", "--output", out("x.off"))
     check(name, rc == 2 and se.startswith(message), f"rc={rc} {se}")
 cases = {
-    "nan": ("POLYGON ((0 0, 1 0, nan 1, 0 0))", 2, "error: outer boundary: vertex 2 has a non-finite coordinate"),
-    "two_points": ("POLYGON ((0 0, 1 0, 0 0))", 2, "error: outer boundary has 2 distinct vertices"),
+    "nan": ("POLYGON ((0 0, 1 0, nan 1, 0 0))", 2, "error: WKT, line 1, column 21: ring 0, point 2: 'nan' is not a finite number"),
+    "two_points": ("POLYGON ((0 0, 1 0, 1 0, 0 0))", 2, "error: outer boundary has 2 distinct vertices"),
     "collinear": ("POLYGON ((0 0, 1 0, 2 0, 0 0))", 2, "error: outer boundary has zero area"),
-    "linestring": ("LINESTRING (0 0, 1 1)", 2, "error: not a POLYGON: the input is a LINESTRING"),
-    "broken": ("POLYGON ((0 0, 1 0, 1 1", 2, "error: unreadable WKT"),
+    "linestring": ("LINESTRING (0 0, 1 1)", 2, "error: WKT, line 1, column 1: the input is a LINESTRING; only POLYGON and CURVEPOLYGON are read"),
+    "broken": ("POLYGON ((0 0, 1 0, 1 1", 2, "error: WKT, line 1, column 24: expected ',' or ')', got the end of the text"),
     "hole_crossing": ("POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (8 4, 12 4, 12 6, 8 6, 8 4))", 2, "error: hole 1 is not strictly inside the outer boundary"),
     "triangle": ("POLYGON ((0 0, 6 0, 3 5, 0 0))", 3, "error: corner assignment (optimal): the admissible types"),
 }

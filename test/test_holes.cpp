@@ -208,7 +208,7 @@ TEST(Holes, FlangeIsAnOGridAroundItsBoreWithTheBoltHolesAsLogicalHoles)
   }
   const auto r = mesh(flange, 0.25, S2::Embedding_choice::AUTOMATIC);
   expect_valid_structured_mesh(r);
-  EXPECT_EQ(r.boundary.embedding, S2::Map_embedding::O_GRID);
+  EXPECT_EQ(r.boundary.embedding, S2::Map_embedding::O_GRID) << (r.warnings.empty() ? r.corners.alternative : r.warnings[0]);
   EXPECT_EQ(r.boundary.o_grid_hole, 1u);
   ASSERT_EQ(r.mesh.boundary_loops.size(), 6u);
   for(std::size_t l = 0; l < r.boundary.number_of_loops(); ++l) {

@@ -163,7 +163,7 @@ TEST(ReadCurveWKT, ReadsAFile)
     S2::IO::read_curve_polygon_WKT_file("/nonexistent/face.wkt", p);
     FAIL() << "no error";
   } catch(const S2::Invalid_input& e) {
-    EXPECT_EQ(std::string(e.what()), "cannot read '/nonexistent/face.wkt'");
+    EXPECT_EQ(std::string(e.what()), "cannot read '/nonexistent/face.wkt': No such file or directory");
   }
 }
 
@@ -177,115 +177,165 @@ TEST(ReadCurveWKT, RejectedTextLeavesOutputUnchanged)
 
 TEST(ReadCurveWKT, EmptyInput)
 {
-  EXPECT_EQ(error("CURVEPOLYGON EMPTY"), "the CURVEPOLYGON is empty");
-  EXPECT_EQ(error("polygon empty"), "the POLYGON is empty");
-  EXPECT_EQ(error(" \n\t"), "unreadable input: the WKT text is empty");
+  EXPECT_EQ(error("CURVEPOLYGON EMPTY"), "WKT, line 1, column 14: the CURVEPOLYGON is empty");
+  EXPECT_EQ(error("polygon empty"), "WKT, line 1, column 9: the POLYGON is empty");
+  EXPECT_EQ(error(" \n\t"), "WKT: the text is empty");
 }
 
 TEST(ReadCurveWKT, OtherGeometryType)
 {
-  EXPECT_EQ(error("MULTICURVE ((0 0, 1 1))"), "not a CURVEPOLYGON or POLYGON: the input is a MULTICURVE");
-  EXPECT_EQ(error("linestring (0 0, 1 1)"), "not a CURVEPOLYGON or POLYGON: the input is a LINESTRING");
-  EXPECT_EQ(error("(0 0, 1 1)"), "curve WKT: expected CURVEPOLYGON or POLYGON at character 0, got '('");
+  EXPECT_EQ(error("MULTICURVE ((0 0, 1 1))"), "WKT, line 1, column 1: the input is a MULTICURVE; only POLYGON and CURVEPOLYGON are read");
+  EXPECT_EQ(error("linestring (0 0, 1 1)"), "WKT, line 1, column 1: the input is a LINESTRING; only POLYGON and CURVEPOLYGON are read");
+  EXPECT_EQ(error("(0 0, 1 1)"), "WKT, line 1, column 1: expected POLYGON or CURVEPOLYGON, got '('");
 }
 
 TEST(ReadCurveWKT, ExpectedParenthesis)
 {
-  EXPECT_EQ(error("CURVEPOLYGON (COMPOUNDCURVE x)"), "curve WKT: expected '(' at character 28, got 'x'");
+  EXPECT_EQ(error("CURVEPOLYGON (COMPOUNDCURVE x)"), "WKT, line 1, column 29: expected '(', got 'x'");
   EXPECT_EQ(error("POLYGON ((0 0, 1 0, 1 1, 0 0)"),
-            "curve WKT: expected ',' or ')' at character 29, got the end of the text");
+            "WKT, line 1, column 30: expected ',' or ')', got the end of the text");
   EXPECT_EQ(error("POLYGON Z ((0 0 0, 1 0 0, 1 1 0, 0 0 0))"),
-            "curve WKT: expected '(' at character 8, got 'Z'; only x y coordinates are supported");
+            "WKT, line 1, column 9: expected '(', got 'Z'; only x y coordinates are supported");
   EXPECT_EQ(error("POLYGON (CIRCULARSTRING (0 0, 1 1, 2 0, 1 -1, 0 0))"),
-            "curve WKT: expected '(' at character 9, got 'CIRCULARSTRING'; curved rings need a CURVEPOLYGON");
+            "WKT, line 1, column 10: expected '(', got 'CIRCULARSTRING'; curved rings need a CURVEPOLYGON");
 }
 
 TEST(ReadCurveWKT, UnknownRingOrPiece)
 {
   EXPECT_EQ(error("CURVEPOLYGON (LINESTRING (0 0, 1 0, 1 1, 0 0))"),
-            "curve WKT: expected a ring ('(', CIRCULARSTRING or COMPOUNDCURVE) at character 14, got 'LINESTRING'");
+            "WKT, line 1, column 15: expected a ring ('(', CIRCULARSTRING or COMPOUNDCURVE), got 'LINESTRING'");
   EXPECT_EQ(error("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 1 0), COMPOUNDCURVE ((1 0, 0 0))))"),
-            "curve WKT: expected a piece ('(' or CIRCULARSTRING) at character 41, got 'COMPOUNDCURVE'");
+            "WKT, line 1, column 42: expected a piece ('(' or CIRCULARSTRING), got 'COMPOUNDCURVE'");
 }
 
 TEST(ReadCurveWKT, ExpectedNumber)
 {
-  EXPECT_EQ(error("POLYGON ((0 0, 1 x, 1 1, 0 0))"), "curve WKT: expected a number at character 17, got 'x'");
-  EXPECT_EQ(error("POLYGON ((0 0, 1.0.0 0, 1 1, 0 0))"), "curve WKT: expected a number at character 15, got '1.0.0'");
+  EXPECT_EQ(error("POLYGON ((0 0, 1 x, 1 1, 0 0))"), "WKT, line 1, column 18: ring 0, point 1: expected its y coordinate, got 'x'");
+  EXPECT_EQ(error("POLYGON ((0 0, 1.0.0 0, 1 1, 0 0))"), "WKT, line 1, column 16: ring 0, point 1: expected a number, got '1.0.0'");
 }
 
 TEST(ReadCurveWKT, MoreThanTwoCoordinates)
 {
   EXPECT_EQ(error("POLYGON ((0 0 5, 1 0 5, 1 1 5, 0 0 5))"),
-            "curve WKT: ring 0: point 0 has 3 coordinates; only x y is supported");
+            "WKT, line 1, column 15: ring 0, point 0 has 3 coordinates; only x y is supported");
   EXPECT_EQ(error("POLYGON ((0 0, 4 0, 4 4, 0 0), (1 1, 2 1, 2 2 7 8, 1 1))"),
-            "curve WKT: ring 1: point 2 has 4 coordinates; only x y is supported");
+            "WKT, line 1, column 47: ring 1, point 2 has 4 coordinates; only x y is supported");
 }
 
 TEST(ReadCurveWKT, NonFiniteCoordinate)
 {
-  EXPECT_EQ(error("POLYGON ((0 0, 1 0, nan 1, 0 0))"), "curve WKT: ring 0: point 2 has a non-finite coordinate");
+  EXPECT_EQ(error("POLYGON ((0 0, 1 0, nan 1, 0 0))"), "WKT, line 1, column 21: ring 0, point 2: 'nan' is not a finite number");
   EXPECT_EQ(error("CURVEPOLYGON ((0 0, 1 0, 1 1, 0 0), (0 -inf, 1 0, 1 1, 0 0))"),
-            "curve WKT: ring 1: point 0 has a non-finite coordinate");
+            "WKT, line 1, column 40: ring 1, point 0: '-inf' is not a finite number");
   // Points are counted across the pieces of a ring; 1e999 overflows to infinity.
   EXPECT_EQ(error("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 1 0), CIRCULARSTRING (1 0, 1e999 1, 0 0)))"),
-            "curve WKT: ring 0: point 3 has a non-finite coordinate");
+            "WKT, line 1, column 63: ring 0, point 3: '1e999' is out of the range of double precision");
 }
 
 TEST(ReadCurveWKT, CircularStringPointCount)
 {
   EXPECT_EQ(error("CURVEPOLYGON (CIRCULARSTRING (0 0, 1 1, 2 0, 0 0))"),
-            "curve WKT: CIRCULARSTRING in ring 0 has 4 points; it needs an odd number, at least 3");
+            "WKT, line 1, column 15: the CIRCULARSTRING of ring 0 has 4 points; it needs an odd number, at least 3");
   EXPECT_EQ(error("CURVEPOLYGON (CIRCULARSTRING (0 0))"),
-            "curve WKT: CIRCULARSTRING in ring 0 has 1 point; it needs an odd number, at least 3");
+            "WKT, line 1, column 15: the CIRCULARSTRING of ring 0 has 1 point; it needs an odd number, at least 3");
   EXPECT_EQ(error("CURVEPOLYGON ((0 0, 4 0, 4 4, 0 0), COMPOUNDCURVE ((1 1, 2 1), CIRCULARSTRING (2 1, 1 1)))"),
-            "curve WKT: CIRCULARSTRING piece 1 of ring 1 has 2 points; it needs an odd number, at least 3");
+            "WKT, line 1, column 64: the CIRCULARSTRING piece 1 of ring 1 has 2 points; it needs an odd number, at least 3");
 }
 
 TEST(ReadCurveWKT, TooFewPoints)
 {
-  EXPECT_EQ(error("POLYGON ((0 0, 1 0, 0 0))"), "curve WKT: ring 0 has 3 points; a closed linear ring needs at least 4");
+  EXPECT_EQ(error("POLYGON ((0 0, 1 0, 0 0))"), "WKT, line 1, column 10: ring 0 has 3 points; a closed linear ring needs at least 4");
   EXPECT_EQ(error("CURVEPOLYGON (COMPOUNDCURVE ((0 0), CIRCULARSTRING (0 0, 1 1, 0 0)))"),
-            "curve WKT: piece 0 of ring 0 has 1 point; a line piece needs at least 2");
+            "WKT, line 1, column 30: piece 0 of ring 0 has 1 point; a line piece needs at least 2");
 }
 
 TEST(ReadCurveWKT, RingNotClosed)
 {
   EXPECT_EQ(error("POLYGON ((0 0, 4 0, 4 4, 0 0), (0 0, 3 0, 3 3, 1 2))"),
-            "curve WKT: ring 1 is not closed: it ends at (1, 2), not at its start (0, 0)");
+            "WKT, line 1, column 32: ring 1 is not closed: it ends at (1, 2), not at its start (0, 0)");
   // Closure is exact, and the message shows the coordinates that differ as the text had them.
   EXPECT_EQ(error("CURVEPOLYGON (CIRCULARSTRING (0.1 0.3, 1 1, 2 0, 1 -1, 0.1 0.30000000000000004))"),
-            "curve WKT: ring 0 is not closed: it ends at (0.1, 0.30000000000000004), not at its start (0.1, 0.3)");
+            "WKT, line 1, column 15: ring 0 is not closed: it ends at (0.1, 0.30000000000000004), not at its start (0.1, 0.3)");
 }
 
 TEST(ReadCurveWKT, PieceDoesNotContinue)
 {
   EXPECT_EQ(error("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 4 0, 4 1), CIRCULARSTRING (4 2, 3 3, 2 2), (2 2, 0 0)))"),
-            "curve WKT: piece 1 of ring 0 starts at (4, 2), not where piece 0 ends (4, 1)");
+            "WKT, line 1, column 47: piece 1 of ring 0 starts at (4, 2), not where piece 0 ends (4, 1)");
 }
 
 TEST(ReadCurveWKT, CollinearArc)
 {
   EXPECT_EQ(error("CURVEPOLYGON (CIRCULARSTRING (0 0, 1 -1, 2 0, 3 -1, 4 0, 2 0, 0 0))"),
-            "curve WKT: the three points of arc 2 of ring 0 are collinear");
+            "WKT, line 1, column 15: the three points of arc 2 of ring 0 are collinear");
   // Arcs are counted across the pieces of a ring.
   EXPECT_EQ(error("CURVEPOLYGON ((0 0, 9 0, 9 9, 0 0), COMPOUNDCURVE (CIRCULARSTRING (1 1, 2 2, 3 1), (3 1, 4 1), "
                   "CIRCULARSTRING (4 1, 2.5 1, 1 1)))"),
-            "curve WKT: the three points of arc 1 of ring 1 are collinear");
+            "WKT, line 1, column 37: the three points of arc 1 of ring 1 are collinear");
   // A full circle needs a middle point apart from its ends.
   EXPECT_EQ(error("CURVEPOLYGON (CIRCULARSTRING (1 0, 1 0, 1 0))"),
-            "curve WKT: the three points of arc 0 of ring 0 are collinear");
+            "WKT, line 1, column 15: the three points of arc 0 of ring 0 are collinear");
 }
 
 TEST(ReadCurveWKT, FullCircleInsideALongerRing)
 {
   EXPECT_EQ(error("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 2 0), CIRCULARSTRING (2 0, 3 0, 2 0), (2 0, 0 1, 0 0)))"),
-            "curve WKT: arc 0 of ring 0 starts and ends at (2, 0); a full circle must be a ring of its own");
+            "WKT, line 1, column 15: arc 0 of ring 0 starts and ends at (2, 0); a full circle must be a ring of its own");
 }
 
 TEST(ReadCurveWKT, TextAfterThePolygon)
 {
-  EXPECT_EQ(error("POLYGON ((0 0, 1 0, 1 1, 0 0)) x"), "curve WKT: unexpected text after the polygon at character 31");
+  EXPECT_EQ(error("POLYGON ((0 0, 1 0, 1 1, 0 0)) x"), "WKT, line 1, column 32: unexpected text after the polygon: 'x'");
   EXPECT_EQ(error("CURVEPOLYGON (CIRCULARSTRING (1 0, -1 0, 1 0)))\n"),
-            "curve WKT: unexpected text after the polygon at character 46");
+            "WKT, line 1, column 47: unexpected text after the polygon: ')'");
+}
+
+TEST(ReadCurveWKT, EmptyRings)
+{
+  EXPECT_EQ(error("POLYGON ()"), "WKT, line 1, column 10: the POLYGON has no rings");
+  EXPECT_EQ(error("POLYGON (())"), "WKT, line 1, column 11: ring 0 is empty");
+  EXPECT_EQ(error("POLYGON ((0 0, 6 0, 6 4, 0 4, 0 0), ())"), "WKT, line 1, column 38: ring 1 is empty");
+  EXPECT_EQ(error("CURVEPOLYGON (CIRCULARSTRING ())"), "WKT, line 1, column 31: ring 0 is empty");
+  EXPECT_EQ(error("CURVEPOLYGON (COMPOUNDCURVE ())"), "WKT, line 1, column 30: the COMPOUNDCURVE of ring 0 is empty");
+}
+
+TEST(ReadCurveWKT, MissingCoordinateIsNamed)
+{
+  EXPECT_EQ(error("POLYGON ((0 0, 8, 8 4, 0 4, 0 0))"), "WKT, line 1, column 17: ring 0, point 1: expected its y coordinate, got ','");
+  EXPECT_EQ(error("POLYGON ((0 0, , 8 4, 0 4, 0 0))"), "WKT, line 1, column 16: ring 0, point 1: expected its x coordinate, got ','");
+  // Lines are counted from 1, columns in bytes from 1, after CR LF as after LF.
+  EXPECT_EQ(error("POLYGON (\r\n(0 0, 8 0, 8 4,\r\n0, 0 0))"), "WKT, line 3, column 2: ring 0, point 3: expected its y coordinate, got ','");
+}
+
+TEST(ReadCurveWKT, NumbersOutOfRange)
+{
+  EXPECT_EQ(error("POLYGON ((0 0, 1e-400 0, 1 1, 0 0))"), "WKT, line 1, column 16: ring 0, point 1: '1e-400' is out of the range of double precision");
+  EXPECT_EQ(error("POLYGON ((0 0, -1e101 0, 1 1, 0 0))"),
+            "WKT, line 1, column 16: ring 0, point 1: -1e101 is outside the supported range [-1e100, 1e100]; rescale the input");
+  EXPECT_EQ(error("POLYGON ((0 0, 0x10 0, 1 1, 0 0))"), "WKT, line 1, column 16: ring 0, point 1: expected a number, got '0x10'");
+}
+
+TEST(ReadCurveWKT, ByteOrderMarkAndLineEnds)
+{
+  Curve_polygon p;
+  S2::IO::read_curve_polygon_WKT_text("\xEF\xBB\xBFPOLYGON ((0 0, 1 0,\r\n 1 1, +0 1, 0 0))\r\n", p);
+  ASSERT_EQ(p.rings.size(), 1u);
+  EXPECT_EQ(p.rings[0].size(), 4u);
+  // Positions count from after the mark.
+  EXPECT_EQ(error("\xEF\xBB\xBFPOLYGON (x"), "WKT, line 1, column 10: expected '(', got 'x'");
+  // Bytes that are not text are quoted, so the message stays one printable line.
+  EXPECT_EQ(error(std::string("\x01\x02\xff", 3)), "WKT, line 1, column 1: expected POLYGON or CURVEPOLYGON, got '\\x01\\x02\\xff'");
+}
+
+TEST(ReadCurveWKT, FilesAreBounded)
+{
+  const std::string path = ::testing::TempDir() + "/long.wkt";
+  { std::ofstream out(path); out << std::string(2048, ' ') << "POLYGON ((0 0, 1 0, 1 1, 0 0))"; }
+  try {
+    S2::internal::read_text_file(path, 1024);
+    FAIL();
+  } catch(const S2::Invalid_input& e) {
+    EXPECT_EQ(std::string(e.what()), "cannot read '" + path + "': it is longer than 1024 bytes, the limit of the WKT reader");
+  }
+  EXPECT_EQ(S2::internal::read_text_file(path, 4096).size(), 2048u + 30u);
 }

@@ -24,7 +24,7 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = K::Point_2;
 using Polygon = CGAL::Polygon_2<K>;
 using Polygon_with_holes = CGAL::Polygon_with_holes_2<K>;
-using MIP = CGAL::GLPK_mixed_integer_program_traits<double>;
+using MIP = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>;
 using Boundary = CGAL::Submap_2::Submap_boundary_2<K>;
 namespace S2 = CGAL::Submap_2;
 

@@ -126,12 +126,14 @@ TEST(ValidatePolygon, HoleErrorsNameTheHole)
 
 TEST(ReadWKT, ErrorsSayWhatIsWrong)
 {
-  EXPECT_EQ(wkt_error(""), "unreadable input: the WKT text is empty");
-  EXPECT_EQ(wkt_error("this is not wkt"), "not a POLYGON: the input is a THIS (only POLYGON is meshed)");
-  EXPECT_EQ(wkt_error("LINESTRING (0 0, 1 1)"), "not a POLYGON: the input is a LINESTRING (only POLYGON is meshed)");
-  EXPECT_EQ(wkt_error("POLYGON EMPTY"), "the POLYGON is empty");
-  EXPECT_EQ(wkt_error("42"), "unreadable input: expected WKT starting with POLYGON, got '42'");
-  EXPECT_EQ(wkt_error("POLYGON ((0 0, 1 0, x y))").rfind("unreadable WKT: ", 0), 0u);
+  EXPECT_EQ(wkt_error(""), "WKT: the text is empty");
+  EXPECT_EQ(wkt_error("this is not wkt"), "WKT, line 1, column 1: the input is a THIS; only POLYGON is read");
+  EXPECT_EQ(wkt_error("LINESTRING (0 0, 1 1)"), "WKT, line 1, column 1: the input is a LINESTRING; only POLYGON is read");
+  EXPECT_EQ(wkt_error("POLYGON EMPTY"), "WKT, line 1, column 9: the POLYGON is empty");
+  EXPECT_EQ(wkt_error("42"), "WKT, line 1, column 1: expected POLYGON, got '42'");
+  EXPECT_EQ(wkt_error("POLYGON ((0 0, 1 0, x y))"), "WKT, line 1, column 21: ring 0, point 2: expected its x coordinate, got 'x'");
+  EXPECT_EQ(wkt_error("CURVEPOLYGON ((0 0, 1 0, 1 1, 0 0))"),
+            "WKT, line 1, column 1: the input is a CURVEPOLYGON; read it with read_curve_polygon_WKT_text()");
 }
 
 TEST(ReadWKT, MultiLineAndLowerCaseAreRead)
@@ -148,11 +150,26 @@ TEST(Parameters, BadValuesAreRefused)
     p.size = size;
     EXPECT_THROW(S2::submap_2(read_corpus("rect"), p), S2::Invalid_input);
   }
-  p.size = 1e-6; // 2.4e13 quads
+  p.size = 1e-8; // 6e8 intervals along an edge: more than an int-based program should take
   try {
     S2::submap_2(read_corpus("rect"), p);
     FAIL();
   } catch(const S2::Invalid_input& e) {
-    EXPECT_NE(std::string(e.what()).find("the limit is 2e8"), std::string::npos);
+    EXPECT_EQ(std::string(e.what()), "at element size 1e-08 an edge would need 6e+08 intervals and the boundary 2e+09, "
+                                     "more than the interval assignment counts (1e8 and 1e9); use a larger size");
+  }
+  p.size = 1e-3; // 2.4e7 quads, 5.3 GB: refused under a 1 GB limit before any work
+  p.memory_limit = 1e9;
+  try {
+    S2::submap_2(read_corpus("rect"), p);
+    FAIL();
+  } catch(const S2::Invalid_input& e) {
+    EXPECT_EQ(std::string(e.what()), "at element size 0.001 the mesh would have about 2.4e+07 quads and 20000 boundary nodes, "
+                                     "needing about 5.28 GB of memory; the memory limit is 1 GB: use a larger size");
+  }
+  p = S2::Submap_parameters();
+  for(double limit : {0.0, -1.0}) {
+    p.time_limit = limit;
+    EXPECT_THROW(S2::submap_2(read_corpus("rect"), p), S2::Invalid_input);
   }
 }

@@ -4,6 +4,8 @@
 #ifndef CGAL_SUBMAP_2_H
 #define CGAL_SUBMAP_2_H
 
+#include <CGAL/Submap_2/Curve_polygon_2.h>
+#include <CGAL/Submap_2/GLPK_mixed_integer_program_traits.h>
 #include <CGAL/Submap_2/Quad_mesh_2.h>
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
@@ -27,11 +29,15 @@
 #include <CGAL/Submap_2/measure_quality.h>
 #include <CGAL/Submap_2/check_mesh.h>
 #include <CGAL/Submap_2/build_surface_mesh.h>
+#include <CGAL/Submap_2/internal/deadline.h>
+#include <CGAL/Submap_2/internal/limits.h>
+#include <CGAL/Submap_2/internal/local_frame.h>
+#include <CGAL/Submap_2/internal/memory_budget.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/GLPK_mixed_integer_program_traits.h>
 
 #include <chrono>
+#include <climits>
 #include <optional>
 #include <cmath>
 #include <string>
@@ -101,6 +107,98 @@ inline void check_parameters(const Submap_parameters& p)
     throw Invalid_input("the number of smoothing iterations must not be negative");
   if(p.corner_attempts < 1)
     throw Invalid_input("the number of corner attempts must be at least 1, got " + std::to_string(p.corner_attempts));
+  if(!(p.time_limit > 0))
+    throw Invalid_input("the time limit must be a positive number of seconds, got " + shortest_text(p.time_limit));
+  if(!(p.memory_limit >= 0) || !std::isfinite(p.memory_limit))
+    throw Invalid_input("the memory limit must be a finite number of bytes (0: the machine's), got " + shortest_text(p.memory_limit));
+}
+
+// Refuses, before any stage allocates by the size, a mesh that cannot fit: at least area / h^2
+// quads, and a boundary node per goal interval; and goals beyond the ints of the interval stage.
+// `lengths`: the length of every boundary edge.
+inline void check_size_before_meshing(double area, const std::vector<double>& lengths, const Submap_parameters& p)
+{
+  double boundary = 0, largest = 0;
+  for(double length : lengths) {
+    const double goal = std::max(1.0, length / p.size);
+    boundary += goal;
+    largest = std::max(largest, goal);
+  }
+  const std::string at = "at element size " + shortest_text(p.size);
+  if(largest > max_edge_intervals || boundary > max_boundary_intervals)
+    throw Invalid_input(at + " an edge would need " + count_text(largest) + " intervals and the boundary " +
+                        count_text(boundary) + ", more than the interval assignment counts (1e8 and 1e9); use a larger size");
+  check_memory(area / (p.size * p.size), 0, boundary, p.memory_limit, at);
+}
+
+template <class K>
+void check_size_before_meshing(const Submap_boundary_2<K>& b, const Submap_parameters& p)
+{
+  std::vector<double> lengths;
+  for(std::size_t v = 0; v < b.vertices.size(); ++v)
+    lengths.push_back(std::sqrt(CGAL::to_double(CGAL::squared_distance(b.vertices[v].point, b.vertices[b.next(v)].point))));
+  check_size_before_meshing(b.signed_area(), lengths, p);
+}
+
+// The same for a curved face, before its arcs are sampled: arcs by their length, and the area
+// of the chords' polygon with each arc's circular segment.
+template <class K>
+void check_size_before_meshing(const Curve_polygon_2<K>& face, const Submap_parameters& p)
+{
+  std::vector<double> lengths;
+  double area = 0;
+  for(std::size_t r = 0; r < face.rings.size(); ++r) {
+    double ring_area = 0;
+    const auto& o = face.rings[r].front().source;
+    for(const auto& s : face.rings[r]) {
+      const double ax = CGAL::to_double(s.source.x()) - CGAL::to_double(o.x()), ay = CGAL::to_double(s.source.y()) - CGAL::to_double(o.y());
+      const double bx = CGAL::to_double(s.target.x()) - CGAL::to_double(o.x()), by = CGAL::to_double(s.target.y()) - CGAL::to_double(o.y());
+      ring_area += 0.5 * (ax * by - bx * ay);
+      if(!s.is_arc) { lengths.push_back(std::hypot(bx - ax, by - ay)); continue; }
+      const Arc_geometry g = arc_geometry(s);
+      lengths.push_back(g.r * std::abs(g.sweep));
+      ring_area += std::copysign(0.5 * g.r * g.r * (std::abs(g.sweep) - std::sin(std::abs(g.sweep))), g.sweep);
+    }
+    area += r == 0 ? std::abs(ring_area) : -std::abs(ring_area);
+  }
+  check_size_before_meshing(area, lengths, p);
+}
+
+// The same once the intervals are known, before the fill: the exact number of quads (the area of
+// the logical region, integer shoelace; for an O-grid the same sum taken on the cylinder) and
+// the lattice the fill rasterizes.
+template <class K>
+void check_size_before_fill(const Submap_boundary_2<K>& b, const Submap_parameters& p)
+{
+  long long area = 0, boundary = 0;
+  long long lo[2] = {LLONG_MAX, LLONG_MAX}, hi[2] = {LLONG_MIN, LLONG_MIN};
+  for(std::size_t e = 0; e < b.edges.size(); ++e) {
+    const auto& edge = b.edges[e];
+    const auto step = logical_step(edge.direction);
+    area -= (long long)edge.logical_source[1] * step[0] * edge.intervals;
+    boundary += edge.intervals;
+    for(int a = 0; a < 2; ++a) {
+      const long long end = edge.logical_source[a] + (long long)step[a] * edge.intervals;
+      lo[a] = std::min({lo[a], (long long)edge.logical_source[a], end});
+      hi[a] = std::max({hi[a], (long long)edge.logical_source[a], end});
+    }
+  }
+  const double width = b.period > 0 ? double(b.period) : double(hi[0] - lo[0]);
+  check_memory(double(area), width * double(hi[1] - lo[1]), double(boundary), p.memory_limit,
+               "with the " + count_text(double(boundary)) + " boundary intervals assigned,");
+}
+
+// A mesh far finer than the size asks for: every boundary vertex is a node, so a finely sampled
+// curve forces its spacing on the mesh.
+template <class K>
+std::string oversize_warning(const Submap_result_2<K>& r, const Submap_parameters& p)
+{
+  const double asked = r.boundary.signed_area() / (p.size * p.size);
+  const double quads = double(r.mesh.number_of_quads());
+  if(!(quads > 10 * asked + 100)) return std::string();
+  return "the mesh has " + count_text(quads) + " quads where the size asks for about " + count_text(asked) +
+         ": its " + std::to_string(r.boundary.vertices.size()) +
+         " boundary vertices are all nodes, so their spacing sets the mesh's: simplify the boundary for a coarser mesh";
 }
 
 // Curved faces: the chord angle at widened template corners.
@@ -142,12 +240,21 @@ void submap_from_corners(Submap_result_2<K>& r, const Submap_parameters& paramet
     if(f.whole_loop && r.boundary.is_periodic_loop(f.loop)) f.virtual_vertices.clear();
   r.number_of_sides = time("parameterize_sides", [&] { return parameterize_sides(r.boundary); });
   r.intervals = time("assign_intervals", [&] { return assign_intervals<MIPTraits>(r.boundary, parameters); });
+  check_size_before_fill(r.boundary, parameters);
   const auto nodes = time("discretize", [&] { return discretize_boundary(r.boundary); });
   r.mesh = time("fill", [&] { return fill_interior(nodes, r.boundary.period); });
   r.untangling = time("untangle", [&] { return untangle_mesh(r.mesh); });
-  if(parameters.smooth) r.smoothing = time("smooth", [&] { return smooth_mesh(r.mesh, parameters); });
+  if(parameters.smooth) {
+    r.smoothing = time("smooth", [&] { return smooth_mesh(r.mesh, parameters); });
+    if(r.smoothing.stopped_by_time_limit)
+      r.warnings.push_back("smoothing stopped at the time limit after " + std::to_string(r.smoothing.sweeps) +
+                           " sweeps; the mesh is valid but less smooth");
+  }
+  const std::string oversize = oversize_warning(r, parameters);
+  if(!oversize.empty()) r.warnings.push_back(oversize);
   r.quality = time("measure_quality", [&] { return measure_quality(r.mesh); });
   r.check = time("check", [&] { return check_mesh(r.mesh, r.boundary); });
+  if(!r.check.valid() && r.untangling.stopped_by_time_limit) throw time_limit_error("the untangling of a folded fill");
   if(!r.check.valid())
     throw Not_submappable("the structured mesh failed the self-check (" + r.check.failures() +
                           "); the corner and interval assignment admit no valid mesh with this fill");
@@ -158,11 +265,7 @@ template <class MIPTraits, class K>
 Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameters& parameters)
 {
   Stage_timer time(r.seconds);
-  // Refuse sizes that would make an unreasonably large mesh before any work is done.
-  const double estimate = r.boundary.signed_area() / (parameters.size * parameters.size);
-  if(estimate > 2e8)
-    throw Invalid_input("the element size " + std::to_string(parameters.size) + " would give about " +
-                        std::to_string(static_cast<long long>(estimate)) + " quads; the limit is 2e8");
+  check_size_before_meshing(r.boundary, parameters);
   time("classify", [&] { classify_vertices(r.boundary, parameters); });
   r.features = time("match_features", [&] { return match_features(r.boundary, parameters, r.warnings); });
   // The corner objective does not see the later stages: when the best assignment does not mesh
@@ -180,6 +283,8 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
                              (t.boundary.number_of_holes() > 0 ? t.corners.embedding + ", " : std::string()) + "beta " +
                              std::to_string(t.corners.max_deviation_deg) + " deg)");
       return t;
+    } catch(const Time_limit_reached&) {
+      throw;
     } catch(const Not_submappable& e) {
       if(failed.empty()) first_error = e.what();
       const bool corners_failed = t.corners.status == "not run"; // nothing was assigned to exclude
@@ -192,8 +297,37 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
                               (corners_failed ? "no other corner assignment is admissible" : "") + ")");
       }
       failed.push_back(corner_assignment_of(t.boundary));
+      if(out_of_time())
+        throw Time_limit_reached(first_error + " (the time limit was reached before the next best corner assignment)");
     }
   }
+}
+
+// The result moved back from the local frame to the input's coordinates, and checked there: the
+// mesh handed back is the one that passed the check.
+template <class K>
+void to_input_frame(Submap_result_2<K>& r, const Local_frame_2<K>& frame)
+{
+  if(frame.is_identity()) return;
+  Stage_timer time(r.seconds);
+  time("translate", [&] {
+    for(auto& v : r.boundary.vertices) v.point = frame.to_input(v.point);
+    for(auto& p : r.mesh.points) p = frame.to_input(p);
+    r.quality = measure_quality(r.mesh);
+    r.check = check_mesh(r.mesh, r.boundary);
+  });
+  if(!r.check.valid())
+    throw Not_submappable("the mesh is valid in local coordinates, but not once moved back to the input's (by (" +
+                          shortest_text(frame.dx) + ", " + shortest_text(frame.dy) + ")): " + r.check.failures() +
+                          "; a coarser size gives quads that rounding cannot invert");
+}
+
+template <class K>
+Local_frame_2<K> local_frame(const Submap_boundary_2<K>& b)
+{
+  std::vector<typename K::Point_2> points;
+  for(const auto& v : b.vertices) points.push_back(v.point);
+  return local_frame<K>(points);
 }
 
 } // namespace internal
@@ -211,22 +345,28 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
 /// \throws Invalid_input for a bad polygon or bad parameters, Not_submappable for a valid
 ///         polygon that cannot be submapped (the message says why). Never returns a mesh that
 ///         failed the self-check.
-template <class MIPTraits = CGAL::GLPK_mixed_integer_program_traits<double>, class K, class Container>
+template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class K, class Container>
 Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& polygon,
                             const Submap_parameters& parameters = Submap_parameters())
 {
   internal::check_parameters(parameters);
+  const internal::Deadline_scope deadline(parameters.time_limit);
   Submap_result_2<K> r;
   {
     internal::Stage_timer time(r.seconds);
     r.boundary = time("validate", [&] { return validate_polygon(polygon, r.warnings); });
   }
-  return internal::submap_validated<MIPTraits>(std::move(r), parameters);
+  // Meshed in local coordinates, so that the face meshes the same wherever it lies.
+  const internal::Local_frame_2<K> frame = internal::local_frame(r.boundary);
+  for(auto& v : r.boundary.vertices) v.point = frame.to_local(v.point);
+  r = internal::submap_validated<MIPTraits>(std::move(r), parameters);
+  internal::to_input_frame(r, frame);
+  return r;
 }
 
 /// \ingroup PkgSubmap2Ref
 /// Same for a polygon without holes.
-template <class MIPTraits = CGAL::GLPK_mixed_integer_program_traits<double>, class K, class Container>
+template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class K, class Container>
 Submap_result_2<K> submap_2(const CGAL::Polygon_2<K, Container>& polygon,
                             const Submap_parameters& parameters = Submap_parameters())
 {
@@ -240,11 +380,25 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_2<K, Container>& polygon,
 /// (to rounding).
 /// \throws Invalid_input for a bad face (named on its curves), Not_submappable also when the
 ///         chords of the sampled arcs would cross at this size although the arcs do not.
-template <class MIPTraits = CGAL::GLPK_mixed_integer_program_traits<double>, class K>
+template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class K>
 Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_parameters& parameters = Submap_parameters())
 {
   internal::check_parameters(parameters);
+  const internal::Deadline_scope deadline(parameters.time_limit);
   validate_curve_polygon(face);
+  // Sampled and meshed in local coordinates, as a polygon is.
+  std::vector<typename K::Point_2> points;
+  for(const auto& ring : face.rings)
+    for(const auto& s : ring) { points.push_back(s.source); if(s.is_arc) points.push_back(s.through); }
+  const internal::Local_frame_2<K> frame = internal::local_frame<K>(points);
+  Curve_polygon_2<K> local = face;
+  for(auto& ring : local.rings)
+    for(auto& s : ring) {
+      s.source = frame.to_local(s.source);
+      s.target = frame.to_local(s.target);
+      if(s.is_arc) s.through = frame.to_local(s.through);
+    }
+  internal::check_size_before_meshing(local, parameters);
   // Two treatments per arc, measured: uniform sampling, or the chords at its template corners
   // widened. Both are meshed; each arc takes the one whose quads along it are better, and the
   // mixed choice is meshed too; the best worst quad of the three wins (doc/pipeline.md).
@@ -271,16 +425,19 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
       return r;
     } catch(const Invalid_input&) {
       throw;
+    } catch(const Time_limit_reached&) {
+      if(uniform) throw; // no mesh yet
+      return std::nullopt; // the uniform sampling's mesh stands
     } catch(const Submap_error& e) {
       if(!first_error) first_error = e;
       return std::nullopt;
     }
   };
-  const Sampled_curve_polygon_2<K> plain = sample_arcs(face, parameters.size);
+  const Sampled_curve_polygon_2<K> plain = sample_arcs(local, parameters.size);
   const std::size_t arcs = plain.arcs.size();
   auto best = attempt(plain, std::vector<double>(arcs, 0.0));
   const std::vector<double> all(arcs, internal::widened_corner_span_deg);
-  const Sampled_curve_polygon_2<K> wide = sample_arcs(face, parameters.size, all);
+  const Sampled_curve_polygon_2<K> wide = sample_arcs(local, parameters.size, all);
   if(std::any_of(wide.widened.begin(), wide.widened.end(), [](bool w) { return w; })) {
     auto widened = attempt(wide, all);
     if(best && widened) {
@@ -289,13 +446,16 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
         if(wide.widened[a] && internal::worst_quad_along(*widened, wide.arcs[a]) > internal::worst_quad_along(*best, plain.arcs[a]))
           mixed[a] = internal::widened_corner_span_deg;
       if(mixed != all && std::any_of(mixed.begin(), mixed.end(), [](double d) { return d > 0; })) {
-        auto r = attempt(sample_arcs(face, parameters.size, mixed), mixed);
+        auto r = attempt(sample_arcs(local, parameters.size, mixed), mixed);
         if(r && r->quality.min > best->quality.min && r->quality.min >= widened->quality.min) best = std::move(r);
       }
     }
     if(widened && (!best || widened->quality.min > best->quality.min)) best = std::move(widened);
   }
   if(!best) throw Not_submappable(first_error->what());
+  if(internal::out_of_time())
+    best->warnings.push_back("the time limit ended the comparison of arc samplings; the best mesh found is kept");
+  internal::to_input_frame(*best, frame);
   return *best;
 }
 
@@ -304,7 +464,7 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
 /// (`CGAL::Gps_circle_segment_traits_2<GpsKernel>::Polygon_with_holes_2`), converted by
 /// `curve_polygon_from_circle_segments()`. The mesh is built in `K`, whose points hold the
 /// one-root coordinates of the arcs' end points rounded to `double`.
-template <class MIPTraits = CGAL::GLPK_mixed_integer_program_traits<double>,
+template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>,
           class K = CGAL::Exact_predicates_inexact_constructions_kernel, class ArrTraits>
 Submap_result_2<K> submap_2(const CGAL::General_polygon_with_holes_2<CGAL::General_polygon_2<ArrTraits>>& face,
                             const Submap_parameters& parameters = Submap_parameters())
@@ -315,7 +475,7 @@ Submap_result_2<K> submap_2(const CGAL::General_polygon_with_holes_2<CGAL::Gener
 /// \ingroup PkgSubmap2Ref
 /// Convenience: meshes `polygon` straight into a `Surface_mesh` (see `build_surface_mesh()`
 /// for its property maps) and returns the rest of the result.
-template <class MIPTraits = CGAL::GLPK_mixed_integer_program_traits<double>, class Polygon, class Point_3>
+template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class Polygon, class Point_3>
 auto submap_2(const Polygon& polygon, CGAL::Surface_mesh<Point_3>& sm,
               const Submap_parameters& parameters = Submap_parameters())
 {

@@ -108,14 +108,18 @@ struct Submap_boundary_2
     for(std::size_t l = 0; l < number_of_loops(); ++l) area += loop_signed_area(l);
     return area;
   }
-  /// Signed area of loop `l` (negative for a hole), in double precision.
+  /// Signed area of loop `l` (negative for a hole), in double precision, about the loop's first
+  /// vertex: the shoelace sum about the origin cancels catastrophically far from it.
   double loop_signed_area(std::size_t l) const
   {
+    const auto& o = vertices[loop_begin[l]].point;
+    const double ox = CGAL::to_double(o.x()), oy = CGAL::to_double(o.y());
     double area = 0;
     for(std::size_t v = loop_begin[l]; v < loop_begin[l + 1]; ++v) {
       const auto& p = vertices[v].point;
       const auto& q = vertices[next(v)].point;
-      area += 0.5 * (CGAL::to_double(p.x()) * CGAL::to_double(q.y()) - CGAL::to_double(q.x()) * CGAL::to_double(p.y()));
+      area += 0.5 * ((CGAL::to_double(p.x()) - ox) * (CGAL::to_double(q.y()) - oy) -
+                     (CGAL::to_double(q.x()) - ox) * (CGAL::to_double(p.y()) - oy));
     }
     return area;
   }

@@ -34,6 +34,14 @@ public:
   explicit Not_submappable(const std::string& what) : Submap_error(what, 3) {}
 };
 
+/// The run reached its time limit (`Submap_parameters::time_limit`) before any mesh it could
+/// return: exit code 3. The message names the stage that was running.
+class Time_limit_reached : public Not_submappable
+{
+public:
+  explicit Time_limit_reached(const std::string& what) : Not_submappable(what) {}
+};
+
 } // namespace Submap_2
 } // namespace CGAL
 

@@ -63,6 +63,14 @@ struct Submap_parameters
   int max_embedding_rounds = 50;
   /// Corner assignments tried, best first, until one meshes (`submap_2()`); at least 1.
   int corner_attempts = 6;
+  /// Wall-clock seconds `submap_2()` may take (finite and positive, or infinity). Every MIP
+  /// solve gets the time that is left; when it runs out, smoothing ends early (the mesh is valid
+  /// at every sweep) with a warning, and a run that has no mesh yet is refused with
+  /// `Time_limit_reached`, naming the stage.
+  double time_limit = 600;
+  /// Bytes of memory a run may take; 0: the machine's (physical memory, or a smaller cgroup or
+  /// address-space limit). Runs whose estimate exceeds it are refused before any large allocation.
+  double memory_limit = 0;
 };
 
 } // namespace Submap_2

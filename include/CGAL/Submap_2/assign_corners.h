@@ -6,6 +6,7 @@
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
 #include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/internal/resolution.h>
 #include <CGAL/Submap_2/internal/solve_program.h>
 
 #include <algorithm>
@@ -150,7 +151,7 @@ bool solve_choice_program(Submap_boundary_2<K>& boundary, const std::vector<doub
   }
   std::string message;
   ++report.solver_calls;
-  if(!solve_program(program, report.seconds, message)) {
+  if(!solve_program(program, report.seconds, message, "the corner assignment")) {
     if(!excluded.empty()) return false;
     throw Not_submappable("corner assignment: the MIP solver failed (" + message + ")");
   }
@@ -204,6 +205,9 @@ void break_ties(Submap_boundary_2<K>& boundary, const std::vector<std::pair<int,
     if(e > 0) phi[e] = phi[e - 1] + 180.0 - boundary.vertices[e].effective_angle_deg;
     length[e] = std::sqrt(CGAL::to_double(CGAL::squared_distance(boundary.vertices[e].point, boundary.vertices[boundary.next(e)].point)));
   }
+  // Costs closer than this are ties, kept in the order found, not decided by rounding noise.
+  double tie = 0;
+  for(double l : length) tie += internal::relative_tie * 10 * l;
   int smin = 0, smax = 0; // bounds of every partial sum S_e
   for(std::size_t e = 1; e < n; ++e) { smin += std::min(0, range[e].first); smax += std::max(0, range[e].second); }
   const std::size_t width = static_cast<std::size_t>(smax - smin + 1);
@@ -238,7 +242,7 @@ void break_ties(Submap_boundary_2<K>& boundary, const std::vector<std::pair<int,
           const long t = long(s) + a;
           if(t < 0 || t >= long(width)) continue;
           const double value = cost[s] + length[e] * std::abs(phi[e] - 90.0 * (t + smin) - c);
-          if(value < next[t]) { next[t] = value; from[e][t] = static_cast<std::int8_t>(a); }
+          if(value < next[t] - tie) { next[t] = value; from[e][t] = static_cast<std::int8_t>(a); }
         }
       }
       cost.swap(next);
@@ -246,7 +250,7 @@ void break_ties(Submap_boundary_2<K>& boundary, const std::vector<std::pair<int,
     long end = -1;
     for(std::size_t s = 0; s < width; ++s) {
       const int a0 = target - (int(s) + smin);
-      if(a0 >= range[0].first && a0 <= range[0].second && cost[s] < inf && (end < 0 || cost[s] < cost[end])) end = long(s);
+      if(a0 >= range[0].first && a0 <= range[0].second && cost[s] < inf && (end < 0 || cost[s] < cost[end] - tie)) end = long(s);
     }
     if(end < 0) return false;
     type[0] = target - (int(end) + smin);
@@ -261,7 +265,7 @@ void break_ties(Submap_boundary_2<K>& boundary, const std::vector<std::pair<int,
   for(int k = -4; k <= 4; ++k)
     if(best_for(c0 + k * 11.25, candidate)) {
       const double cost = cost_of(candidate, nullptr);
-      if(cost < best_cost - 1e-9) { best_cost = cost; best = candidate; }
+      if(cost < best_cost - tie) { best_cost = cost; best = candidate; }
     }
   for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = best[i];
 }
@@ -432,8 +436,12 @@ constexpr std::size_t max_o_grid_holes = 8;
 template <class K>
 std::vector<std::size_t> largest_holes(const Submap_boundary_2<K>& b)
 {
-  std::vector<std::pair<double, std::size_t>> by_area; // holes are clockwise: the largest first
-  for(std::size_t l = 1; l < b.number_of_loops(); ++l) by_area.emplace_back(b.loop_signed_area(l), l);
+  // Holes are clockwise: the largest first; areas equal to the resolution keep the holes' order.
+  double largest = 0;
+  for(std::size_t l = 1; l < b.number_of_loops(); ++l) largest = std::max(largest, -b.loop_signed_area(l));
+  std::vector<std::pair<double, std::size_t>> by_area;
+  for(std::size_t l = 1; l < b.number_of_loops(); ++l)
+    by_area.emplace_back(quantize(b.loop_signed_area(l), largest * relative_tie), l);
   std::sort(by_area.begin(), by_area.end());
   std::vector<std::size_t> holes;
   for(std::size_t i = 0; i < by_area.size() && i < max_o_grid_holes; ++i) holes.push_back(by_area[i].second);

@@ -7,6 +7,7 @@
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
 #include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/internal/resolution.h>
 #include <CGAL/Submap_2/internal/solve_program.h>
 
 #include <algorithm>
@@ -94,6 +95,7 @@ std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, cons
 {
   std::vector<Separation> found;
   for(std::size_t e = 0; e < boundary.edges.size(); ++e) {
+    check_time("the interval assignment (embedding check)");
     const std::size_t t = boundary.next(e);
     const auto dir = boundary.edges[e].direction;
     const auto step = logical_step(dir);
@@ -188,7 +190,7 @@ std::vector<std::array<double, 2>> estimate_origins(const Submap_boundary_2<K>& 
     const double x = CGAL::to_double(p.x()) - mx, y = CGAL::to_double(p.y()) - my;
     for(int a = 0; a < 2; ++a) {
       const double cx = (syy * sxi[a] - sxy * syi[a]) / det, cy = (sxx * syi[a] - sxy * sxi[a]) / det;
-      estimate[l][a] = si[a] / m + cx * x + cy * y;
+      estimate[l][a] = quantize(si[a] / m + cx * x + cy * y, goal_quantum); // a centred hole's .5 stays a tie
     }
   }
   return estimate;
@@ -290,7 +292,7 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
   }
   std::string message;
   ++report.solver_calls;
-  if(!solve_program(program, report.seconds, message)) return false;
+  if(!solve_program(program, report.seconds, message, "the interval assignment")) return false;
   for(std::size_t e = 0; e < n; ++e) boundary.edges[e].intervals = integer_value(x[e]);
   boundary.period = o_grid ? integer_value(period) : 0;
   boundary.loop_origin.assign(boundary.number_of_loops(), {{0, 0}});
@@ -349,7 +351,7 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
     auto& edge = boundary.edges[e];
     edge.length = std::sqrt(CGAL::to_double(CGAL::squared_distance(boundary.vertices[e].point,
                                                                    boundary.vertices[boundary.next(e)].point)));
-    edge.goal = std::max(1.0, edge.length / parameters.size);
+    edge.goal = std::max(1.0, internal::quantize(edge.length / parameters.size, internal::goal_quantum));
     edge.user_fixed = false;
   }
   for(const auto& [where, count] : parameters.fixed_intervals) {

@@ -7,7 +7,9 @@
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/internal/quad_geometry.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -48,8 +50,9 @@ struct Mesh_check
 /// Checks `mesh` against `boundary` without trusting the stages that made it: all quads
 /// counter-clockwise and not inverted, every interior node in exactly 4 quads, every polygon
 /// vertex in `2 - alpha` quads and every other boundary node in 2, each boundary step a free
-/// side of exactly one quad, boundary nodes on their edges (to `1e-12` of the polygon's size),
-/// and the mesh area equal to the polygon area (to `1e-9`, relative). Positive quads whose
+/// side of exactly one quad, boundary nodes on their edges (to `1e-12` of the polygon's size,
+/// plus four units of rounding at the polygon's coordinates), and the mesh area equal to the
+/// polygon area (to `1e-9`, relative; summed with compensation). Positive quads whose
 /// areas add up to the face's, with a conforming boundary, cannot overlap.
 template <class K>
 Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary)
@@ -63,12 +66,15 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
   for(const auto& loop : mesh.boundary_loops)
     for(std::size_t s = 0; s < loop.size(); ++s) next_on_boundary[loop[s]] = loop[(s + 1) % loop.size()];
 
-  double mesh_area = 0;
+  // Neumaier's compensated sum: 10^8 quad areas summed naively drift by more than 1e-9.
+  double mesh_area = 0, compensation = 0;
   for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
     std::array<double, 4> x, y;
     internal::quad_coordinates(mesh, q, x, y);
     if(internal::scaled_jacobian(x, y) <= 0) ++r.inverted;
-    mesh_area += 0.5 * internal::twice_area(x, y);
+    const double a = 0.5 * internal::twice_area(x, y), t = mesh_area + a;
+    compensation += std::abs(mesh_area) >= std::abs(a) ? (mesh_area - t) + a : (a - t) + mesh_area;
+    mesh_area = t;
     for(int c = 0; c < 4; ++c) {
       const std::uint32_t a = mesh.quads[q][c], b = mesh.quads[q][(c + 1) % 4];
       ++count[a];
@@ -77,6 +83,7 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
       if(boundary_step != (mesh.neighbors[q][c] == Quad_mesh_2<K>::no_neighbor)) ++r.nonconforming_edges;
     }
   }
+  mesh_area += compensation;
   for(const auto& loop : mesh.boundary_loops)
     for(std::uint32_t a : loop) if(!used[a]) ++r.nonconforming_edges;
 
@@ -86,7 +93,10 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
     xmin = std::min(xmin, px); xmax = std::max(xmax, px); ymin = std::min(ymin, py); ymax = std::max(ymax, py);
   }
   const double polygon_area = boundary.signed_area();
-  const double tolerance = 1e-12 * std::max(xmax - xmin, ymax - ymin);
+  // Relative to the face, plus the rounding of coordinates of the face's magnitude: far from
+  // the origin a node on an edge is only as close to it as the spacing of doubles there.
+  const double magnitude = std::max({std::abs(xmin), std::abs(xmax), std::abs(ymin), std::abs(ymax)});
+  const double tolerance = 1e-12 * std::max(xmax - xmin, ymax - ymin) + 4 * magnitude * std::numeric_limits<double>::epsilon();
   for(std::size_t v = 0; v < n; ++v) {
     if(!mesh.on_boundary[v]) { if(count[v] != 4) ++r.irregular_interior_nodes; continue; }
     const long b = mesh.boundary_vertex[v];

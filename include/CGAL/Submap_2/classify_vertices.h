@@ -7,6 +7,7 @@
 #include <CGAL/Submap_2/Submap_error.h>
 #include <CGAL/Submap_2/Submap_parameters.h>
 #include <CGAL/Submap_2/Submap_traits_2.h>
+#include <CGAL/Submap_2/internal/resolution.h>
 
 #include <CGAL/number_utils.h>
 
@@ -22,7 +23,8 @@ namespace internal {
 constexpr double tie_band_deg = 1e-6;
 
 // Interior angle at p between the edges to a (previous) and b (next), the face on the left of
-// a -> p -> b. Its side of 180 degrees always agrees with the exact orientation predicate.
+// a -> p -> b, rounded to `angle_quantum_deg` (resolution.h). Its side of 180 degrees always
+// agrees with the exact orientation predicate.
 template <class K>
 double interior_angle_deg(const typename K::Point_2& a, const typename K::Point_2& p, const typename K::Point_2& b)
 {
@@ -36,8 +38,10 @@ double interior_angle_deg(const typename K::Point_2& a, const typename K::Point_
   ux /= su; uy /= su; vx /= sv; vy /= sv;
   double theta = std::atan2(vx * uy - vy * ux, vx * ux + vy * uy) * 180.0 / CGAL_PI;
   if(theta < 0) theta += 360.0;
-  if(o == CGAL::LEFT_TURN) theta = std::min(std::max(theta, std::nextafter(0.0, 1.0)), std::nextafter(180.0, 0.0));
-  else theta = std::min(std::max(theta, std::nextafter(180.0, 360.0)), std::nextafter(360.0, 0.0));
+  theta = quantize(theta, angle_quantum_deg);
+  const double q = angle_quantum_deg;
+  if(o == CGAL::LEFT_TURN) theta = std::min(std::max(theta, q), 180.0 - q);
+  else theta = std::min(std::max(theta, 180.0 + q), 360.0 - q);
   return theta;
 }
 

@@ -4,7 +4,7 @@
 #ifndef CGAL_SUBMAP_2_CURVE_POLYGON_FROM_CIRCLE_SEGMENTS_H
 #define CGAL_SUBMAP_2_CURVE_POLYGON_FROM_CIRCLE_SEGMENTS_H
 
-#include <CGAL/Submap_2/IO/read_curve_WKT.h>
+#include <CGAL/Submap_2/Curve_polygon_2.h>
 
 #include <CGAL/Arr_circle_segment_traits_2.h>
 #include <CGAL/General_polygon_2.h>

@@ -89,9 +89,12 @@ Logical_lattice rasterize(const std::vector<std::vector<Boundary_node_2<K>>>& lo
   L.width = max_i - L.min_i;
   L.height = max_k - L.min_k;
   if(period > 0) { L.periodic = true; L.min_i = 0; L.width = period; }
-  if(double(L.width + 1) * double(L.height + 1) > 4e8)
+  // Quads and neighbours are indexed with 32-bit integers (submap_2() refuses far smaller
+  // meshes, by their memory, before the fill).
+  if(double(L.width + 1) * double(L.height + 1) > 2147483647.0)
     throw Not_submappable("interior fill: the logical region spans " + std::to_string(L.width) + " x " +
-                          std::to_string(L.height) + " intervals, more than this build meshes; use a larger size");
+                          std::to_string(L.height) + " intervals, more than the 32-bit indices of Quad_mesh_2 hold; "
+                          "use a larger size");
   L.h_plus.assign(std::size_t(L.width) * (L.height + 1), 0);
   L.h_minus = L.h_plus;
   L.v_plus.assign(std::size_t(L.width + 1) * L.height, 0);

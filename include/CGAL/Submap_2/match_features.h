@@ -9,6 +9,7 @@
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
 #include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/internal/resolution.h>
 
 #include <algorithm>
 #include <cmath>
@@ -277,8 +278,16 @@ bool apply_feature(Submap_boundary_2<K>& b, Feature_2& f, std::size_t index)
   std::vector<std::size_t> picked;
   for(int j = 1; j <= f.corners; ++j) {
     const double target = (2.0 * j - 1) / (2.0 * f.corners) * total;
+    // The nearest chain vertex; of two as near (to rounding), on an arc the one nearer its
+    // middle, so that a symmetric arc gets symmetric corners, and on a whole loop the first, so
+    // that the corners stay evenly spaced.
+    const double tie = internal::relative_tie * total;
     std::size_t best = 0;
-    for(std::size_t i = 1; i < m; ++i) if(std::abs(s[i] - target) < std::abs(s[best] - target)) best = i;
+    for(std::size_t i = 1; i < m; ++i) {
+      const double d = std::abs(s[i] - target), e = std::abs(s[best] - target);
+      const double dm = std::abs(s[i] - total / 2), em = std::abs(s[best] - total / 2);
+      if(d < e - tie || (!f.whole_loop && d <= e + tie && dm < em - tie)) best = i;
+    }
     if((!f.whole_loop && (best == 0 || best + 1 == m)) || std::find(picked.begin(), picked.end(), best) != picked.end())
       return false;
     picked.push_back(best);

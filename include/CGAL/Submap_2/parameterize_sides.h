@@ -5,6 +5,7 @@
 
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
+#include <CGAL/Submap_2/internal/resolution.h>
 
 #include <cmath>
 
@@ -42,7 +43,10 @@ std::size_t parameterize_sides(Submap_boundary_2<K>& boundary)
                             std::to_string(sum) + ", which does not close the loop (must be a multiple of 4)");
     // In an O-grid the frame is polar around the hole: +i counter-clockwise, +k toward the hole.
     const bool polar = boundary.embedding == Map_embedding::O_GRID; // every loop: other holes sit in the cylinder
-    double best = -1e300;
+    double best = -1e300, tolerance = 0;
+    for(std::size_t e = first; e < end; ++e)
+      tolerance += internal::relative_tie * std::sqrt(CGAL::to_double(CGAL::squared_distance(
+                     boundary.vertices[e].point, boundary.vertices[boundary.next(e)].point)));
     int rotation = 0;
     for(int r = 0; r < 4; ++r) {
       double score = 0;
@@ -58,7 +62,7 @@ std::size_t parameterize_sides(Submap_boundary_2<K>& boundary)
         // +i along (ry, -rx) / norm (counter-clockwise around the centre), +k along (rx, ry) / norm
         score += (step[0] * (ry * dx - rx * dy) + step[1] * (rx * dx + ry * dy)) / norm;
       }
-      if(score > best) { best = score; rotation = r; }
+      if(score > best + tolerance) { best = score; rotation = r; } // a tie keeps the first rotation
     }
     // Number the sides from the first vertex that starts one, so no side wraps around the start.
     std::size_t start = first;

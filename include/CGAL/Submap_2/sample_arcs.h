@@ -5,8 +5,9 @@
 #define CGAL_SUBMAP_2_SAMPLE_ARCS_H
 
 #include <CGAL/Submap_2/Feature_2.h>
-#include <CGAL/Submap_2/IO/read_curve_WKT.h>
+#include <CGAL/Submap_2/Curve_polygon_2.h>
 #include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/internal/resolution.h>
 
 #include <CGAL/Polygon_with_holes_2.h>
 
@@ -96,7 +97,8 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
       const internal::Arc_geometry g = internal::arc_geometry(segment);
       const double turn = std::abs(g.sweep);
       const int k = g.corners;
-      const int n = std::max({2, static_cast<int>(std::lround(g.r * turn / size)), static_cast<int>(std::ceil(turn / (CGAL_PI / 4)))});
+      const int n = std::max({2, static_cast<int>(std::lround(internal::quantize(g.r * turn / size, internal::goal_quantum))),
+                              static_cast<int>(std::ceil(turn / (CGAL_PI / 4)))});
       geometry.push_back(g);
       ring_of.push_back(ring);
       chords.push_back((n + 2 * k - 1) / (2 * k) * (2 * k));
@@ -113,8 +115,8 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
       const auto& x = geometry[a];
       const auto& y = geometry[b];
       const double scale = std::max(x.r, y.r);
-      const bool concentric = std::hypot(x.cx - y.cx, x.cy - y.cy) <= 1e-9 * scale &&
-                              std::abs(std::abs(x.sweep) - std::abs(y.sweep)) <= 1e-9;
+      const bool concentric = std::hypot(x.cx - y.cx, x.cy - y.cy) <= internal::relative_tie * scale &&
+                              std::abs(std::abs(x.sweep) - std::abs(y.sweep)) <= internal::relative_tie;
       const bool circles = round_face && is_circle(ring_of[a]) && is_circle(ring_of[b]);
       if(concentric || circles) shared[a] = std::max(shared[a], chords[b]);
     }

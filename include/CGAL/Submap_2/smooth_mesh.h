@@ -5,6 +5,7 @@
 
 #include <CGAL/Submap_2/Quad_mesh_2.h>
 #include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/internal/deadline.h>
 #include <CGAL/Submap_2/internal/grid_stencil.h>
 
 #include <algorithm>
@@ -20,6 +21,7 @@ struct Smoothing_report
   std::size_t moves_rejected = 0; ///< moves refused because they would have spoiled a quad
   double last_max_move = 0;       ///< largest node move of the last sweep
   std::size_t nodes_optimized = 0; ///< moves of the local optimisation of poor quads
+  bool stopped_by_time_limit = false; ///< the run's time limit ended it early (the mesh is valid)
 };
 
 /// Quads with a scaled Jacobian below this get their nodes optimised after the sweeps.
@@ -42,6 +44,7 @@ inline int max_smoothing_sweeps(std::size_t nodes)
 /// moves more than `parameters.smoothing_tolerance * size`.
 /// Then the nodes of quads still below `poor_quality` are moved, one at a time, to maximise the
 /// worst scaled Jacobian around them (a pattern search that only accepts improvements).
+/// Inside `submap_2()`, sweeps and passes stop when the run's time limit is reached.
 template <class K>
 Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const Submap_parameters& parameters)
 {
@@ -50,6 +53,7 @@ Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const Submap_parameters& para
   const double tolerance = parameters.smoothing_tolerance * parameters.size;
   const int sweeps = std::min(parameters.smoothing_iterations, max_smoothing_sweeps(mesh.number_of_nodes()));
   while(report.sweeps < sweeps) {
+    if(internal::out_of_time()) { report.stopped_by_time_limit = true; break; }
     ++report.sweeps;
     double max_move = 0;
     for(std::uint32_t v = 0; v < mesh.number_of_nodes(); ++v) {
@@ -67,9 +71,11 @@ Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const Submap_parameters& para
     if(max_move < tolerance) break;
   }
   // Winslow leaves the quads at strongly reflex boundary vertices poor: optimise those locally.
-  for(int pass = 0; pass < 10; ++pass) {
+  for(int pass = 0; pass < 10 && !report.stopped_by_time_limit; ++pass) {
+    if(internal::out_of_time()) { report.stopped_by_time_limit = true; break; }
     bool moved = false;
-    for(std::uint32_t q = 0; q < mesh.number_of_quads(); ++q) {
+    for(std::uint32_t q = 0; q < mesh.number_of_quads() && !report.stopped_by_time_limit; ++q) {
+      if(q % 1024 == 0 && internal::out_of_time()) report.stopped_by_time_limit = true;
       if(g.quad_quality(q) >= poor_quality) continue;
       for(std::uint32_t v : mesh.quads[q])
         if(g.movable[v] && g.improve_node(v)) { moved = true; ++report.nodes_optimized; }

@@ -4,6 +4,7 @@
 #define CGAL_SUBMAP_2_UNTANGLE_MESH_H
 
 #include <CGAL/Submap_2/Quad_mesh_2.h>
+#include <CGAL/Submap_2/internal/deadline.h>
 #include <CGAL/Submap_2/internal/grid_stencil.h>
 
 #include <algorithm>
@@ -19,6 +20,7 @@ struct Untangling_report
   std::size_t inverted_before = 0, inverted_after = 0;
   int winslow_sweeps = 0;
   int local_passes = 0;
+  bool stopped_by_time_limit = false; ///< the run's time limit ended it early
 };
 
 namespace internal {
@@ -38,7 +40,8 @@ std::size_t count_inverted(const Grid_stencil<K>& g)
 /// nodes (up to `max_sweeps`, kept only if they leave fewer inverted quads); then, around each
 /// quad still inverted, a pattern search that moves each interior node to maximise the worst
 /// scaled Jacobian of its four quads. Does nothing to a mesh without inverted quads. The mesh
-/// may remain folded; the self-check then refuses it. `max_sweeps` defaults to what keeps
+/// may remain folded; the self-check then refuses it. Inside `submap_2()`, it stops when the
+/// run's time limit is reached. `max_sweeps` defaults to what keeps
 /// the work near 10^8 node updates.
 template <class K>
 Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, int max_sweeps = -1)
@@ -57,6 +60,7 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, int max_sweeps = -1)
 
   const std::vector<double> x0 = g.x, y0 = g.y;
   for(; report.winslow_sweeps < max_sweeps; ++report.winslow_sweeps) {
+    if(internal::out_of_time()) { report.stopped_by_time_limit = true; break; }
     double max_move = 0, extent = 0;
     for(std::uint32_t v = 0; v < mesh.number_of_nodes(); ++v) {
       double nx, ny;
@@ -71,8 +75,10 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, int max_sweeps = -1)
   if(inverted > report.inverted_before) { g.x = x0; g.y = y0; inverted = report.inverted_before; }
 
   for(; inverted > 0 && report.local_passes < 50; ++report.local_passes) {
+    if(internal::out_of_time()) { report.stopped_by_time_limit = true; break; }
     bool moved = false;
-    for(std::uint32_t q = 0; q < mesh.number_of_quads(); ++q) {
+    for(std::uint32_t q = 0; q < mesh.number_of_quads() && !report.stopped_by_time_limit; ++q) {
+      if(q % 1024 == 0 && internal::out_of_time()) report.stopped_by_time_limit = true;
       if(g.quad_quality(q) > 0) continue;
       for(std::uint32_t v : mesh.quads[q])
         if(g.movable[v]) moved |= g.improve_node(v);

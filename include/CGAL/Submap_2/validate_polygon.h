@@ -5,15 +5,17 @@
 
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
+#include <CGAL/Submap_2/internal/limits.h>
+#include <CGAL/Submap_2/internal/point_text.h>
 
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/box_intersection_d.h>
 #include <CGAL/intersections.h>
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,23 +23,9 @@ namespace CGAL {
 namespace Submap_2 {
 namespace internal {
 
-// Coordinates are squared and multiplied by the later stages in double precision; beyond this
-// range that would overflow or underflow, so it is refused rather than meshed wrongly.
-constexpr double max_coordinate = 1e100;
-constexpr double min_nonzero_coordinate = 1e-100;
-
 inline std::string ring_name(std::size_t loop)
 {
   return loop == 0 ? std::string("outer boundary") : "hole " + std::to_string(loop);
-}
-
-template <class Point>
-std::string point_text(const Point& p)
-{
-  std::ostringstream s;
-  s.precision(17);
-  s << "(" << CGAL::to_double(p.x()) << ", " << CGAL::to_double(p.y()) << ")";
-  return s.str();
 }
 
 // The distinct points of one ring, with repeated consecutive points merged (and reported).
@@ -53,10 +41,9 @@ clean_ring(InputIterator begin, InputIterator end, std::size_t loop, std::vector
     if(!std::isfinite(x) || !std::isfinite(y))
       throw Invalid_input(ring_name(loop) + ": vertex " + std::to_string(index) +
                           " has a non-finite coordinate " + point_text(*it));
-    for(double c : {x, y})
-      if(std::abs(c) > max_coordinate || (c != 0 && std::abs(c) < min_nonzero_coordinate))
-        throw Invalid_input(ring_name(loop) + ": vertex " + std::to_string(index) + " " + point_text(*it) +
-                            " is outside the supported coordinate range [1e-100, 1e100]; rescale the input");
+    if(std::max(std::abs(x), std::abs(y)) > max_coordinate)
+      throw Invalid_input(ring_name(loop) + ": vertex " + std::to_string(index) + " " + point_text(*it) +
+                          " is outside the supported range [-1e100, 1e100]; rescale the input");
     if(!ring.empty() && ring.back().first == *it) {
       warnings.push_back(ring_name(loop) + ": vertex " + std::to_string(index) + " repeats vertex " +
                          std::to_string(ring.back().second) + " " + point_text(*it) + "; merged");
@@ -84,43 +71,84 @@ bool edges_overlap_or_cross(const typename Traits::Segment_2& a, const typename 
          !CGAL::collinear_are_strictly_ordered_along_line(a.source(), a.target(), b.target());
 }
 
-// Names the first place where ring r1 touches or crosses itself (r1 == r2) or ring r2, or
-// returns "". Quadratic, so it only runs once a sweep has said that something is wrong, or
-// between rings.
+// Edge `index` of ring `ring`: from vertex `index` to the next.
+struct Edge_ref
+{
+  std::size_t ring, index;
+};
+
 template <class Traits>
-std::string find_intersection(const std::vector<std::vector<std::pair<typename Traits::Point_2, std::size_t>>>& rings,
-                              std::size_t r1, std::size_t r2)
+using Clean_rings = std::vector<std::vector<std::pair<typename Traits::Point_2, std::size_t>>>;
+
+template <class Traits>
+typename Traits::Segment_2 ring_edge(const Clean_rings<Traits>& rings, const Edge_ref& e)
+{
+  const auto& ring = rings[e.ring];
+  return typename Traits::Segment_2(ring[e.index].first, ring[(e.index + 1) % ring.size()].first);
+}
+
+// Whether edges a and b (of `rings`, a before b) touch or cross other than where consecutive
+// edges of a ring meet.
+template <class Traits>
+bool edges_meet(const Clean_rings<Traits>& rings, const Edge_ref& a, const Edge_ref& b)
+{
+  auto sa = ring_edge<Traits>(rings, a), sb = ring_edge<Traits>(rings, b);
+  const std::size_t n = rings[a.ring].size();
+  bool adjacent = false;
+  if(a.ring == b.ring && b.index == a.index + 1) adjacent = true;
+  else if(a.ring == b.ring && a.index == 0 && b.index + 1 == n) { adjacent = true; std::swap(sa, sb); }
+  return edges_overlap_or_cross<Traits>(sa, sb, adjacent);
+}
+
+// Every pair of edges of the rings in `which` that touch or cross (`edges_meet()`), each pair
+// ordered (ring, index) and the list sorted so, that is, in the order a quadratic search would
+// meet them. Candidates come from CGAL::box_intersection_d on the edges' boxes, so the work is
+// O(n log^2 n) plus the pairs of overlapping boxes.
+template <class Traits>
+std::vector<std::pair<Edge_ref, Edge_ref>> meeting_edges(const Clean_rings<Traits>& rings,
+                                                         const std::vector<std::size_t>& which)
+{
+  using Box = CGAL::Box_intersection_d::Box_with_info_d<double, 2, Edge_ref>;
+  std::vector<Box> boxes;
+  for(std::size_t r : which)
+    for(std::size_t i = 0; i < rings[r].size(); ++i) boxes.emplace_back(ring_edge<Traits>(rings, {r, i}).bbox(), Edge_ref{r, i});
+  const auto before = [](const Edge_ref& a, const Edge_ref& b) { return a.ring != b.ring ? a.ring < b.ring : a.index < b.index; };
+  std::vector<std::pair<Edge_ref, Edge_ref>> found;
+  CGAL::box_self_intersection_d(boxes.begin(), boxes.end(), [&](const Box& x, const Box& y) {
+    Edge_ref a = x.info(), b = y.info();
+    if(before(b, a)) std::swap(a, b);
+    if(edges_meet<Traits>(rings, a, b)) found.emplace_back(a, b);
+  });
+  std::sort(found.begin(), found.end(), [&](const auto& p, const auto& q) {
+    return before(p.first, q.first) || (!before(q.first, p.first) && before(p.second, q.second));
+  });
+  return found;
+}
+
+// Names where edges a and b meet, e.g. "outer boundary edge 0 (0, 0)-(4, 4) crosses outer
+// boundary edge 2 (4, 0)-(0, 4) at (2, 2)".
+template <class Traits>
+std::string meeting_text(const Clean_rings<Traits>& rings, const Edge_ref& ea, const Edge_ref& eb)
 {
   using Segment = typename Traits::Segment_2;
-  const auto& A = rings[r1];
-  const auto& B = rings[r2];
-  for(std::size_t i = 0; i < A.size(); ++i)
-    for(std::size_t j = (r1 == r2 ? i + 1 : 0); j < B.size(); ++j) {
-      const Segment a(A[i].first, A[(i + 1) % A.size()].first);
-      const Segment b(B[j].first, B[(j + 1) % B.size()].first);
-      bool adjacent = false;
-      Segment aa = a, bb = b;
-      if(r1 == r2 && j == i + 1) adjacent = true;
-      else if(r1 == r2 && i == 0 && j + 1 == A.size()) { adjacent = true; std::swap(aa, bb); }
-      if(!edges_overlap_or_cross<Traits>(aa, bb, adjacent))
-        continue;
-      std::string where;
-      if(const auto result = CGAL::intersection(a, b)) {
-        if(const auto* p = boost::get<typename Traits::Point_2>(&*result))
-          where = " at " + point_text(*p);
-        else if(const auto* s = boost::get<Segment>(&*result))
-          where = " along " + point_text(s->source()) + "-" + point_text(s->target());
-      }
-      const bool crossing = !adjacent && CGAL::do_intersect(a, b) &&
-                            CGAL::orientation(a.source(), a.target(), b.source()) *
-                              CGAL::orientation(a.source(), a.target(), b.target()) < 0 &&
-                            CGAL::orientation(b.source(), b.target(), a.source()) *
-                              CGAL::orientation(b.source(), b.target(), a.target()) < 0;
-      return ring_name(r1) + " edge " + std::to_string(A[i].second) + " " + point_text(a.source()) + "-" +
-             point_text(a.target()) + (crossing ? " crosses " : " touches ") + ring_name(r2) + " edge " +
-             std::to_string(B[j].second) + " " + point_text(b.source()) + "-" + point_text(b.target()) + where;
-    }
-  return std::string();
+  const Segment a = ring_edge<Traits>(rings, ea), b = ring_edge<Traits>(rings, eb);
+  const std::size_t n = rings[ea.ring].size();
+  const bool adjacent = ea.ring == eb.ring && (eb.index == ea.index + 1 || (ea.index == 0 && eb.index + 1 == n));
+  std::string where;
+  if(const auto result = CGAL::intersection(a, b)) {
+    if(const auto* p = boost::get<typename Traits::Point_2>(&*result))
+      where = " at " + point_text(*p);
+    else if(const auto* s = boost::get<Segment>(&*result))
+      where = " along " + point_text(s->source()) + "-" + point_text(s->target());
+  }
+  const bool crossing = !adjacent && CGAL::do_intersect(a, b) &&
+                        CGAL::orientation(a.source(), a.target(), b.source()) *
+                          CGAL::orientation(a.source(), a.target(), b.target()) < 0 &&
+                        CGAL::orientation(b.source(), b.target(), a.source()) *
+                          CGAL::orientation(b.source(), b.target(), a.target()) < 0;
+  return ring_name(ea.ring) + " edge " + std::to_string(rings[ea.ring][ea.index].second) + " " + point_text(a.source()) +
+         "-" + point_text(a.target()) + (crossing ? " crosses " : " touches ") + ring_name(eb.ring) + " edge " +
+         std::to_string(rings[eb.ring][eb.index].second) + " " + point_text(b.source()) + "-" + point_text(b.target()) + where;
 }
 
 } // namespace internal
@@ -130,7 +158,8 @@ std::string find_intersection(const std::vector<std::vector<std::pair<typename T
 /// holes clockwise, repeated consecutive vertices merged (with a message in `warnings`).
 ///
 /// \throws Invalid_input naming the ring, the vertex or edge and its coordinates, for fewer than
-///         3 distinct vertices, non-finite or out-of-range coordinates, zero area, a ring that
+///         3 distinct vertices, non-finite coordinates or magnitudes above 1e100, zero area, an
+///         outer ring that spans less than 1e-100, a ring that
 ///         touches or crosses itself or another ring, and a hole outside the outer boundary or
 ///         inside another hole.
 template <class Traits, class Container>
@@ -154,38 +183,59 @@ Submap_boundary_2<Traits> validate_polygon(const CGAL::Polygon_with_holes_2<Trai
       all_collinear = CGAL::collinear(ring[0].first, ring[1].first, ring[i].first);
     if(all_collinear)
       throw Invalid_input(internal::ring_name(r) + " has zero area: all its vertices lie on one line");
+    CGAL::Bbox_2 box;
+    for(const auto& p : ring) box += p.first.bbox();
+    const double extent = std::max(box.xmax() - box.xmin(), box.ymax() - box.ymin());
+    if(r == 0 && extent < internal::min_extent)
+      throw Invalid_input("the outer boundary spans only " + internal::shortest_text(extent) +
+                          "; faces smaller than 1e-100 are refused: rescale the input");
     std::vector<Point> points;
     for(const auto& p : ring) points.push_back(p.first);
     if(!CGAL::is_simple_2(points.begin(), points.end(), Traits())) {
-      const std::string where = internal::find_intersection<Traits>(rings, r, r);
-      throw Invalid_input("self-intersection: " + (where.empty() ? internal::ring_name(r) + " is not simple" : where));
+      const auto meets = internal::meeting_edges<Traits>(rings, {r});
+      throw Invalid_input("self-intersection: " + (meets.empty() ? internal::ring_name(r) + " is not simple"
+                                                                 : internal::meeting_text<Traits>(rings, meets[0].first, meets[0].second)));
     }
     const CGAL::Orientation o = CGAL::orientation_2(points.begin(), points.end(), Traits());
     if((r == 0) != (o == CGAL::COUNTERCLOCKWISE))
       std::reverse(ring.begin(), ring.end());
   }
 
+  // Rings against each other: no two meet (one sweep over all their edges), each hole's first
+  // vertex inside the outer ring and outside the other holes (boxes first).
+  std::vector<std::size_t> all(rings.size());
+  for(std::size_t r = 0; r < rings.size(); ++r) all[r] = r;
+  std::vector<std::pair<internal::Edge_ref, internal::Edge_ref>> meets;
+  if(rings.size() > 1)
+    for(const auto& m : internal::meeting_edges<Traits>(rings, all))
+      if(m.first.ring != m.second.ring) meets.push_back(m);
+  // The first meeting of rings q < r, in the order of the checks below.
+  const auto meeting_of = [&](std::size_t q, std::size_t r) -> std::string {
+    for(const auto& m : meets)
+      if(m.first.ring == q && m.second.ring == r) return internal::meeting_text<Traits>(rings, m.first, m.second);
+    return std::string();
+  };
+  std::vector<std::vector<Point>> ring_points(rings.size());
+  std::vector<CGAL::Bbox_2> ring_box(rings.size());
+  for(std::size_t r = 0; r < rings.size(); ++r)
+    for(const auto& p : rings[r]) { ring_points[r].push_back(p.first); ring_box[r] += p.first.bbox(); }
   for(std::size_t r = 1; r < rings.size(); ++r) {
-    std::vector<Point> outer;
-    for(const auto& p : rings[0]) outer.push_back(p.first);
-    const std::string touch = internal::find_intersection<Traits>(rings, 0, r);
+    const std::string touch = meeting_of(0, r);
     if(!touch.empty())
       throw Invalid_input(internal::ring_name(r) + " is not strictly inside the outer boundary: " + touch);
     const auto& first = *std::min_element(rings[r].begin(), rings[r].end(),
                                           [](const auto& a, const auto& b) { return a.second < b.second; });
-    if(CGAL::bounded_side_2(outer.begin(), outer.end(), first.first, Traits()) != CGAL::ON_BOUNDED_SIDE)
+    if(CGAL::bounded_side_2(ring_points[0].begin(), ring_points[0].end(), first.first, Traits()) != CGAL::ON_BOUNDED_SIDE)
       throw Invalid_input(internal::ring_name(r) + " lies outside the outer boundary (its vertex " +
                           std::to_string(first.second) + " " + internal::point_text(first.first) + " is not inside)");
     for(std::size_t q = 1; q < r; ++q) {
-      const std::string cross = internal::find_intersection<Traits>(rings, q, r);
+      if(!CGAL::do_overlap(ring_box[q], ring_box[r])) continue;
+      const std::string cross = meeting_of(q, r);
       if(!cross.empty())
         throw Invalid_input("holes " + std::to_string(q) + " and " + std::to_string(r) + " overlap: " + cross);
-      for(const auto& [a, b] : {std::make_pair(q, r), std::make_pair(r, q)}) {
-        std::vector<Point> ha;
-        for(const auto& p : rings[a]) ha.push_back(p.first);
-        if(CGAL::bounded_side_2(ha.begin(), ha.end(), rings[b][0].first, Traits()) == CGAL::ON_BOUNDED_SIDE)
+      for(const auto& [a, b] : {std::make_pair(q, r), std::make_pair(r, q)})
+        if(CGAL::bounded_side_2(ring_points[a].begin(), ring_points[a].end(), rings[b][0].first, Traits()) == CGAL::ON_BOUNDED_SIDE)
           throw Invalid_input("hole " + std::to_string(b) + " is nested inside hole " + std::to_string(a));
-      }
     }
   }
 

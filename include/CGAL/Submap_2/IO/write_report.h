@@ -5,6 +5,7 @@
 
 #include <CGAL/Submap_2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <ostream>
 #include <string>
@@ -13,13 +14,29 @@ namespace CGAL {
 namespace Submap_2 {
 namespace IO {
 
+// A JSON string of any bytes: valid UTF-8 passes, control characters are escaped, and a byte
+// that is not part of a valid UTF-8 sequence becomes the code point of its value (as Latin-1
+// would read it), so that the report of binary input is still valid JSON.
 inline std::string json_string(const std::string& s)
 {
   std::string out = "\"";
-  for(char c : s) {
-    if(c == '"' || c == '\\') { out += '\\'; out += c; }
-    else if(static_cast<unsigned char>(c) < 0x20) { char buf[8]; std::snprintf(buf, sizeof buf, "\\u%04x", c); out += buf; }
-    else out += c;
+  const auto escape = [&](unsigned code) { char buf[8]; std::snprintf(buf, sizeof buf, "\\u%04x", code); out += buf; };
+  for(std::size_t i = 0; i < s.size();) {
+    const unsigned char c = static_cast<unsigned char>(s[i]);
+    if(c == '"' || c == '\\') { out += '\\'; out += char(c); ++i; continue; }
+    if(c < 0x20 || c == 0x7f) { escape(c); ++i; continue; }
+    if(c < 0x80) { out += char(c); ++i; continue; }
+    // The length of a well-formed sequence starting here (no overlong forms, no surrogates), or 0.
+    std::size_t n = c >= 0xc2 && c <= 0xdf ? 2 : c >= 0xe0 && c <= 0xef ? 3 : c >= 0xf0 && c <= 0xf4 ? 4 : 0;
+    for(std::size_t k = 1; k < n; ++k)
+      if(i + k >= s.size() || (static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) n = 0;
+    if(n >= 3) {
+      const unsigned char d = static_cast<unsigned char>(s[i + 1]);
+      if((c == 0xe0 && d < 0xa0) || (c == 0xed && d > 0x9f) || (c == 0xf0 && d < 0x90) || (c == 0xf4 && d > 0x8f)) n = 0;
+    }
+    if(n == 0) { escape(c); ++i; continue; }
+    out.append(s, i, n);
+    i += n;
   }
   return out + "\"";
 }
@@ -49,7 +66,7 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Sub
   const auto& b = r.boundary;
   int type_sum = 0;
   out << "{\n  \"status\": \"ok\",\n  \"size\": " << json_number(p.size) << ",\n  \"eps_deg\": " << json_number(p.eps_deg)
-      << ",\n  \"classifier\": " << json_string(r.corners.classifier) << ",\n  \"arc_corner_spans_deg\": " << json_numbers(r.arc_corner_spans_deg) << ",\n  \"holes\": " << b.number_of_holes()
+      << ",\n  \"time_limit_s\": " << json_number(p.time_limit) << ",\n  \"classifier\": " << json_string(r.corners.classifier) << ",\n  \"arc_corner_spans_deg\": " << json_numbers(r.arc_corner_spans_deg) << ",\n  \"holes\": " << b.number_of_holes()
       << ",\n  \"vertices\": [\n";
   for(std::size_t v = 0; v < b.vertices.size(); ++v) {
     const auto& x = b.vertices[v];
@@ -102,16 +119,27 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Sub
   }
   out << "    ]\n  },\n  \"nodes\": " << r.mesh.number_of_nodes() << ",\n  \"quads\": " << r.mesh.number_of_quads()
       << ",\n  \"smoothing\": {\"enabled\": " << (p.smooth ? "true" : "false") << ", \"sweeps\": " << r.smoothing.sweeps
-      << ", \"moves_rejected\": " << r.smoothing.moves_rejected << "},\n  \"quality\": {\n    \"scaled_jacobian\": {\"min\": "
+      << ", \"moves_rejected\": " << r.smoothing.moves_rejected
+      << ", \"stopped_by_time_limit\": " << (r.smoothing.stopped_by_time_limit ? "true" : "false")
+      << "},\n  \"untangling\": {\"inverted_before\": " << r.untangling.inverted_before << ", \"inverted_after\": "
+      << r.untangling.inverted_after << ", \"sweeps\": " << r.untangling.winslow_sweeps << ", \"local_passes\": "
+      << r.untangling.local_passes << "},\n  \"quality\": {\n    \"scaled_jacobian\": {\"min\": "
       << json_number(r.quality.min) << ", \"mean\": " << json_number(r.quality.mean) << ", \"histogram_0_to_1\": [";
   for(std::size_t i = 0; i < r.quality.histogram.size(); ++i) out << (i ? ", " : "") << r.quality.histogram[i];
   out << "]},\n    \"structured\": " << (r.check.structured() ? "true" : "false") << ",\n    \"inverted\": " << r.check.inverted
       << ",\n    \"valid\": " << (r.check.valid() ? "true" : "false") << ",\n    \"area_relative_error\": "
       << json_number(r.check.area_relative_error) << "\n  },\n  \"warnings\": [";
   for(std::size_t i = 0; i < r.warnings.size(); ++i) out << (i ? ", " : "") << json_string(r.warnings[i]);
+  // A stage run more than once (the retries of the corner assignment, the samplings of a
+  // curved face) is reported once, with its total, so that every key is unique.
+  std::vector<std::pair<std::string, double>> totals;
+  for(const auto& list : {r.seconds, extra_seconds})
+    for(const auto& [stage, s] : list) {
+      auto it = std::find_if(totals.begin(), totals.end(), [&](const auto& t) { return t.first == stage; });
+      if(it == totals.end()) totals.emplace_back(stage, s); else it->second += s;
+    }
   out << "],\n  \"seconds\": {";
-  for(const auto& [stage, s] : r.seconds) out << json_string(stage) << ": " << json_number(s) << ", ";
-  for(const auto& [stage, s] : extra_seconds) out << json_string(stage) << ": " << json_number(s) << ", ";
+  for(const auto& [stage, s] : totals) out << json_string(stage) << ": " << json_number(s) << ", ";
   out << "\"meshing_total\": " << json_number(r.meshing_seconds()) << "}\n}\n";
 }
 

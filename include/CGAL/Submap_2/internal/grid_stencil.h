@@ -18,6 +18,10 @@ namespace internal {
 
 // Node coordinates as doubles, with the four quads of every interior node indexed by the
 // corner slot the node has in each (slot 0: the quad to its north-east, then counter-clockwise).
+// Steps of the pattern search of one node: halving the step from the quads' size to 1e-4 of it
+// takes 14, so this leaves room for ~80 moves.
+constexpr int max_pattern_steps = 100;
+
 template <class K>
 struct Grid_stencil
 {
@@ -73,7 +77,9 @@ struct Grid_stencil
   }
 
   // Pattern search that moves node v to maximise the worst scaled Jacobian of its quads; it
-  // only ever accepts an improvement. Returns whether v moved.
+  // only ever accepts an improvement, and takes at most `max_pattern_steps` steps (a node whose
+  // quality keeps rising by crumbs as it moves would otherwise walk on without end). Returns
+  // whether v moved.
   bool improve_node(std::uint32_t v)
   {
     double best = patch_quality(v), step = 0;
@@ -85,7 +91,7 @@ struct Grid_stencil
     step *= 0.5;
     const double stop = step * 1e-4;
     bool moved = false;
-    while(step > stop) {
+    for(int steps = 0; step > stop && steps < max_pattern_steps; ++steps) {
       const double ox = x[v], oy = y[v];
       double bx = ox, by = oy;
       for(int d = 0; d < 8; ++d) {

@@ -1,35 +1,53 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Submap_2: running a MixedIntegerProgramTraits model and reading back integer values.
+// Submap_2: running a MixedIntegerProgramTraits model within the run's time limit and reading
+// back integer values.
 #ifndef CGAL_SUBMAP_2_INTERNAL_SOLVE_PROGRAM_H
 #define CGAL_SUBMAP_2_INTERNAL_SOLVE_PROGRAM_H
 
+#include <CGAL/Submap_2/GLPK_mixed_integer_program_traits.h>
 #include <CGAL/Submap_2/Submap_error.h>
+#include <CGAL/Submap_2/internal/deadline.h>
 
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
-
-#ifdef CGAL_USE_GLPK
-#include <glpk.h>
-#endif
 
 namespace CGAL {
 namespace Submap_2 {
 namespace internal {
 
-// Solves `program`, adding the wall time to `seconds`. Returns false when the solver reports
-// failure (infeasible, or gave up); `message` then holds its reason.
+// Whether a MIP traits class takes a time limit and reports its status, as
+// Submap_2::GLPK_mixed_integer_program_traits does; other models are run as they are.
+template <class T, class = void>
+struct Has_program_status : std::false_type {};
+template <class T>
+struct Has_program_status<T, std::void_t<decltype(std::declval<T&>().set_time_limit(1.0)),
+                                         decltype(std::declval<const T&>().status())>> : std::true_type {};
+
+// Solves `program` within the time left to the run, adding the wall time to `seconds`.
+// Returns true if it was solved, false if it is infeasible (or, for a traits class without a
+// status, if the solver reports failure); `message` then holds the solver's reason.
+// \throws Time_limit_reached, naming `stage`, when the limit comes first; Not_submappable when
+//         the solver fails otherwise.
 template <class MIPTraits>
-bool solve_program(MIPTraits& program, double& seconds, std::string& message)
+bool solve_program(MIPTraits& program, double& seconds, std::string& message, const char* stage)
 {
-#ifdef CGAL_USE_GLPK
-  glp_term_out(GLP_OFF); // GLPK otherwise prints its progress and errors to stdout
-#endif
+  check_time(stage);
   const auto start = std::chrono::steady_clock::now();
+  if constexpr(Has_program_status<MIPTraits>::value) program.set_time_limit(seconds_left());
   const bool ok = program.solve();
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if(!ok) message = program.error_message();
+  if constexpr(Has_program_status<MIPTraits>::value) {
+    if(program.status() == Program_status::LIMIT_REACHED) throw time_limit_error(stage);
+    if(program.status() == Program_status::FAILED)
+      throw Not_submappable(std::string(stage) + ": the MIP solver failed (" + message + ")");
+  } else {
+    check_time(stage); // a solver that knows no limit may have run past it
+  }
   return ok;
 }
 

@@ -1,0 +1,83 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2: the time limit of a run, seen by every stage that could run long.
+#ifndef CGAL_SUBMAP_2_INTERNAL_DEADLINE_H
+#define CGAL_SUBMAP_2_INTERNAL_DEADLINE_H
+
+#include <CGAL/Submap_2/Submap_error.h>
+#include <CGAL/Submap_2/internal/point_text.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+
+namespace CGAL {
+namespace Submap_2 {
+namespace internal {
+
+// The deadline of the run on this thread. `submap_2()` sets it for its duration (a
+// `Deadline_scope`), so that stages called alone, and their signatures, know nothing of it.
+struct Deadline
+{
+  std::chrono::steady_clock::time_point end;
+  double limit = std::numeric_limits<double>::infinity(); // seconds, as the user gave it
+
+  static const Deadline*& current()
+  {
+    thread_local const Deadline* d = nullptr;
+    return d;
+  }
+};
+
+class Deadline_scope
+{
+public:
+  explicit Deadline_scope(double seconds) : m_previous(Deadline::current())
+  {
+    m_deadline.limit = seconds;
+    // Far enough never to come, without overflowing the clock.
+    const double capped = std::min(seconds, 1e9);
+    m_deadline.end = std::chrono::steady_clock::now() +
+                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(capped));
+    // An enclosing run's deadline still holds if it is earlier.
+    if(m_previous && m_previous->end < m_deadline.end) m_deadline = *m_previous;
+    Deadline::current() = &m_deadline;
+  }
+  ~Deadline_scope() { Deadline::current() = m_previous; }
+  Deadline_scope(const Deadline_scope&) = delete;
+  Deadline_scope& operator=(const Deadline_scope&) = delete;
+
+private:
+  Deadline m_deadline;
+  const Deadline* m_previous;
+};
+
+// Seconds left before the deadline (infinity without one; 0 once it has passed).
+inline double seconds_left()
+{
+  const Deadline* d = Deadline::current();
+  if(!d) return std::numeric_limits<double>::infinity();
+  return std::max(0.0, std::chrono::duration<double>(d->end - std::chrono::steady_clock::now()).count());
+}
+
+inline bool out_of_time() { return seconds_left() <= 0; }
+
+inline Time_limit_reached time_limit_error(const std::string& stage)
+{
+  const Deadline* d = Deadline::current();
+  const std::string limit = d ? shortest_text(d->limit) : std::string("?");
+  return Time_limit_reached("the time limit of " + limit + " s was reached in " + stage +
+                            "; allow more time (--time-limit) or use a larger size");
+}
+
+// Throws Time_limit_reached, naming `stage`, once the deadline has passed.
+inline void check_time(const char* stage)
+{
+  if(out_of_time()) throw time_limit_error(stage);
+}
+
+} // namespace internal
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_INTERNAL_DEADLINE_H

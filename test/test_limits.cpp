@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Limits of a run (issue 8): the MIP solver's status, the time limit, and meshing in local
+// coordinates so that a face far from the origin meshes as it does at the origin.
+#include "test_support.h"
+
+using namespace submap_test;
+
+TEST(GLPKTraits, AnIntegerInfeasibleProgramIsInfeasible)
+{
+  // 2x = 1 with x integer: the relaxation (x = 0.5) is feasible, the program is not. CGAL 5.5's
+  // GLPK model returns true here, with the values of no solution.
+  MIP program;
+  auto* x = program.create_variable(MIP::Variable::INTEGER, 0, 1, "x");
+  auto* row = program.create_constraint(1, 1);
+  row->add_coefficient(x, 2.0);
+  program.create_objective(MIP::Linear_objective::MINIMIZE)->add_coefficient(x, 1.0);
+  EXPECT_FALSE(program.solve());
+  EXPECT_EQ(program.status(), S2::Program_status::INFEASIBLE);
+}
+
+TEST(GLPKTraits, OptimalProgramsAreSolved)
+{
+  MIP program; // max x + y, x + 2y <= 4, 3x + y <= 6, x, y >= 0 integer: (2, 0) or (1, 1), value 2
+  auto* x = program.create_variable(MIP::Variable::INTEGER, 0, 10, "x");
+  auto* y = program.create_variable(MIP::Variable::INTEGER, 0, 10, "y");
+  auto* a = program.create_constraint(-MIP::Variable::infinity(), 4);
+  a->add_coefficient(x, 1.0); a->add_coefficient(y, 2.0);
+  auto* b = program.create_constraint(-MIP::Variable::infinity(), 6);
+  b->add_coefficient(x, 3.0); b->add_coefficient(y, 1.0);
+  auto* objective = program.create_objective(MIP::Linear_objective::MAXIMIZE);
+  objective->add_coefficient(x, 1.0); objective->add_coefficient(y, 1.0);
+  ASSERT_TRUE(program.solve());
+  EXPECT_EQ(program.status(), S2::Program_status::OPTIMAL);
+  EXPECT_EQ(x->solution_value() + y->solution_value(), 2.0);
+  // The same as an LP: (1.6, 1.2), value 2.8.
+  MIP lp;
+  auto* u = lp.create_variable(MIP::Variable::CONTINUOUS, 0, 10, "u");
+  auto* v = lp.create_variable(MIP::Variable::CONTINUOUS, 0, 10, "v");
+  auto* c = lp.create_constraint(-MIP::Variable::infinity(), 4);
+  c->add_coefficient(u, 1.0); c->add_coefficient(v, 2.0);
+  auto* d = lp.create_constraint(-MIP::Variable::infinity(), 6);
+  d->add_coefficient(u, 3.0); d->add_coefficient(v, 1.0);
+  auto* o = lp.create_objective(MIP::Linear_objective::MAXIMIZE);
+  o->add_coefficient(u, 1.0); o->add_coefficient(v, 1.0);
+  ASSERT_TRUE(lp.solve());
+  EXPECT_NEAR(u->solution_value(), 1.6, 1e-9);
+  EXPECT_NEAR(v->solution_value(), 1.2, 1e-9);
+}
+
+TEST(TimeLimit, ReachedBeforeAnyMeshIsARefusalNamingTheStage)
+{
+  S2::Submap_parameters p;
+  p.size = 0.5;
+  p.time_limit = 1e-9;
+  try {
+    S2::submap_2(read_corpus("letter_E"), p);
+    FAIL();
+  } catch(const S2::Time_limit_reached& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "the time limit of 1e-09 s was reached in the corner assignment; allow more time (--time-limit) or use a larger size");
+    EXPECT_EQ(e.exit_code(), 3);
+  }
+}
+
+TEST(LocalFrame, AFaceFarFromTheOriginMeshesAsAtTheOrigin)
+{
+  // Integer coordinates plus 2^27 are exact, so the moved face is the same face.
+  const double offset = 134217728.0;
+  const Polygon_with_holes at_origin = read_corpus("letter_E");
+  Polygon moved;
+  for(const Point& p : at_origin.outer_boundary()) moved.push_back(Point(p.x() + offset, p.y() + 0.5 * offset));
+  S2::Submap_parameters p;
+  p.size = 0.5;
+  const auto a = S2::submap_2(at_origin, p);
+  const auto b = S2::submap_2(moved, p);
+  expect_valid_structured_mesh(b);
+  ASSERT_EQ(a.mesh.quads, b.mesh.quads);
+  EXPECT_EQ(types(a.boundary), types(b.boundary));
+  for(std::size_t v = 0; v < b.boundary.vertices.size(); ++v) // the input's vertices, bit for bit
+    EXPECT_EQ(b.boundary.vertices[v].point, moved.vertex(b.boundary.vertices[v].input_index));
+  double worst = 0;
+  for(std::size_t n = 0; n < a.mesh.number_of_nodes(); ++n)
+    worst = std::max({worst, std::abs(a.mesh.points[n].x() + offset - b.mesh.points[n].x()),
+                      std::abs(a.mesh.points[n].y() + 0.5 * offset - b.mesh.points[n].y())});
+  EXPECT_LT(worst, 1e-7); // the rounding of coordinates of 1e8
+  EXPECT_TRUE(b.check.valid()) << b.check.failures();
+}
