@@ -17,13 +17,15 @@ find_package(CGAL 5.5 REQUIRED)
 list(APPEND CMAKE_MODULE_PATH ${CGAL_MODULES_DIR})
 find_package(GLPK REQUIRED)
 include(CGAL_GLPK_support)
+find_package(Eigen3 3.3 REQUIRED)
+include(CGAL_Eigen3_support)
 
 # The package: header-only.
 add_library(Submap_2 INTERFACE)
 add_library(Submap_2::Submap_2 ALIAS Submap_2)
 target_include_directories(Submap_2 INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(Submap_2 INTERFACE CGAL::CGAL CGAL::GLPK_support)
+target_link_libraries(Submap_2 INTERFACE CGAL::CGAL CGAL::GLPK_support CGAL::Eigen3_support)
 target_compile_features(Submap_2 INTERFACE cxx_std_17)
 
 # The command-line tool.

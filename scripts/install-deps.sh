@@ -3,7 +3,7 @@
 # already present. Uses sudo when not root. `install-deps.sh fuzz` adds clang and libFuzzer
 # (make fuzz).
 set -euo pipefail
-packages=(cmake make g++ libcgal-dev libglpk-dev libboost-dev libgmp-dev libmpfr-dev
+packages=(cmake make g++ libcgal-dev libglpk-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
           libgtest-dev libgmock-dev libbenchmark-dev python3)
 if [ "${1:-}" = fuzz ]; then packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev); fi
 missing=()

@@ -95,27 +95,26 @@ TEST(FillInterior, SmoothingNeverInvertsAndUntanglingRepairsFolds)
 
 TEST(FillInterior, CornerAssignmentThatDoesNotMeshGivesWayToTheNextBest)
 {
-  // A jagged star (from fuzzing) whose best corner assignment folds beyond repair: with one
-  // attempt it is refused, by default the next best assignment meshes, and a warning says so.
+  // A V with serifs whose best corner assignment has no embedding of its intervals (the
+  // logical polygon overlaps itself): with one attempt it is refused, by default a later
+  // assignment meshes, and a warning says so.
   Polygon_with_holes star;
-  S2::IO::read_polygon_WKT_text("POLYGON ((3.380986 1.223825, 2.828380 3.438850, 2.215706 3.775680, -1.863738 3.621989, "
-                                "-2.067325 1.339330, -2.372599 -0.458366, -1.612616 -3.233618, -2.285140 -3.041591, "
-                                "-0.627071 -3.988819, -0.351248 -1.999607, 1.673993 -3.924543, 1.791674 -3.100147, "
-                                "3.095739 -1.380380, 4.190999 -0.264088, 3.380986 1.223825))", star);
+  S2::IO::read_polygon_WKT_text("POLYGON ((0 10, 3 10, 3 9.5, 2.2 9.5, 5 2.5, 7.8 9.5, 7 9.5, 7 10, 10 10, 10 9.5, 9.3 9.5, "
+                                "5.6 0, 4.6 0, 0.8 9.5, 0 9.5, 0 10))", star);
   S2::Submap_parameters params;
-  params.size = 0.4;
+  params.size = 0.5;
   params.corner_attempts = 1;
   try {
     S2::submap_2(star, params);
     FAIL() << "the best assignment meshed: the test shape no longer tests the retry";
   } catch(const S2::Not_submappable& e) {
-    EXPECT_NE(std::string(e.what()).find("failed the self-check"), std::string::npos) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("interval assignment: the logical polygon overlaps itself", 0), 0u) << e.what();
   }
   params.corner_attempts = 6;
   const auto r = S2::submap_2(star, params);
   expect_valid_structured_mesh(r);
   ASSERT_FALSE(r.warnings.empty());
-  EXPECT_EQ(r.warnings.back().rfind("the best corner assignment did not mesh (the structured mesh failed the self-check", 0), 0u)
+  EXPECT_EQ(r.warnings.back().rfind("the best corner assignment did not mesh (interval assignment: the logical polygon overlaps", 0), 0u)
     << r.warnings.back();
   params.corner_attempts = 0;
   EXPECT_THROW(S2::submap_2(star, params), S2::Invalid_input);

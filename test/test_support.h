@@ -101,7 +101,18 @@ inline void expect_valid_structured_mesh(const S2::Submap_result_2<K>& r)
     for(std::size_t n = 0; n < m.number_of_nodes() && !found; ++n) found = m.points[n] == v.point;
     EXPECT_TRUE(found) << "polygon vertex " << v.input_index << " is no mesh node";
   }
-  EXPECT_NEAR(area, polygon_area(r.boundary), 1e-9 * std::abs(polygon_area(r.boundary)));
+  // The polygon's area, or where chords of arcs carry nodes on their circle, the area inside the
+  // boundary nodes.
+  double expected = polygon_area(r.boundary);
+  if(!r.boundary.circles.empty()) {
+    expected = 0;
+    for(const auto& loop : m.boundary_loops)
+      for(std::size_t k = 0; k < loop.size(); ++k) {
+        const Point& p = m.points[loop[k]]; const Point& q = m.points[loop[(k + 1) % loop.size()]];
+        expected += 0.5 * (p.x() * q.y() - q.x() * p.y());
+      }
+  }
+  EXPECT_NEAR(area, expected, 1e-9 * std::abs(expected));
   EXPECT_TRUE(r.check.valid()) << r.check.failures();
   EXPECT_GT(r.quality.min, 0.0);
 }

@@ -19,6 +19,7 @@
 #include <CGAL/Submap_2/validate_polygon.h>
 #include <CGAL/Submap_2/classify_vertices.h>
 #include <CGAL/Submap_2/match_features.h>
+#include <CGAL/Submap_2/place_virtual_vertices.h>
 #include <CGAL/Submap_2/assign_corners.h>
 #include <CGAL/Submap_2/parameterize_sides.h>
 #include <CGAL/Submap_2/assign_intervals.h>
@@ -38,6 +39,8 @@
 
 #include <chrono>
 #include <climits>
+#include <iterator>
+#include <map>
 #include <optional>
 #include <cmath>
 #include <string>
@@ -230,12 +233,16 @@ inline const char* ordinal_suffix(int n) { return n % 100 / 10 == 1 ? "th" : n %
 
 // Stages 3 to 7, from the classified boundary and its features in `r`. Throws Not_submappable
 // if any stage fails or the mesh fails the self-check.
+// `assigned` receives the corner assignment tried (over the boundary with every virtual vertex
+// offered), for excluding it if it does not mesh.
 template <class MIPTraits, class K>
 void submap_from_corners(Submap_result_2<K>& r, const Submap_parameters& parameters,
-                         const std::vector<Corner_assignment>& excluded)
+                         const std::vector<Corner_assignment>& excluded, Corner_assignment& assigned)
 {
   Stage_timer time(r.seconds);
   r.corners = time("assign_corners", [&] { return assign_corners<MIPTraits>(r.boundary, parameters, excluded); });
+  assigned = corner_assignment_of(r.boundary);
+  remove_unused_virtual_vertices(r.boundary, r.features);
   for(auto& f : r.features) // round loops run around the O-grid, with no corners
     if(f.whole_loop && r.boundary.is_periodic_loop(f.loop)) f.virtual_vertices.clear();
   r.number_of_sides = time("parameterize_sides", [&] { return parameterize_sides(r.boundary); });
@@ -268,6 +275,7 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
   check_size_before_meshing(r.boundary, parameters);
   time("classify", [&] { classify_vertices(r.boundary, parameters); });
   r.features = time("match_features", [&] { return match_features(r.boundary, parameters, r.warnings); });
+  place_virtual_vertices(r.boundary, r.features, parameters.size);
   // The corner objective does not see the later stages: when the best assignment does not mesh
   // (no embedding of the intervals, a fold the untangler cannot undo, an O-grid whose loops
   // cannot share one period), it is excluded and the next best is tried.
@@ -275,8 +283,9 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
   std::string first_error;
   for(int attempt = 1;; ++attempt) {
     Submap_result_2<K> t = r;
+    Corner_assignment assigned;
     try {
-      submap_from_corners<MIPTraits>(t, parameters, failed);
+      submap_from_corners<MIPTraits>(t, parameters, failed, assigned);
       if(!failed.empty())
         t.warnings.push_back("the best corner assignment did not mesh (" + first_error + "); meshed with the " +
                              std::to_string(attempt) + ordinal_suffix(attempt) + " best (" +
@@ -296,7 +305,7 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
                               (others > 0 && corners_failed ? ", and " : "") +
                               (corners_failed ? "no other corner assignment is admissible" : "") + ")");
       }
-      failed.push_back(corner_assignment_of(t.boundary));
+      failed.push_back(assigned);
       if(out_of_time())
         throw Time_limit_reached(first_error + " (the time limit was reached before the next best corner assignment)");
     }
@@ -312,6 +321,7 @@ void to_input_frame(Submap_result_2<K>& r, const Local_frame_2<K>& frame)
   Stage_timer time(r.seconds);
   time("translate", [&] {
     for(auto& v : r.boundary.vertices) v.point = frame.to_input(v.point);
+    for(auto& c : r.boundary.circles) { c.cx += frame.dx; c.cy += frame.dy; }
     for(auto& p : r.mesh.points) p = frame.to_input(p);
     r.quality = measure_quality(r.mesh);
     r.check = check_mesh(r.mesh, r.boundary);
@@ -320,6 +330,29 @@ void to_input_frame(Submap_result_2<K>& r, const Local_frame_2<K>& frame)
     throw Not_submappable("the mesh is valid in local coordinates, but not once moved back to the input's (by (" +
                           shortest_text(frame.dx) + ", " + shortest_text(frame.dy) + ")): " + r.check.failures() +
                           "; a coarser size gives quads that rounding cannot invert");
+}
+
+// The chords of the sampled arcs, found on the validated boundary by their end samples' input
+// indices (validation may have reversed a ring): their nodes go on the arcs' circles.
+template <class K>
+void put_chords_on_circles(const Sampled_curve_polygon_2<K>& sampled, Submap_boundary_2<K>& b)
+{
+  std::map<std::pair<std::size_t, std::pair<std::size_t, std::size_t>>, long> circle_of; // (ring, {i, j}) -> circle
+  for(std::size_t a = 0; a < sampled.chords.size(); ++a) {
+    const auto& c = sampled.chords[a];
+    const std::size_t n = c.ring == 0 ? sampled.polygon.outer_boundary().size()
+                                      : std::next(sampled.polygon.holes_begin(), long(c.ring) - 1)->size();
+    for(std::size_t j = 0; j < c.count; ++j) {
+      const std::size_t u = (c.first + j) % n, v = (c.first + j + 1) % n;
+      circle_of[{c.ring, {std::min(u, v), std::max(u, v)}}] = long(b.circles.size());
+    }
+    b.circles.push_back({sampled.circles[a].cx, sampled.circles[a].cy, sampled.circles[a].r});
+  }
+  for(std::size_t v = 0; v < b.vertices.size(); ++v) {
+    const std::size_t i = b.vertices[v].input_index, j = b.vertices[b.next(v)].input_index;
+    const auto it = circle_of.find({b.vertices[v].loop, {std::min(i, j), std::max(i, j)}});
+    if(it != circle_of.end()) b.vertices[v].circle = it->second;
+  }
 }
 
 template <class K>
@@ -410,6 +443,7 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
     try {
       internal::Stage_timer time(validated.seconds);
       validated.boundary = time("validate", [&] { return validate_polygon(sampled.polygon, validated.warnings); });
+      internal::put_chords_on_circles(sampled, validated.boundary);
     } catch(const Invalid_input& e) {
       if(!uniform) return std::nullopt; // widened chords that cross: that treatment is out
       throw Not_submappable("at element size " + std::to_string(parameters.size) +

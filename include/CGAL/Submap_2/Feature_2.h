@@ -44,6 +44,9 @@ struct Feature_2
   int corners = 0;                   ///< k = round(|turning| / 90): virtual vertices of the template
   std::vector<std::size_t> virtual_vertices; ///< where they went: chain vertices (see match_features.h)
   bool whole_loop = false;
+  /// Where the template corners go along the chain: at fractions of its arc length (an arc), or
+  /// of its turning (a smooth run that is no circle, where the turning is what a corner needs).
+  bool placed_by_turning = false;
 };
 
 /// \ingroup PkgSubmap2Ref

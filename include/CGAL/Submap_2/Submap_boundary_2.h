@@ -22,7 +22,10 @@ struct Boundary_vertex_2
   typename Traits::Point_2 point;
   std::size_t loop = 0;        ///< 0 = outer boundary, h = hole h
   std::size_t input_index = 0; ///< index in the input ring (virtual vertices: of the vertex before)
-  bool is_virtual = false;     ///< inserted by a feature template, not an input vertex
+  bool is_virtual = false;     ///< inserted by the corner stage, not an input vertex
+  /// The edge that leaves this vertex is a chord of `Submap_boundary_2::circles[circle]` (a
+  /// sampled circular arc): the nodes inside it go on the circle. -1 for a straight edge.
+  long circle = -1;
 
   // classify_vertices()
   double angle_deg = 0;        ///< interior angle, in [0, 360)
@@ -54,6 +57,13 @@ enum class Map_embedding { LOGICAL_HOLES, O_GRID };
 inline const char* embedding_name(Map_embedding e) { return e == Map_embedding::O_GRID ? "O-grid" : "logical holes"; }
 
 /// \ingroup PkgSubmap2Ref
+/// A circle that chords of the boundary lie on (a circular arc of the input, sampled).
+struct Boundary_circle_2
+{
+  double cx = 0, cy = 0, r = 0;
+};
+
+/// \ingroup PkgSubmap2Ref
 /// The boundary edge that leaves vertex `v` of the same index.
 struct Boundary_edge_2
 {
@@ -78,6 +88,8 @@ struct Submap_boundary_2
   std::vector<Boundary_vertex_2<Traits>> vertices;
   std::vector<Boundary_edge_2> edges;
   std::vector<std::size_t> loop_begin{0};
+  /// The circles of the input's arcs (see `Boundary_vertex_2::circle`).
+  std::vector<Boundary_circle_2> circles;
   /// assign_intervals(): the (i,k) of every loop's first vertex; (0,0) for the outer loop, the
   /// logical placement of each hole.
   std::vector<std::array<int, 2>> loop_origin;
@@ -133,6 +145,15 @@ struct Submap_boundary_2
       c[1] += CGAL::to_double(vertices[v].point.y()) / n;
     }
     return c;
+  }
+  /// Whether loop `l` runs against the order of its input ring (validation reversed it to put
+  /// the face on the left): its input indices mostly decrease along it.
+  bool loop_reversed(std::size_t l) const
+  {
+    std::size_t up = 0, n = loop_begin[l + 1] - loop_begin[l];
+    for(std::size_t v = loop_begin[l]; v < loop_begin[l + 1]; ++v)
+      up += !vertices[v].is_virtual && !vertices[next(v)].is_virtual && vertices[next(v)].input_index > vertices[v].input_index;
+    return 2 * up < n;
   }
   /// Sum of the vertex types that the face needs: 4 - 4g (Eq. 9).
   int required_type_sum() const { return 4 - 4 * static_cast<int>(number_of_holes()); }

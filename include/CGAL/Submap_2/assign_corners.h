@@ -270,8 +270,128 @@ void break_ties(Submap_boundary_2<K>& boundary, const std::vector<std::pair<int,
   for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = best[i];
 }
 
-// Candidate betas searched above the least one, once assignments are excluded.
+// Candidate betas searched above the least one, once assignments are excluded or do not close.
 constexpr std::size_t max_beta_steps = 24;
+
+// The directions of a loop's edges, as a set of quarter turns (bit d: some edge runs in
+// direction d), its first edge taken as +i: edge e turns from the one before by the type of its
+// source vertex.
+template <class K>
+unsigned loop_directions(const Submap_boundary_2<K>& b, std::size_t l, const std::vector<int>& type)
+{
+  unsigned mask = 1;
+  int turns = 0;
+  for(std::size_t v = b.loop_begin[l] + 1; v < b.loop_begin[l + 1]; ++v) {
+    turns += type[v];
+    mask |= 1u << (((turns % 4) + 4) % 4);
+  }
+  return mask;
+}
+
+// Whether edges in these directions can close: on each axis, both ways or neither (a loop
+// once round an O-grid's cylinder needs that on one axis only, the other being the period's).
+inline bool closable(unsigned mask, bool periodic)
+{
+  const bool i_axis = ((mask >> 0) & 1) == ((mask >> 2) & 1), k_axis = ((mask >> 1) & 1) == ((mask >> 3) & 1);
+  return periodic ? i_axis || k_axis : i_axis && k_axis;
+}
+
+// Work bound (vertices x partial sums x direction sets) of the dynamic program below.
+constexpr double max_closing_work = 5e7;
+
+// The assignment of loop `l`'s types, within beta of their angles and in [lo, hi], that sums
+// to the loop's target and whose edge directions close (`closable()`), with the least sum of
+// deviations: a dynamic program over the loop's vertices with the partial sum of types and the
+// set of directions so far as state. The angle-sum program alone may put a REVERSAL where a
+// side then has no opposite side (a triangular hole: one REVERSAL and two CORNERs sum to -4,
+// yet leave one axis with a single edge). Returns false, changing nothing, if there is none or
+// the work would exceed `max_closing_work`.
+template <class K>
+bool close_loop(const Submap_boundary_2<K>& b, std::size_t l, const std::vector<double>& theta, const std::vector<int>& lo,
+                const std::vector<int>& hi, double beta, std::vector<int>& type)
+{
+  const std::size_t first = b.loop_begin[l], m = b.loop_begin[l + 1] - first;
+  std::vector<int> a_lo(m), a_hi(m);
+  int range = 1;
+  for(std::size_t i = 0; i < m; ++i) {
+    a_lo[i] = hi[first + i] + 1; a_hi[i] = lo[first + i] - 1;
+    for(int a = lo[first + i]; a <= hi[first + i]; ++a)
+      if(within_beta(angle_deviation_deg(theta[first + i], a), beta)) { a_lo[i] = std::min(a_lo[i], a); a_hi[i] = std::max(a_hi[i], a); }
+    if(a_lo[i] > a_hi[i]) return false;
+    if(i > 0) range += a_hi[i] - a_lo[i];
+  }
+  if(double(m) * double(range) * 16 > max_closing_work) return false;
+  // Layer i: the partial sum of types of vertices 1..i (offset by the least it can be) and the
+  // set of directions of edges 0..i.
+  constexpr double inf = 1e300;
+  int offset = 0; // the least partial sum
+  std::vector<double> cost(16 * range, inf), next;
+  cost[0 * 16 + 1] = 0; // before vertex 1: sum 0, edge 0 in direction +i
+  std::vector<std::vector<std::int8_t>> chosen(m), from_mask(m);
+  double tie = 0;
+  for(std::size_t i = 0; i < m; ++i) tie += relative_tie * (1 + angle_deviation_deg(theta[first + i], a_lo[i]));
+  int width = 1; // partial sums reached so far: offset .. offset + width - 1
+  for(std::size_t i = 1; i < m; ++i) {
+    const int new_offset = offset + a_lo[i], new_width = width + a_hi[i] - a_lo[i];
+    next.assign(16 * new_width, inf);
+    chosen[i].assign(16 * new_width, 0);
+    from_mask[i].assign(16 * new_width, 0);
+    for(int s = 0; s < width; ++s)
+      for(unsigned mask = 0; mask < 16; ++mask) {
+        const double c = cost[16 * s + mask];
+        if(c >= inf) continue;
+        for(int a = a_lo[i]; a <= a_hi[i]; ++a) {
+          const int sum = offset + s + a;
+          const unsigned to = mask | (1u << (((sum % 4) + 4) % 4));
+          const std::size_t at = 16 * std::size_t(sum - new_offset) + to;
+          const double value = c + angle_deviation_deg(theta[first + i], a);
+          if(value < next[at] - tie) { next[at] = value; chosen[i][at] = std::int8_t(a); from_mask[i][at] = std::int8_t(mask); }
+        }
+      }
+    cost.swap(next);
+    offset = new_offset;
+    width = new_width;
+  }
+  const int target = b.required_loop_sum(l);
+  const bool periodic = b.is_periodic_loop(l);
+  double best = inf;
+  int best_s = -1;
+  unsigned best_mask = 0;
+  for(int s = 0; s < width; ++s)
+    for(unsigned mask = 0; mask < 16; ++mask) {
+      const int a0 = target - (offset + s);
+      if(cost[16 * s + mask] >= inf || a0 < a_lo[0] || a0 > a_hi[0] || !closable(mask, periodic)) continue;
+      const double value = cost[16 * s + mask] + angle_deviation_deg(theta[first], a0);
+      if(value < best - tie) { best = value; best_s = s; best_mask = mask; }
+    }
+  if(best_s < 0) return false;
+  type[first] = target - (offset + best_s);
+  int sum = offset + best_s;
+  unsigned mask = best_mask;
+  for(std::size_t i = m - 1; i >= 1; --i) {
+    // Offsets of the earlier layers, recomputed backwards.
+    const std::size_t at = 16 * std::size_t(sum - offset) + mask;
+    const int a = chosen[i][at];
+    const unsigned previous = static_cast<unsigned char>(from_mask[i][at]);
+    type[first + i] = a;
+    sum -= a;
+    offset -= a_lo[i];
+    mask = previous;
+  }
+  return true;
+}
+
+// Makes every loop of `type` close, each by `close_loop()` where it does not. Returns false if
+// a loop cannot close at this beta.
+template <class K>
+bool close_loops(const Submap_boundary_2<K>& b, const std::vector<double>& theta, const std::vector<int>& lo,
+                 const std::vector<int>& hi, double beta, std::vector<int>& type)
+{
+  for(std::size_t l = 0; l < b.number_of_loops(); ++l)
+    if(!closable(loop_directions(b, l, type), b.is_periodic_loop(l)) && !close_loop(b, l, theta, lo, hi, beta, type))
+      return false;
+  return true;
+}
 
 // Thrown when an embedding's least beta is above the best another embedding reached: the
 // comparison is decided without the choice program.
@@ -291,31 +411,45 @@ void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
   double beta = smallest_feasible_beta(theta, lo, hi, loop, target);
   const auto check_limit = [&] { if(!within_beta(beta, beta_limit)) throw Beaten{beta}; };
   check_limit();
-  // With assignments excluded, the best one left may need a larger beta: the next candidates.
+  // The best assignment left may need a larger beta, when assignments are excluded or when
+  // none at this one closes: the next candidates.
   std::vector<double> larger;
-  for(std::size_t i = 0; i < n && !excluded.empty(); ++i)
+  for(std::size_t i = 0; i < n; ++i)
     for(int a = lo[i]; a <= hi[i]; ++a)
       if(angle_deviation_deg(theta[i], a) > beta && !within_beta(angle_deviation_deg(theta[i], a), beta))
         larger.push_back(angle_deviation_deg(theta[i], a));
   std::sort(larger.begin(), larger.end());
   larger.erase(std::unique(larger.begin(), larger.end(), [](double a, double b) { return within_beta(b, a); }), larger.end());
-  for(std::size_t step = 0; !solve_choice_program<MIPTraits>(boundary, theta, lo, hi, beta, excluded, report); ++step) {
+  std::vector<int> type(n);
+  bool reclosed = false;
+  for(std::size_t step = 0;; ++step) {
+    if(solve_choice_program<MIPTraits>(boundary, theta, lo, hi, beta, excluded, report)) {
+      for(std::size_t i = 0; i < n; ++i) type[i] = boundary.vertices[i].type;
+      const std::vector<int> solved = type;
+      if(close_loops(boundary, theta, lo, hi, beta, type) &&
+         std::find(excluded.begin(), excluded.end(), type) == excluded.end()) {
+        reclosed = type != solved;
+        break;
+      }
+    }
     if(step >= larger.size() || step >= max_beta_steps)
-      throw Not_submappable("corner assignment: no admissible assignment is left once the " +
-                            std::to_string(excluded.size()) + " that did not mesh are excluded");
+      throw Not_submappable("corner assignment: no admissible assignment whose sides close is left" +
+                            (excluded.empty() ? std::string() : " once the " + std::to_string(excluded.size()) +
+                                                                " that did not mesh are excluded"));
     beta = larger[step];
     check_limit();
   }
+  for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = type[i];
   report.status = excluded.empty() ? "optimal" : "optimal among those not excluded";
-  std::vector<int> type(n);
-  for(std::size_t i = 0; i < n; ++i) type[i] = boundary.vertices[i].type;
+  if(reclosed) report.status += " (sides closed by the loop program)";
   const auto range = tied_types(theta, type, lo, hi, beta);
-  if(range.empty()) return;
+  if(range.empty() || reclosed) return;
   if(boundary.number_of_loops() > 1) { report.status += " (ties left to the solver)"; return; }
   break_ties(boundary, range, boundary.required_type_sum());
   std::vector<int> broken(n);
   for(std::size_t i = 0; i < n; ++i) broken[i] = boundary.vertices[i].type;
-  if(std::find(excluded.begin(), excluded.end(), broken) != excluded.end()) { // keep the solver's
+  if(std::find(excluded.begin(), excluded.end(), broken) != excluded.end() || // keep the solver's
+     !closable(loop_directions(boundary, 0, broken), boundary.is_periodic_loop(0))) {
     for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = type[i];
     return;
   }

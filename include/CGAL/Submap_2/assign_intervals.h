@@ -7,12 +7,14 @@
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
 #include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/internal/logical_lattice.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 #include <CGAL/Submap_2/internal/solve_program.h>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +44,9 @@ struct Separation
   int periods = 0;
   bool operator==(const Separation& o) const { return a == o.a && b == o.b && axis == o.axis && periods == o.periods; }
 };
+
+// An index modulo `period` (> 0), or as it is.
+inline int cyclic_index(int c, int period) { return period > 0 ? ((c % period) + period) % period : c; }
 
 // Floor division, for positions modulo the period.
 inline int floor_div(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
@@ -131,6 +136,66 @@ std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, cons
     }
   }
   return found;
+}
+
+// Compressed lattices larger than this are not checked here (the fill checks the real one).
+constexpr double max_compressed_cells = 2e7;
+
+// Exactly whether the logical polygon (the vertices at `ik`, i modulo `period` if > 0) bounds
+// a region the fill can mesh: the fill's own rasterization and node building, run on the
+// lattice compressed to the distinct coordinates of the vertices and one point between each
+// two (the region is the same product of intervals between them). Returns the place of the
+// first overlap found, in logical coordinates, or nothing.
+template <class K>
+std::optional<std::array<int, 2>> embedding_overlap(const Submap_boundary_2<K>& b, const std::vector<std::array<int, 2>>& ik,
+                                                    int period)
+{
+  // Distinct coordinates (i modulo the period), and each value's compressed index 2 * rank.
+  std::array<std::vector<int>, 2> values;
+  const auto wrapped = [&](int i) { return period > 0 ? ((i % period) + period) % period : i; };
+  for(const auto& p : ik) { values[0].push_back(wrapped(p[0])); values[1].push_back(p[1]); }
+  for(auto& v : values) { std::sort(v.begin(), v.end()); v.erase(std::unique(v.begin(), v.end()), v.end()); }
+  if(double(2 * values[0].size() + 1) * double(2 * values[1].size() + 1) > max_compressed_cells) return std::nullopt;
+  const auto rank = [&](int axis, int x) { return int(std::lower_bound(values[axis].begin(), values[axis].end(), x) - values[axis].begin()); };
+  const int compressed_period = period > 0 ? 2 * int(values[0].size()) : 0;
+  // Each loop as compressed unit steps: an edge of n intervals along an axis passes every
+  // distinct value on its way, two compressed steps from one to the next.
+  std::vector<std::vector<std::array<int, 2>>> loops(b.number_of_loops());
+  for(std::size_t l = 0; l < b.number_of_loops(); ++l)
+    for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e) {
+      const auto step = logical_step(b.edges[e].direction);
+      const int axis = step[0] != 0 ? 0 : 1, sign = step[axis];
+      const bool cyclic = axis == 0 && period > 0;
+      const std::vector<int>& v = values[axis];
+      std::array<int, 2> c{{2 * rank(0, wrapped(ik[e][0])), 2 * rank(1, ik[e][1])}};
+      int j = c[axis] / 2, travelled = 0; // the value the walk is at, and the intervals covered
+      const int length = b.edges[e].intervals, m = int(v.size());
+      while(travelled < length) {
+        loops[l].push_back(c);
+        const int next = cyclic ? ((j + sign) % m + m) % m : j + sign;
+        const int gap = cyclic ? (m == 1 ? period : ((sign * (v[next] - v[j])) % period + period) % period) : sign * (v[next] - v[j]);
+        travelled += gap;
+        c[axis] += sign;
+        if(cyclic) c[axis] = ((c[axis] % compressed_period) + compressed_period) % compressed_period;
+        loops[l].push_back(c);
+        c[axis] += sign;
+        if(cyclic) c[axis] = ((c[axis] % compressed_period) + compressed_period) % compressed_period;
+        j = next;
+      }
+    }
+  struct Overlap { std::array<int, 2> at; };
+  try {
+    Quad_mesh_2<K> topology;
+    lattice_topology(loops, compressed_period, topology, [](const std::array<int, 2>& at) { return Overlap{at}; });
+  } catch(const Overlap& o) {
+    std::array<int, 2> at;
+    for(int a = 0; a < 2; ++a) {
+      const int c = cyclic_index(o.at[a], a == 0 ? compressed_period : 0);
+      at[a] = values[a][std::min<std::size_t>(c / 2, values[a].size() - 1)] + (c % 2);
+    }
+    return at;
+  }
+  return std::nullopt;
 }
 
 // Where each hole's first vertex goes in logical space, estimated from the geometry: the
@@ -383,6 +448,12 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
     const auto ik = internal::logical_coordinates(boundary);
     const auto overlaps = internal::find_overlaps(boundary, ik, boundary.period);
     if(overlaps.empty()) {
+      // The separations only look at vertices against edges: check the whole polygon exactly,
+      // so that the fill never meets an overlap the interval stage let through.
+      if(const auto at = internal::embedding_overlap(boundary, ik, boundary.period))
+        throw Not_submappable("interval assignment: the logical polygon overlaps itself near (i,k) = (" +
+                              std::to_string((*at)[0]) + ", " + std::to_string((*at)[1]) +
+                              "), where no separation of a vertex from an edge applies");
       for(std::size_t e = 0; e < n; ++e) boundary.edges[e].logical_source = ik[e];
       report.status = "optimal";
       for(const auto& edge : boundary.edges) {

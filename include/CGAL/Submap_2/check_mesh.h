@@ -50,9 +50,11 @@ struct Mesh_check
 /// Checks `mesh` against `boundary` without trusting the stages that made it: all quads
 /// counter-clockwise and not inverted, every interior node in exactly 4 quads, every polygon
 /// vertex in `2 - alpha` quads and every other boundary node in 2, each boundary step a free
-/// side of exactly one quad, boundary nodes on their edges (to `1e-12` of the polygon's size,
+/// side of exactly one quad, boundary nodes on their edges (on their circle, for the chords of
+/// a sampled arc) (to `1e-12` of the polygon's size,
 /// plus four units of rounding at the polygon's coordinates), and the mesh area equal to the
-/// polygon area (to `1e-9`, relative; summed with compensation). Positive quads whose
+/// polygon area (to `1e-9`, relative; summed with compensation), or, where chords of circles
+/// carry nodes, the area inside the boundary nodes. Positive quads whose
 /// areas add up to the face's, with a conforming boundary, cannot overlap.
 template <class K>
 Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary)
@@ -92,7 +94,21 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
     const double px = CGAL::to_double(vertex.point.x()), py = CGAL::to_double(vertex.point.y());
     xmin = std::min(xmin, px); xmax = std::max(xmax, px); ymin = std::min(ymin, py); ymax = std::max(ymax, py);
   }
-  const double polygon_area = boundary.signed_area();
+  // The area the mesh must have: the polygon's, or where chords of circles are split by nodes
+  // on the circle, that of the polygon of the boundary nodes (all on the boundary, checked below).
+  double polygon_area = boundary.signed_area();
+  if(!boundary.circles.empty()) {
+    polygon_area = 0;
+    const auto& o = mesh.points[mesh.boundary_loops.front().front()];
+    const double ox = CGAL::to_double(o.x()), oy = CGAL::to_double(o.y());
+    for(const auto& loop : mesh.boundary_loops)
+      for(std::size_t k = 0; k < loop.size(); ++k) {
+        const auto& p = mesh.points[loop[k]];
+        const auto& q = mesh.points[loop[(k + 1) % loop.size()]];
+        polygon_area += 0.5 * ((CGAL::to_double(p.x()) - ox) * (CGAL::to_double(q.y()) - oy) -
+                               (CGAL::to_double(q.x()) - ox) * (CGAL::to_double(p.y()) - oy));
+      }
+  }
   // Relative to the face, plus the rounding of coordinates of the face's magnitude: far from
   // the origin a node on an edge is only as close to it as the spacing of doubles there.
   const double magnitude = std::max({std::abs(xmin), std::abs(xmax), std::abs(ymin), std::abs(ymax)});
@@ -121,7 +137,11 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
       const double ax = CGAL::to_double(q.x()) - CGAL::to_double(p.x()), ay = CGAL::to_double(q.y()) - CGAL::to_double(p.y());
       const double mx = CGAL::to_double(m.x()) - CGAL::to_double(p.x()), my = CGAL::to_double(m.y()) - CGAL::to_double(p.y());
       const double len = std::hypot(ax, ay), t = (mx * ax + my * ay) / (len * len);
-      if(t < 0 || t > 1 || std::abs(ax * my - ay * mx) / len > tolerance) ++r.nodes_off_boundary;
+      const long c = boundary.vertices[e].circle;
+      const double off = c < 0 ? std::abs(ax * my - ay * mx) / len // from the edge, or from its circle
+                               : std::abs(std::hypot(CGAL::to_double(m.x()) - boundary.circles[c].cx,
+                                                     CGAL::to_double(m.y()) - boundary.circles[c].cy) - boundary.circles[c].r);
+      if(t < 0 || t > 1 || off > tolerance + (c < 0 ? 0.0 : 1e-12 * boundary.circles[c].r)) ++r.nodes_off_boundary;
     }
   }
   r.area_relative_error = polygon_area > 0 ? std::abs(mesh_area - polygon_area) / polygon_area : 1.0;

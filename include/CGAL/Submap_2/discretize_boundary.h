@@ -6,6 +6,7 @@
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 namespace CGAL {
@@ -28,8 +29,9 @@ inline double edge_node_fraction(int j, int n) { return static_cast<double>(j) /
 
 /// \ingroup PkgSubmap2Stages
 /// Places `intervals` segments on every edge, by arc length, each vertex of the boundary being
-/// a node. Returns one node sequence per loop, in loop order (face on the left), each node
-/// one logical step from the next.
+/// a node: on a straight edge along it, on the chord of a circle (`Boundary_vertex_2::circle`)
+/// on the circle, by angle between the chord's ends. Returns one node sequence per loop, in
+/// loop order (face on the left), each node one logical step from the next.
 template <class K>
 std::vector<std::vector<Boundary_node_2<K>>> discretize_boundary(const Submap_boundary_2<K>& boundary)
 {
@@ -40,12 +42,25 @@ std::vector<std::vector<Boundary_node_2<K>>> discretize_boundary(const Submap_bo
       const auto& p = boundary.vertices[e].point;
       const auto& q = boundary.vertices[boundary.next(e)].point;
       const auto step = logical_step(edge.direction);
+      const long c = boundary.vertices[e].circle;
+      double a0 = 0, turn = 0; // on a circle: the angle of p, and the chord's signed angle to q
+      if(c >= 0) {
+        const auto& circle = boundary.circles[std::size_t(c)];
+        a0 = std::atan2(CGAL::to_double(p.y()) - circle.cy, CGAL::to_double(p.x()) - circle.cx);
+        turn = std::remainder(std::atan2(CGAL::to_double(q.y()) - circle.cy, CGAL::to_double(q.x()) - circle.cx) - a0, 2 * CGAL_PI);
+      }
       for(int j = 0; j < edge.intervals; ++j) {
-        const typename K::FT t = edge_node_fraction(j, edge.intervals);
-        Boundary_node_2<K> node{j == 0 ? p : typename K::Point_2(p.x() + t * (q.x() - p.x()), p.y() + t * (q.y() - p.y())),
-                                {{edge.logical_source[0] + j * step[0], edge.logical_source[1] + j * step[1]}},
-                                j == 0 ? static_cast<long>(e) : -1, e};
-        loops[l].push_back(node);
+        const double f = edge_node_fraction(j, edge.intervals);
+        typename K::Point_2 at = p;
+        if(j > 0 && c >= 0) {
+          const auto& circle = boundary.circles[std::size_t(c)];
+          at = typename K::Point_2(circle.cx + circle.r * std::cos(a0 + f * turn), circle.cy + circle.r * std::sin(a0 + f * turn));
+        } else if(j > 0) {
+          const typename K::FT t = f;
+          at = typename K::Point_2(p.x() + t * (q.x() - p.x()), p.y() + t * (q.y() - p.y()));
+        }
+        loops[l].push_back(Boundary_node_2<K>{at, {{edge.logical_source[0] + j * step[0], edge.logical_source[1] + j * step[1]}},
+                                              j == 0 ? static_cast<long>(e) : -1, e});
       }
     }
   return loops;

@@ -220,6 +220,101 @@ struct Chamfer_template
   }
 };
 
+/// \ingroup PkgSubmap2Ref
+/// Smooth runs that are no circle: maximal runs of consecutive vertices that turn the same way by
+/// at most `max_vertex_turning_deg` each, and by at least `min_turning_deg` in all (an ellipse,
+/// a spline or a font's round stroke end flattened into a polyline). Treated as a round or a
+/// fillet whose k = round(|T| / 90) template corners go where the run's turning reaches
+/// (2j-1)/(2k) of it. Vertices already in a feature of `out` (a circular arc) are left to it.
+struct Smooth_run_template
+{
+  double max_vertex_turning_deg = 35;
+  double min_turning_deg = 70; ///< as the arc template's quarter: a 60-degree bend is no feature
+
+  template <class K>
+  void detect(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out) const
+  {
+    const std::size_t first_found = out.size();
+    std::vector<std::uint8_t> taken(b.vertices.size(), 0);
+    for(const Feature_2& f : out)
+      for(std::size_t v : f.chain) taken[v] = 1;
+    for(std::size_t l = 0; l < b.number_of_loops(); ++l) {
+      const std::size_t first = b.loop_begin[l], n = b.loop_begin[l + 1] - first;
+      const auto at = [&](std::size_t k) { return first + k % n; };
+      const auto sign = [&](std::size_t k) {
+        const double t = internal::turning_deg(b, at(k));
+        return (taken[at(k)] || t == 0 || std::abs(t) > max_vertex_turning_deg) ? 0 : (t > 0 ? 1 : -1);
+      };
+      std::size_t start = 0; // a vertex that begins a run
+      while(start < n && sign(start) != 0 && sign(start) == sign(start + n - 1)) ++start;
+      if(start == n) { // the whole loop turns smoothly one way
+        if(sign(0) == 0) continue;
+        Feature_2 f;
+        f.loop = l;
+        f.whole_loop = true;
+        for(std::size_t k = 0; k < n; ++k) f.chain.push_back(at(k));
+        consider(b, f, out);
+        continue;
+      }
+      for(std::size_t k = 0; k < n;) {
+        const int s = sign(start + k);
+        if(s == 0) { ++k; continue; }
+        Feature_2 f;
+        f.loop = l;
+        while(k < n && sign(start + k) == s) f.chain.push_back(at(start + k++));
+        consider(b, f, out);
+      }
+    }
+    pair_parallel_runs(b, out, first_found);
+  }
+
+private:
+  // A convex and a concave run of one loop that turn as much (to `ring_turning_tolerance_deg`)
+  // and lie side by side, each end near the other's opposite end and the middles near, as the
+  // two sides of a bent stroke do (a C, the bowl of a J): the two sides of a ring, meshed as a
+  // strip with no template corners (the paper's Fig. 7 for curves that are no circles).
+  template <class K>
+  void pair_parallel_runs(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out, std::size_t first) const
+  {
+    const auto distance = [&](std::size_t u, std::size_t v) {
+      return std::sqrt(CGAL::to_double(CGAL::squared_distance(b.vertices[u].point, b.vertices[v].point)));
+    };
+    const auto length = [&](const Feature_2& f) {
+      double total = 0;
+      for(std::size_t j = 0; j + 1 < f.chain.size(); ++j) total += distance(f.chain[j], f.chain[j + 1]);
+      return total;
+    };
+    for(std::size_t i = first; i < out.size(); ++i)
+      for(std::size_t j = i + 1; j < out.size(); ++j) {
+        Feature_2& a = out[i];
+        Feature_2& c = out[j];
+        if(a.loop != c.loop || a.whole_loop || c.whole_loop || a.kind == c.kind || a.kind == Feature_kind::RING ||
+           c.kind == Feature_kind::RING || std::abs(std::abs(a.turning_deg) - std::abs(c.turning_deg)) > ring_turning_tolerance_deg)
+          continue;
+        const double near = 0.25 * std::min(length(a), length(c));
+        if(distance(a.chain.front(), c.chain.back()) <= near && distance(a.chain.back(), c.chain.front()) <= near &&
+           distance(a.chain[a.chain.size() / 2], c.chain[c.chain.size() / 2]) <= near)
+          a.kind = c.kind = Feature_kind::RING;
+      }
+  }
+
+public:
+  double ring_turning_tolerance_deg = 30;
+
+private:
+  template <class K>
+  void consider(const Submap_boundary_2<K>& b, Feature_2& f, std::vector<Feature_2>& out) const
+  {
+    if(f.chain.size() < 3) return;
+    internal::describe_chain(b, f);
+    if(std::abs(f.turning_deg) < min_turning_deg || (f.whole_loop && f.corners != 4)) return;
+    f.radius = 0; // no circle
+    f.placed_by_turning = true;
+    f.source = "smooth run template";
+    out.push_back(f);
+  }
+};
+
 /// \ingroup PkgSubmap2Stages
 /// The treatment of a feature, by its kind (user-fixed vertices keep their types):
 /// - a concentric ring's arcs get no virtual vertex: their inner vertices are SIDE, and the
@@ -268,9 +363,15 @@ bool apply_feature(Submap_boundary_2<K>& b, Feature_2& f, std::size_t index)
     }
     return true;
   }
+  // The position of each chain vertex: arc length along the chain, or, for a run placed by
+  // turning, the turning before it plus half its own.
   const std::size_t m = f.chain.size();
   std::vector<double> s(m + (f.whole_loop ? 1 : 0), 0.0);
   for(std::size_t j = 1; j < s.size(); ++j) {
+    if(f.placed_by_turning) {
+      s[j] = s[j - 1] + 0.5 * std::abs(internal::turning_deg(b, f.chain[j - 1]) + internal::turning_deg(b, f.chain[j % m]));
+      continue;
+    }
     const auto p = internal::xy(b, f.chain[j - 1]), q = internal::xy(b, f.chain[j % m]);
     s[j] = s[j - 1] + std::hypot(q[0] - p[0], q[1] - p[1]);
   }
@@ -294,6 +395,8 @@ bool apply_feature(Submap_boundary_2<K>& b, Feature_2& f, std::size_t index)
   }
   f.virtual_vertices.clear();
   const double corner_angle = 180.0 - f.turning_deg / f.corners;
+  double inner_turning = 0; // the most an inner vertex of the chain turns
+  for(std::size_t i = 1; i + 1 < m; ++i) inner_turning = std::max(inner_turning, std::abs(internal::turning_deg(b, f.chain[i])));
   for(std::size_t i = 0; i < m; ++i) {
     auto& x = b.vertices[f.chain[i]];
     x.feature = static_cast<long>(index);
@@ -302,8 +405,10 @@ bool apply_feature(Submap_boundary_2<K>& b, Feature_2& f, std::size_t index)
     x.template_corner = corner;
     x.on_round_loop = f.whole_loop;
     // An end where the arc meets its neighbour edge at a corner (not tangentially, as a fillet
-    // does) keeps its own classification.
-    const bool corner_end = !f.whole_loop && !corner && (i == 0 || i + 1 == m) && x.angle_type != 0;
+    // does) keeps its own classification: one whose angle-based type is not SIDE, or that
+    // turns by more than the arc's own vertices do (an arched top on a wall, at 140 degrees).
+    const bool corner_end = !f.whole_loop && !corner && (i == 0 || i + 1 == m) &&
+                            (x.angle_type != 0 || std::abs(internal::turning_deg(b, f.chain[i])) > inner_turning + 10);
     if(x.user_fixed || corner_end) continue;
     x.effective_angle_deg = corner ? corner_angle : 180.0;
     x.angle_type = corner ? (f.turning_deg > 0 ? 1 : -1) : 0;
@@ -335,7 +440,10 @@ std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Submap_para
     Feature_2 f;
     f.source = "user";
     f.loop = mark.loop;
-    const std::size_t first = find(mark.first), last = find(mark.last);
+    // Marks walk the ring forward as given; validation reverses a ring that was given the
+    // other way round, and then the chain runs from the last vertex to the first.
+    std::size_t first = find(mark.first), last = find(mark.last);
+    if(b.loop_reversed(mark.loop)) std::swap(first, last);
     f.whole_loop = first == last; // a mark from a vertex to itself: the whole ring
     for(std::size_t v = first;; v = b.next(v)) {
       f.chain.push_back(v);
@@ -350,14 +458,20 @@ std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Submap_para
     if constexpr(sizeof...(Templates) == 0) {
       Arc_template().detect(b, found);
       Chamfer_template().detect(b, found);
+      Smooth_run_template().detect(b, found);
     } else {
       (templates.detect(b, found), ...);
     }
   }
   std::vector<Feature_2> applied;
-  std::vector<std::uint8_t> taken(b.vertices.size(), 0); // 1: by a template, 2: by a mark
+  // Which kind of feature took a vertex (1: a template's, 2: a mark's), and whether as one of
+  // its inner vertices.
+  std::vector<std::uint8_t> taken(b.vertices.size(), 0), inside(b.vertices.size(), 0);
   for(auto& f : found) {
-    const bool overlaps = std::any_of(f.chain.begin(), f.chain.end(), [&](std::size_t v) { return taken[v]; });
+    // Features may share an end vertex (two arcs that meet, a slot's quarter arcs); they may
+    // not share more.
+    const auto inner = [&](std::size_t v) { return f.whole_loop || (v != f.chain.front() && v != f.chain.back()); };
+    const bool overlaps = std::any_of(f.chain.begin(), f.chain.end(), [&](std::size_t v) { return inside[v] || (taken[v] && inner(v)); });
     const bool under_mark = std::all_of(f.chain.begin(), f.chain.end(), [&](std::size_t v) { return taken[v] == 2; });
     if(overlaps && under_mark) continue; // a template finding what the user marked: the mark wins
     const std::string name = std::string(feature_kind_name(f.kind)) + " (" + f.source + ") at vertices " +
@@ -368,7 +482,10 @@ std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Submap_para
       warnings.push_back(name + " has too few vertices for its " + std::to_string(f.corners) + " template corner(s); ignored");
       continue;
     }
-    for(std::size_t v : f.chain) taken[v] = f.source == "user" ? 2 : 1;
+    for(std::size_t v : f.chain) {
+      taken[v] = f.source == "user" ? 2 : 1;
+      inside[v] = inner(v);
+    }
     applied.push_back(f);
   }
   return applied;

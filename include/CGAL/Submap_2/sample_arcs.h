@@ -19,18 +19,21 @@ namespace CGAL {
 namespace Submap_2 {
 
 /// \ingroup PkgSubmap2Ref
-/// A curved face as the pipeline takes it: every arc replaced by points on its circle, each
-/// chord between them fixed to one interval (so that every boundary node lies on the circle),
-/// and each arc marked as a feature (so that its template treatment does not depend on
-/// recognition).
+/// A curved face as the pipeline takes it: every arc replaced by points on its circle, the
+/// nodes inside its chords placed on the circle too (`Boundary_vertex_2::circle`), and each arc
+/// marked as a feature (so that its template treatment does not depend on recognition). A chord
+/// widened at a template corner is fixed to one interval, so that it stays that wide.
 template <class K>
 struct Sampled_curve_polygon_2
 {
   CGAL::Polygon_with_holes_2<K> polygon;
   std::vector<Feature_mark> arcs;
-  std::map<Loop_index, int> chord_intervals;
+  /// Per arc: its ring, its first sample (the arc's source) and its number of chords.
+  struct Chords { std::size_t ring, first, count; };
+  std::vector<Chords> chords;
+  std::map<Loop_index, int> chord_intervals; ///< the widened chords, one interval each
   struct Circle { std::size_t ring; double cx, cy, r; };
-  std::vector<Circle> circles; ///< the circle of each arc, for checking the nodes
+  std::vector<Circle> circles; ///< the circle of each arc
   std::vector<bool> widened;   ///< per arc: its corner chords were widened (`corner_spans_deg`)
 };
 
@@ -124,6 +127,7 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
   for(std::size_t ring = 0; ring < face.rings.size(); ++ring) {
     CGAL::Polygon_2<K> polygon;
     std::vector<std::pair<std::size_t, std::size_t>> arc_ranges; // first sample, chord count
+    std::vector<std::size_t> widened_chords; // their first samples
     for(const auto& segment : face.rings[ring]) {
       const std::size_t first = polygon.size();
       polygon.push_back(segment.source);
@@ -151,6 +155,9 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
       for(int c = 1; widen && c <= k; ++c)
         for(double d : {-span, 0.0, span}) t.push_back((2.0 * c - 1) / (2 * k) + d);
       std::sort(t.begin(), t.end());
+      for(std::size_t j = 0; widen && j < t.size(); ++j) // the two chords at each template corner
+        for(int c = 1; c <= k; ++c)
+          if(t[j] == (2.0 * c - 1) / (2 * k)) { widened_chords.push_back(first + j); widened_chords.push_back(first + j + 1); }
       for(double f : t) {
         const double a = g.a0 + g.sweep * f;
         polygon.push_back(Point(g.cx + g.r * std::cos(a), g.cy + g.r * std::sin(a)));
@@ -161,8 +168,9 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
     }
     for(const auto& [first, count] : arc_ranges) {
       out.arcs.push_back({ring, first, (first + count) % polygon.size()});
-      for(std::size_t c = 0; c < count; ++c) out.chord_intervals[{ring, first + c}] = 1;
+      out.chords.push_back({ring, first, count});
     }
+    for(std::size_t c : widened_chords) out.chord_intervals[{ring, c}] = 1;
     if(ring == 0) out.polygon = CGAL::Polygon_with_holes_2<K>(polygon);
     else out.polygon.add_hole(polygon);
   }

@@ -7,7 +7,11 @@
 #include <CGAL/Submap_2/internal/deadline.h>
 #include <CGAL/Submap_2/internal/grid_stencil.h>
 
+#include <Eigen/Eigenvalues>
+#include <Eigen/SparseCholesky>
+
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <vector>
 
@@ -18,12 +22,207 @@ namespace Submap_2 {
 struct Untangling_report
 {
   std::size_t inverted_before = 0, inverted_after = 0;
-  int winslow_sweeps = 0;
-  int local_passes = 0;
+  int epsilon_steps = 0;   ///< rounds of the regularisation (the outer loop)
+  int newton_steps = 0;    ///< Newton steps in all
+  double min_corner_jacobian = 0; ///< the worst corner of any quad at the end, over the size squared
   bool stopped_by_time_limit = false; ///< the run's time limit ended it early
 };
 
 namespace internal {
+
+// The untangler of Garanzha, Kaporin, Kudryavtseva, Protais, Ray and Sokolov, "Foldover-free
+// maps in 50 lines of code" (SIGGRAPH 2021), on the corner triangles of the quads (each quad as
+// its four corners, so that every corner of every quad ends convex). Each corner, its edges
+// (a, b) along i and k divided by the size h, has the energy
+//   ((1 - theta) (|a|^2 + |b|^2) + theta (1 + D^2)) / chi(D, eps),  D = det(a, b),
+//   chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2,
+// finite for every placement and, as eps goes to 0, a barrier against D <= 0 whose minimum is
+// the square corner. It is minimised over the interior nodes (the boundary is fixed) by Newton's
+// method, each corner's 4x4 Hessian projected onto the positive semi-definite matrices and the
+// sparse system solved by Eigen's Cholesky factorisation, with eps lowered by the paper's rule
+// from the worst D, until no corner is inverted and the energy has settled.
+template <class K>
+class Foldover_free_untangler
+{
+  using Vector4 = Eigen::Matrix<double, 4, 1>;
+  using Matrix4 = Eigen::Matrix<double, 4, 4>;
+
+public:
+  static constexpr double theta = 1.0 / 128; // weight of the area term, as in the paper's code
+  static constexpr int max_epsilon_steps = 100;
+  static constexpr int max_newton_steps = 5; // per eps: the next eps starts from there anyway
+
+  explicit Foldover_free_untangler(Grid_stencil<K>& g) : m_g(g), m_unknown(g.x.size(), -1)
+  {
+    const auto& mesh = g.mesh;
+    for(std::size_t v = 0; v < m_unknown.size(); ++v)
+      if(g.movable[v]) m_unknown[v] = m_unknowns++;
+    // The size: the mean quad's side, from the area.
+    double area = 0;
+    for(std::uint32_t q = 0; q < mesh.number_of_quads(); ++q) {
+      std::array<double, 4> x, y;
+      for(int c = 0; c < 4; ++c) { x[c] = g.x[mesh.quads[q][c]]; y[c] = g.y[mesh.quads[q][c]]; }
+      area += 0.5 * twice_area(x, y);
+    }
+    m_h = std::sqrt(std::abs(area) / std::max<std::size_t>(1, mesh.number_of_quads()));
+  }
+
+  // Untangles the stencil's coordinates in place; returns true if no corner is inverted.
+  bool run(Untangling_report& report)
+  {
+    if(m_unknowns == 0 || !(m_h > 0)) return false;
+    double eps = 1;
+    double detmin = min_det();
+    for(; report.epsilon_steps < max_epsilon_steps; ++report.epsilon_steps) {
+      if(out_of_time()) { report.stopped_by_time_limit = true; break; }
+      const double before = energy(eps);
+      minimise(eps, report);
+      const double after = energy(eps);
+      detmin = min_det();
+      // Done once no corner is inverted and the energy, a pure barrier by then, has settled.
+      if(detmin > 0 && eps <= 1e-9 && std::abs(before - after) <= 1e-4 * after) break;
+      const double sigma = std::max(1 - after / before, 0.1);
+      const double mu = (1 - sigma) * chi(detmin, eps);
+      eps = detmin < mu ? std::max(1e-9, 2 * std::sqrt(mu * (mu - detmin))) : 1e-9;
+    }
+    report.min_corner_jacobian = detmin;
+    return detmin > 0;
+  }
+
+private:
+  static double chi(double D, double eps)
+  {
+    const double s = std::sqrt(eps * eps + D * D);
+    return D > 0 ? 0.5 * (D + s) : 0.5 * eps * eps / (s - D); // the same, without cancellation
+  }
+
+  // The corner's edges (a, b), divided by the size, from its node; its three nodes.
+  Vector4 corner(std::uint32_t q, int c, std::array<std::uint32_t, 3>& nodes) const
+  {
+    const auto& quad = m_g.mesh.quads[q];
+    nodes = {{quad[c], quad[(c + 1) % 4], quad[(c + 3) % 4]}};
+    Vector4 u;
+    u << (m_g.x[nodes[1]] - m_g.x[nodes[0]]) / m_h, (m_g.y[nodes[1]] - m_g.y[nodes[0]]) / m_h,
+         (m_g.x[nodes[2]] - m_g.x[nodes[0]]) / m_h, (m_g.y[nodes[2]] - m_g.y[nodes[0]]) / m_h;
+    return u;
+  }
+
+  static double det(const Vector4& u) { return u[0] * u[3] - u[1] * u[2]; }
+
+  double min_det() const
+  {
+    double worst = 1e300;
+    std::array<std::uint32_t, 3> nodes;
+    for(std::uint32_t q = 0; q < m_g.mesh.number_of_quads(); ++q)
+      for(int c = 0; c < 4; ++c) worst = std::min(worst, det(corner(q, c, nodes)));
+    return worst;
+  }
+
+  double energy(double eps) const
+  {
+    double total = 0;
+    std::array<std::uint32_t, 3> nodes;
+    for(std::uint32_t q = 0; q < m_g.mesh.number_of_quads(); ++q)
+      for(int c = 0; c < 4; ++c) {
+        const Vector4 u = corner(q, c, nodes);
+        const double D = det(u);
+        total += ((1 - theta) * u.squaredNorm() + theta * (1 + D * D)) / chi(D, eps);
+      }
+    return total;
+  }
+
+  // Newton steps on the energy at this eps, with a backtracking line search.
+  void minimise(double eps, Untangling_report& report)
+  {
+    using Sparse = Eigen::SparseMatrix<double>;
+    const Eigen::Index n = 2 * static_cast<Eigen::Index>(m_unknowns);
+    // u = A p / h for the corner's nodes p = (p0, p1, p2): a = p1 - p0, b = p2 - p0.
+    static const Eigen::Matrix<double, 4, 6> A = (Eigen::Matrix<double, 4, 6>() <<
+      -1, 0, 1, 0, 0, 0,
+      0, -1, 0, 1, 0, 0,
+      -1, 0, 0, 0, 1, 0,
+      0, -1, 0, 0, 0, 1).finished();
+    Eigen::SimplicialLDLT<Sparse> solver;
+    bool analysed = false;
+    for(int step = 0; step < max_newton_steps; ++step, ++report.newton_steps) {
+      if(out_of_time()) { report.stopped_by_time_limit = true; return; }
+      Eigen::VectorXd gradient = Eigen::VectorXd::Zero(n);
+      std::vector<Eigen::Triplet<double>> entries;
+      entries.reserve(m_g.mesh.number_of_quads() * 4 * 36);
+      double total = 0;
+      std::array<std::uint32_t, 3> nodes;
+      for(std::uint32_t q = 0; q < m_g.mesh.number_of_quads(); ++q)
+        for(int c = 0; c < 4; ++c) {
+          const Vector4 u = corner(q, c, nodes);
+          Vector4 g;
+          Matrix4 H;
+          total += corner_energy(u, eps, g, H);
+          const Eigen::Matrix<double, 6, 1> gx = A.transpose() * g / m_h;
+          const Eigen::Matrix<double, 6, 6> Hx = A.transpose() * H * A / (m_h * m_h);
+          for(int i = 0; i < 6; ++i) {
+            const long ui = m_unknown[nodes[i / 2]];
+            if(ui < 0) continue;
+            gradient[2 * ui + i % 2] += gx[i];
+            for(int j = 0; j < 6; ++j) {
+              const long uj = m_unknown[nodes[j / 2]];
+              if(uj >= 0) entries.emplace_back(2 * ui + i % 2, 2 * uj + j % 2, Hx(i, j));
+            }
+          }
+        }
+      for(Eigen::Index i = 0; i < n; ++i) entries.emplace_back(i, i, 1e-12); // keeps the factorisation definite
+      Sparse hessian(n, n);
+      hessian.setFromTriplets(entries.begin(), entries.end());
+      if(!analysed) { solver.analyzePattern(hessian); analysed = true; }
+      solver.factorize(hessian);
+      if(solver.info() != Eigen::Success) return;
+      const Eigen::VectorXd d = solver.solve(-gradient);
+      const double slope = gradient.dot(d);
+      if(!(slope < 0) || -slope <= 1e-7 * total) return; // converged
+      // Backtracking: the energy is finite everywhere (eps > 0), so any step can be tried.
+      const std::vector<double> x0 = m_g.x, y0 = m_g.y;
+      double t = 1;
+      for(int halvings = 0;; ++halvings, t *= 0.5) {
+        for(std::size_t v = 0; v < m_unknown.size(); ++v)
+          if(m_unknown[v] >= 0) {
+            m_g.x[v] = x0[v] + t * d[2 * m_unknown[v]];
+            m_g.y[v] = y0[v] + t * d[2 * m_unknown[v] + 1];
+          }
+        if(energy(eps) <= total + 1e-4 * t * slope) break;
+        if(halvings == 40) { m_g.x = x0; m_g.y = y0; return; }
+      }
+      if(t * std::sqrt(d.squaredNorm()) < 1e-9 * m_h * std::sqrt(double(n))) return;
+    }
+  }
+
+  // The energy of one corner, its gradient g and its Hessian H (projected onto the positive
+  // semi-definite matrices) in u.
+  static double corner_energy(const Vector4& u, double eps, Vector4& g, Matrix4& H)
+  {
+    const double D = det(u);
+    const double s = std::sqrt(eps * eps + D * D);
+    const double c = chi(D, eps), c1 = 0.5 * (1 + D / s), c2 = 0.5 * eps * eps / (s * s * s);
+    const double N = (1 - theta) * u.squaredNorm() + theta * (1 + D * D);
+    Vector4 dD;
+    dD << u[3], -u[2], -u[1], u[0];
+    Matrix4 HD = Matrix4::Zero();
+    HD(0, 3) = HD(3, 0) = 1;
+    HD(1, 2) = HD(2, 1) = -1;
+    const Vector4 dN = 2 * (1 - theta) * u + 2 * theta * D * dD;
+    const Matrix4 HN = 2 * (1 - theta) * Matrix4::Identity() + 2 * theta * (dD * dD.transpose() + D * HD);
+    g = dN / c - N * c1 / (c * c) * dD;
+    H = HN / c - c1 / (c * c) * (dN * dD.transpose() + dD * dN.transpose()) - N / (c * c) * (c2 * dD * dD.transpose() + c1 * HD) +
+        2 * N * c1 * c1 / (c * c * c) * dD * dD.transpose();
+    const Eigen::SelfAdjointEigenSolver<Matrix4> eigen(H);
+    const Vector4 lambda = eigen.eigenvalues().cwiseMax(0.0);
+    H = eigen.eigenvectors() * lambda.asDiagonal() * eigen.eigenvectors().transpose();
+    return N / c;
+  }
+
+  Grid_stencil<K>& m_g;
+  std::vector<long> m_unknown; // index of a node's unknowns, or -1 for a fixed node
+  long m_unknowns = 0;
+  double m_h = 0;
+};
 
 template <class K>
 std::size_t count_inverted(const Grid_stencil<K>& g)
@@ -36,18 +235,16 @@ std::size_t count_inverted(const Grid_stencil<K>& g)
 } // namespace internal
 
 /// \ingroup PkgSubmap2Stages
-/// Makes a folded fill valid where it can. First, unguarded Winslow sweeps over all interior
-/// nodes (up to `max_sweeps`, kept only if they leave fewer inverted quads); then, around each
-/// quad still inverted, a pattern search that moves each interior node to maximise the worst
-/// scaled Jacobian of its four quads. Does nothing to a mesh without inverted quads. The mesh
-/// may remain folded; the self-check then refuses it. Inside `submap_2()`, it stops when the
-/// run's time limit is reached. `max_sweeps` defaults to what keeps
-/// the work near 10^8 node updates.
+/// Makes a folded fill valid where a valid placement of its interior nodes exists: the
+/// foldover-free untangler of Garanzha et al. (2021) on the quads' corner triangles
+/// (`internal::Foldover_free_untangler`), boundary nodes fixed, then the pattern search of
+/// `smooth_mesh()` around any quad still inverted. Does nothing to a mesh without inverted
+/// quads, so a valid fill costs one pass over its quads. The mesh may remain folded (no valid
+/// placement with this topology, or the time limit); the self-check then refuses it. Inside
+/// `submap_2()`, it stops when the run's time limit is reached.
 template <class K>
-Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, int max_sweeps = -1)
+Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh)
 {
-  if(max_sweeps < 0)
-    max_sweeps = static_cast<int>(std::min<std::size_t>(1000, std::max<std::size_t>(20, 100000000 / (mesh.number_of_nodes() + 1))));
   Untangling_report report;
   for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
     std::array<double, 4> x, y;
@@ -57,28 +254,11 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, int max_sweeps = -1)
   report.inverted_after = report.inverted_before;
   if(report.inverted_before == 0) return report;
   internal::Grid_stencil<K> g(mesh);
-
-  const std::vector<double> x0 = g.x, y0 = g.y;
-  for(; report.winslow_sweeps < max_sweeps; ++report.winslow_sweeps) {
-    if(internal::out_of_time()) { report.stopped_by_time_limit = true; break; }
-    double max_move = 0, extent = 0;
-    for(std::uint32_t v = 0; v < mesh.number_of_nodes(); ++v) {
-      double nx, ny;
-      if(!g.movable[v] || !g.winslow_target(v, nx, ny)) continue;
-      max_move = std::max(max_move, std::hypot(nx - g.x[v], ny - g.y[v]));
-      extent = std::max({extent, std::abs(nx), std::abs(ny)});
-      g.x[v] = nx; g.y[v] = ny;
-    }
-    if(max_move <= 1e-9 * extent) break;
-  }
+  internal::Foldover_free_untangler<K>(g).run(report);
   std::size_t inverted = internal::count_inverted(g);
-  if(inverted > report.inverted_before) { g.x = x0; g.y = y0; inverted = report.inverted_before; }
-
-  for(; inverted > 0 && report.local_passes < 50; ++report.local_passes) {
-    if(internal::out_of_time()) { report.stopped_by_time_limit = true; break; }
+  for(int pass = 0; inverted > 0 && pass < 10 && !report.stopped_by_time_limit; ++pass) {
     bool moved = false;
-    for(std::uint32_t q = 0; q < mesh.number_of_quads() && !report.stopped_by_time_limit; ++q) {
-      if(q % 1024 == 0 && internal::out_of_time()) report.stopped_by_time_limit = true;
+    for(std::uint32_t q = 0; q < mesh.number_of_quads(); ++q) {
       if(g.quad_quality(q) > 0) continue;
       for(std::uint32_t v : mesh.quads[q])
         if(g.movable[v]) moved |= g.improve_node(v);

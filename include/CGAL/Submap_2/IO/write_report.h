@@ -122,8 +122,8 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Sub
       << ", \"moves_rejected\": " << r.smoothing.moves_rejected
       << ", \"stopped_by_time_limit\": " << (r.smoothing.stopped_by_time_limit ? "true" : "false")
       << "},\n  \"untangling\": {\"inverted_before\": " << r.untangling.inverted_before << ", \"inverted_after\": "
-      << r.untangling.inverted_after << ", \"sweeps\": " << r.untangling.winslow_sweeps << ", \"local_passes\": "
-      << r.untangling.local_passes << "},\n  \"quality\": {\n    \"scaled_jacobian\": {\"min\": "
+      << r.untangling.inverted_after << ", \"epsilon_steps\": " << r.untangling.epsilon_steps << ", \"newton_steps\": "
+      << r.untangling.newton_steps << "},\n  \"quality\": {\n    \"scaled_jacobian\": {\"min\": "
       << json_number(r.quality.min) << ", \"mean\": " << json_number(r.quality.mean) << ", \"histogram_0_to_1\": [";
   for(std::size_t i = 0; i < r.quality.histogram.size(); ++i) out << (i ? ", " : "") << r.quality.histogram[i];
   out << "]},\n    \"structured\": " << (r.check.structured() ? "true" : "false") << ",\n    \"inverted\": " << r.check.inverted
