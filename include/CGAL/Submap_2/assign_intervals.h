@@ -12,6 +12,8 @@
 #include <CGAL/Submap_2/internal/solve_program.h>
 
 #include <algorithm>
+#include <chrono>
+#include <climits>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -39,11 +41,43 @@ namespace internal {
 // O-grid, >= 1", as coefficients on the edges (and the period).
 struct Separation
 {
-  std::size_t a, b;
-  int axis;
+  std::size_t a = 0, b = 0;
+  int axis = 0;
   int periods = 0;
   bool operator==(const Separation& o) const { return a == o.a && b == o.b && axis == o.axis && periods == o.periods; }
 };
+
+// The ends of edge e with the least and the greatest coordinate along `axis`.
+template <class K>
+std::pair<std::size_t, std::size_t> edge_ends(const Submap_boundary_2<K>& b, std::size_t e, int axis)
+{
+  const bool forward = logical_step(b.edges[e].direction)[axis] >= 0;
+  return forward ? std::make_pair(e, b.next(e)) : std::make_pair(b.next(e), e);
+}
+
+// An overlap to remove, as separations of which one must hold: a vertex inside an edge's range
+// may leave it across the edge, or beyond either end, as it need not stay in the range it was
+// found in (a V's serifs, a glyph's counters); two edges that touch come apart along i or k.
+// `chosen` is the one the solution at hand was nearest to meeting (ties: the first), which
+// is all the LP-tight program sees; the disjunctive program sees every alternative.
+struct Embedding_constraint
+{
+  std::vector<Separation> alternatives;
+  std::size_t chosen = 0;
+  bool operator==(const Embedding_constraint& o) const { return alternatives == o.alternatives; }
+};
+
+inline Embedding_constraint embedding_constraint(std::vector<Separation> alternatives, const std::vector<std::array<int, 2>>& ik)
+{
+  Embedding_constraint c{std::move(alternatives), 0};
+  int least = INT_MAX;
+  for(std::size_t k = 0; k < c.alternatives.size(); ++k) {
+    const Separation& s = c.alternatives[k];
+    const int missing = 1 - (ik[s.a][s.axis] - ik[s.b][s.axis]);
+    if(missing < least) { least = missing; c.chosen = k; }
+  }
+  return c;
+}
 
 // An index modulo `period` (> 0), or as it is.
 inline int cyclic_index(int c, int period) { return period > 0 ? ((c % period) + period) % period : c; }
@@ -95,10 +129,10 @@ bool sees_edge(const Submap_boundary_2<K>& b, std::size_t v, std::size_t e)
 // interval into the face from e. In an O-grid (period P > 0) i is taken modulo P: against an i
 // edge every copy of v counts, against a k edge the nearest. Returns the violated separations.
 template <class K>
-std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, const std::vector<std::array<int, 2>>& ik,
-                                      int period)
+std::vector<Embedding_constraint> find_overlaps(const Submap_boundary_2<K>& boundary, const std::vector<std::array<int, 2>>& ik,
+                                                int period)
 {
-  std::vector<Separation> found;
+  std::vector<Embedding_constraint> found;
   for(std::size_t e = 0; e < boundary.edges.size(); ++e) {
     check_time("the interval assignment (embedding check)");
     const std::size_t t = boundary.next(e);
@@ -131,12 +165,79 @@ std::vector<Separation> find_overlaps(const Submap_boundary_2<K>& boundary, cons
            !sees_edge(boundary, v, e))
           continue;
         const int periods = across == 0 ? m : 0;
-        found.push_back(sign > 0 ? Separation{v, e, across, periods} : Separation{e, v, across, -periods});
+        const Separation across_e = sign > 0 ? Separation{v, e, across, periods} : Separation{e, v, across, -periods};
+        if(period > 0) { found.push_back(Embedding_constraint{{across_e}, 0}); continue; }
+        const auto [low, high] = edge_ends(boundary, e, along);
+        found.push_back(embedding_constraint({across_e, Separation{low, v, along}, Separation{v, high, along}}, ik));
       }
     }
   }
   return found;
 }
+
+// Pairs of edges whose logical segments touch or cross within one interval of `at` (where the
+// exact check found an overlap), each as the separation that parts them: not in an O-grid (i wraps), and not
+// for edges of one loop less than three steps apart, or next to a REVERSAL, whose slit makes
+// nearby edges touch by design.
+template <class K>
+std::vector<Embedding_constraint> edges_touching_near(const Submap_boundary_2<K>& b, const std::vector<std::array<int, 2>>& ik,
+                                                     const std::array<int, 2>& at)
+{
+  std::vector<Embedding_constraint> found;
+  if(b.period > 0) return found;
+  const auto box = [&](std::size_t e, int axis) {
+    return std::make_pair(std::min(ik[e][axis], ik[b.next(e)][axis]), std::max(ik[e][axis], ik[b.next(e)][axis]));
+  };
+  const auto near_at = [&](std::size_t e) {
+    for(int a = 0; a < 2; ++a) {
+      const auto [lo, hi] = box(e, a);
+      if(at[a] < lo - 1 || at[a] > hi + 1) return false;
+    }
+    return true;
+  };
+  const auto steps_apart = [&](std::size_t e, std::size_t f) {
+    if(b.loop_of(e) != b.loop_of(f)) return std::size_t(1000);
+    const std::size_t n = b.loop_begin[b.loop_of(e) + 1] - b.loop_begin[b.loop_of(e)];
+    const std::size_t d = e > f ? e - f : f - e;
+    return std::min(d, n - d);
+  };
+  const auto by_slit = [&](std::size_t e) {
+    std::size_t v = e;
+    for(int k = 0; k < 2; ++k) v = b.prev(v);
+    for(int k = 0; k < 5; ++k, v = b.next(v))
+      if(b.vertices[v].type == -2) return true;
+    return false;
+  };
+  std::vector<std::size_t> close;
+  for(std::size_t e = 0; e < b.edges.size(); ++e)
+    if(near_at(e) && !by_slit(e)) close.push_back(e);
+  for(std::size_t i = 0; i < close.size(); ++i)
+    for(std::size_t j = i + 1; j < close.size(); ++j) {
+      const std::size_t e = close[i], f = close[j];
+      if(steps_apart(e, f) < 3) continue;
+      bool touch = true;
+      for(int a = 0; a < 2 && touch; ++a) {
+        const auto [elo, ehi] = box(e, a);
+        const auto [flo, fhi] = box(f, a);
+        touch = std::max(elo, flo) <= std::min(ehi, fhi);
+      }
+      if(!touch) continue;
+      std::vector<Separation> sides; // f wholly before or after e, along i or k
+      for(int a = 0; a < 2; ++a) {
+        const auto [e_low, e_high] = edge_ends(b, e, a);
+        const auto [f_low, f_high] = edge_ends(b, f, a);
+        sides.push_back(Separation{e_low, f_high, a});
+        sides.push_back(Separation{f_low, e_high, a});
+      }
+      found.push_back(embedding_constraint(sides, ik));
+    }
+  return found;
+}
+
+// The disjunctive interval program may take this long for one corner assignment, all its solves
+// together (its binaries choose between embedding constraints, and GLPK's branch and bound can
+// run on; the LP-tight program closes at the root).
+constexpr double max_disjunctive_seconds = 3;
 
 // Compressed lattices larger than this are not checked here (the fill checks the real one).
 constexpr double max_compressed_cells = 2e7;
@@ -288,8 +389,8 @@ bool bounds_at(const Submap_boundary_2<K>& boundary, double z, std::vector<int>&
 // the root. Returns false if infeasible; sets the counts on success.
 template <class MIPTraits, class K>
 bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<int>& lo, const std::vector<int>& hi,
-                            const std::vector<Separation>& separations, const std::vector<std::array<double, 2>>& estimate,
-                            bool minimise, Interval_assignment_report& report)
+                            const std::vector<Embedding_constraint>& constraints, double disjunctive_seconds,
+                            const std::vector<std::array<double, 2>>& estimate, bool minimise, Interval_assignment_report& report)
 {
   using Variable = typename MIPTraits::Variable;
   const std::size_t n = boundary.edges.size();
@@ -325,12 +426,16 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
         if(const int s = logical_step(boundary.edges[e].direction)[axis]) closure->add_coefficient(x[e], s);
       if(axis == 0 && boundary.is_periodic_loop(l)) closure->add_coefficient(period, l == 0 ? -1.0 : 1.0);
     }
+  // No two coordinates of an embedding are further apart than the boundary is long.
+  double extent = 4;
+  for(std::size_t e = 0; e < n; ++e) extent += hi[e];
   // The placement of each hole: integer origins, pulled (weakly) toward the least-squares
   // estimate from the geometry so that the mesh is not sheared.
   std::vector<std::array<Variable*, 2>> origin(boundary.number_of_loops(), {{nullptr, nullptr}});
   for(std::size_t l = 1; l < boundary.number_of_loops(); ++l)
     for(int axis = 0; axis < 2; ++axis) {
-      origin[l][axis] = program.create_variable(Variable::INTEGER, -1e8, 1e8, "origin" + std::to_string(l) + "_" + std::to_string(axis));
+      origin[l][axis] = program.create_variable(Variable::INTEGER, -extent, extent,
+                                                "origin" + std::to_string(l) + "_" + std::to_string(axis));
       if(!minimise) continue;
       Variable* gap = program.create_variable(Variable::CONTINUOUS, 0, Variable::infinity());
       const bool of_period = o_grid && axis == 0; // the estimate is a fraction of the period
@@ -342,9 +447,10 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
       }
       objective->add_coefficient(gap, 1e-3);
     }
-  for(const auto& s : separations) {
-    // coordinate(a) - coordinate(b) >= 1: origins plus the steps from the start of each loop
-    auto* c = program.create_constraint(1, Variable::infinity());
+  // coordinate(a) - coordinate(b) (+ periods P) >= 1: origins plus the steps from the start of
+  // each loop; in the disjunctive program relaxed by `extent` unless its binary `on` is 1.
+  const auto separate = [&](const Separation& s, Variable* on) {
+    auto* c = program.create_constraint(on ? 1 - 2 * extent : 1, Variable::infinity());
     std::map<std::size_t, double> coefficient;
     for(const auto& [v, sign] : {std::make_pair(s.a, 1.0), std::make_pair(s.b, -1.0)}) {
       const std::size_t l = boundary.loop_of(v);
@@ -354,10 +460,23 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
     for(const auto& [e, value] : coefficient)
       if(value != 0) c->add_coefficient(x[e], value);
     if(s.periods != 0) c->add_coefficient(period, s.periods);
+    if(on) c->add_coefficient(on, -2 * extent);
+  };
+  const bool disjunctive = disjunctive_seconds > 0;
+  for(const auto& c : constraints) {
+    if(!disjunctive || c.alternatives.size() == 1) { separate(c.alternatives[c.chosen], nullptr); continue; }
+    auto* some = program.create_constraint(1, Variable::infinity());
+    for(const Separation& s : c.alternatives) {
+      Variable* on = program.create_variable(Variable::BINARY, 0, 1);
+      some->add_coefficient(on, 1.0);
+      separate(s, on);
+    }
   }
   std::string message;
   ++report.solver_calls;
-  if(!solve_program(program, report.seconds, message, "the interval assignment")) return false;
+  if(!solve_program(program, report.seconds, message, "the interval assignment",
+                    disjunctive ? disjunctive_seconds : std::numeric_limits<double>::infinity()))
+    return false;
   for(std::size_t e = 0; e < n; ++e) boundary.edges[e].intervals = integer_value(x[e]);
   boundary.period = o_grid ? integer_value(period) : 0;
   boundary.loop_origin.assign(boundary.number_of_loops(), {{0, 0}});
@@ -371,7 +490,8 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
 // itself has a relaxation of 0 against, on a polyline disk, 0.32, and GLPK's branch and bound
 // does not finish on 32 symmetric edges.) Returns a negative value if no z is feasible.
 template <class MIPTraits, class K>
-double smallest_feasible_deviation(Submap_boundary_2<K>& boundary, const std::vector<Separation>& separations,
+double smallest_feasible_deviation(Submap_boundary_2<K>& boundary, const std::vector<Embedding_constraint>& constraints,
+                                   double disjunctive_seconds,
                                    const std::vector<std::array<double, 2>>& estimate, Interval_assignment_report& report)
 {
   std::vector<double> candidates{0.0};
@@ -387,7 +507,8 @@ double smallest_feasible_deviation(Submap_boundary_2<K>& boundary, const std::ve
   candidates.push_back(1e3); // last resort, for embedding constraints that need far more than 2g
   std::vector<int> lo, hi;
   const auto feasible = [&](double z) {
-    return bounds_at(boundary, z, lo, hi) && solve_interval_program<MIPTraits>(boundary, lo, hi, separations, estimate, false, report);
+    return bounds_at(boundary, z, lo, hi) &&
+           solve_interval_program<MIPTraits>(boundary, lo, hi, constraints, disjunctive_seconds, estimate, false, report);
   };
   if(!feasible(candidates.back())) return -1;
   return least_feasible(candidates, feasible);
@@ -435,41 +556,73 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
                           std::to_string(where.second));
   }
 
+  // Solve, check the embedding, add constraints for what overlaps, until nothing does: first
+  // with each constraint's nearest separation alone (an LP-tight program), then, if that ends
+  // without an embedding, again with every alternative of every constraint found (binaries).
   const auto estimate = internal::estimate_origins(boundary, parameters.size);
-  std::vector<internal::Separation> separations;
-  for(report.rounds = 1; report.rounds <= parameters.max_embedding_rounds; ++report.rounds) {
-    const double z = internal::smallest_feasible_deviation<MIPTraits>(boundary, separations, estimate, report);
-    std::vector<int> lo, hi;
-    if(z < 0 || !internal::bounds_at(boundary, z, lo, hi) ||
-       !internal::solve_interval_program<MIPTraits>(boundary, lo, hi, separations, estimate, true, report))
-      throw Not_submappable("interval assignment is infeasible: no positive interval counts make opposite sides "
-                            "match" + std::string(separations.empty() ? "" : " without the logical polygon overlapping itself") +
-                            (parameters.fixed_intervals.empty() ? "" : " with the fixed intervals"));
-    const auto ik = internal::logical_coordinates(boundary);
-    const auto overlaps = internal::find_overlaps(boundary, ik, boundary.period);
-    if(overlaps.empty()) {
-      // The separations only look at vertices against edges: check the whole polygon exactly,
-      // so that the fill never meets an overlap the interval stage let through.
-      if(const auto at = internal::embedding_overlap(boundary, ik, boundary.period))
+  std::vector<internal::Embedding_constraint> constraints;
+  const auto embed = [&](bool disjunctive) {
+    const auto start = std::chrono::steady_clock::now();
+    const auto budget = [&] { // seconds left to the disjunctive program (0: the LP-tight one)
+      if(!disjunctive) return 0.0;
+      const double left = internal::max_disjunctive_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if(left <= 0) throw Not_submappable("interval assignment: the disjunctive embedding constraints found no embedding within " +
+                                          internal::shortest_text(internal::max_disjunctive_seconds) + " s");
+      return left;
+    };
+    for(report.rounds = 1; report.rounds <= parameters.max_embedding_rounds; ++report.rounds) {
+      const double z = internal::smallest_feasible_deviation<MIPTraits>(boundary, constraints, budget(), estimate, report);
+      std::vector<int> lo, hi;
+      if(z < 0 || !internal::bounds_at(boundary, z, lo, hi) ||
+         !internal::solve_interval_program<MIPTraits>(boundary, lo, hi, constraints, budget(), estimate, true, report))
+        throw Not_submappable("interval assignment is infeasible: no positive interval counts make opposite sides "
+                              "match" + std::string(constraints.empty() ? "" : " without the logical polygon overlapping itself") +
+                              (parameters.fixed_intervals.empty() ? "" : " with the fixed intervals"));
+      const auto ik = internal::logical_coordinates(boundary);
+      auto found = internal::find_overlaps(boundary, ik, boundary.period);
+      // The separations look at vertices against edges: once none applies, check the whole
+      // polygon exactly, so that the fill never meets an overlap let through here, and part
+      // the edges that touch where it overlaps.
+      std::optional<std::array<int, 2>> at;
+      if(found.empty() && (at = internal::embedding_overlap(boundary, ik, boundary.period))) found = internal::edges_touching_near(boundary, ik, *at);
+      std::size_t added = 0;
+      for(const auto& c : found)
+        if(std::find(constraints.begin(), constraints.end(), c) == constraints.end()) {
+          constraints.push_back(c);
+          ++report.embedding_constraints;
+          ++added;
+        }
+      if(added > 0) continue;
+      if(at)
         throw Not_submappable("interval assignment: the logical polygon overlaps itself near (i,k) = (" +
                               std::to_string((*at)[0]) + ", " + std::to_string((*at)[1]) +
                               "), where no separation of a vertex from an edge applies");
       for(std::size_t e = 0; e < n; ++e) boundary.edges[e].logical_source = ik[e];
-      report.status = "optimal";
+      report.status = disjunctive ? "optimal, embedding constraints chosen by the program" : "optimal";
       for(const auto& edge : boundary.edges) {
         report.max_relative_deviation = std::max(report.max_relative_deviation, std::abs(edge.intervals - edge.goal) / edge.goal);
         report.total_intervals += edge.intervals;
       }
-      return report;
+      return;
     }
-    for(const auto& s : overlaps)
-      if(std::find(separations.begin(), separations.end(), s) == separations.end()) {
-        separations.push_back(s);
-        ++report.embedding_constraints;
-      }
+    throw Not_submappable("interval assignment: the logical polygon still overlaps itself after " +
+                          std::to_string(parameters.max_embedding_rounds) + " rounds of embedding constraints");
+  };
+  try {
+    embed(false);
+  } catch(const Time_limit_reached&) {
+    throw;
+  } catch(const Not_submappable&) {
+    if(constraints.empty()) throw; // no choice of constraint to revisit
+    try {
+      embed(true);
+    } catch(const Time_limit_reached&) {
+      throw;
+    } catch(const Not_submappable& e) {
+      throw Not_submappable(std::string(e.what()) + " (with every choice of embedding constraint open too)");
+    }
   }
-  throw Not_submappable("interval assignment: the logical polygon still overlaps itself after " +
-                        std::to_string(parameters.max_embedding_rounds) + " rounds of embedding constraints");
+  return report;
 }
 
 } // namespace Submap_2

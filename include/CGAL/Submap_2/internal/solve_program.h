@@ -9,7 +9,9 @@
 #include <CGAL/Submap_2/internal/deadline.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <utility>
@@ -32,16 +34,23 @@ struct Has_program_status<T, std::void_t<decltype(std::declval<T&>().set_time_li
 // status, if the solver reports failure); `message` then holds the solver's reason.
 // \throws Time_limit_reached, naming `stage`, when the limit comes first; Not_submappable when
 //         the solver fails otherwise.
+// `cap` bounds this one solve: a program that does not finish within it fails the current
+// attempt (Not_submappable), so that the next corner assignment is tried, rather than using up
+// the run's time.
 template <class MIPTraits>
-bool solve_program(MIPTraits& program, double& seconds, std::string& message, const char* stage)
+bool solve_program(MIPTraits& program, double& seconds, std::string& message, const char* stage,
+                   double cap = std::numeric_limits<double>::infinity())
 {
   check_time(stage);
   const auto start = std::chrono::steady_clock::now();
-  if constexpr(Has_program_status<MIPTraits>::value) program.set_time_limit(seconds_left());
+  if constexpr(Has_program_status<MIPTraits>::value) program.set_time_limit(std::min(cap, seconds_left()));
   const bool ok = program.solve();
   seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if(!ok) message = program.error_message();
   if constexpr(Has_program_status<MIPTraits>::value) {
+    if(program.status() == Program_status::LIMIT_REACHED && !out_of_time())
+      throw Not_submappable(std::string(stage) + ": the MIP solver did not finish within the " +
+                            std::to_string(int(std::ceil(cap * 1000))) + " ms this solve may take");
     if(program.status() == Program_status::LIMIT_REACHED) throw time_limit_error(stage);
     if(program.status() == Program_status::FAILED)
       throw Not_submappable(std::string(stage) + ": the MIP solver failed (" + message + ")");

@@ -1,0 +1,173 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Faces that the first versions refused (issue 9): smooth runs that are no circles, corner
+// assignments whose sides do not close, virtual CORNERs in straight edges, opposite arcs of
+// different length, arcs that meet, and marks on rings given the other way round.
+#include "test_support.h"
+
+#include <CGAL/Submap_2/IO/read_curve_WKT.h>
+
+#include <random>
+
+using namespace submap_test;
+
+namespace {
+
+S2::Submap_result_2<K> mesh_wkt(const std::string& name, double size)
+{
+  S2::Curve_polygon_2<K> face;
+  S2::IO::read_curve_polygon_WKT_file(std::string(SUBMAP_TEST_CORPUS) + "/" + name + ".wkt", face);
+  S2::Submap_parameters p;
+  p.size = size;
+  p.corner_attempts = 1; // the best assignment must mesh
+  return face.has_arcs() ? S2::submap_2(face, p) : S2::submap_2(S2::polygon_with_holes(face), p);
+}
+
+int loop_sum(const Boundary& b, std::size_t l)
+{
+  int sum = 0;
+  for(std::size_t v = b.loop_begin[l]; v < b.loop_begin[l + 1]; ++v) sum += b.vertices[v].type;
+  return sum;
+}
+
+// Points of an ellipse (semi-axes a, b) from angle t0 to t1 (degrees), n pieces, both ends.
+void ellipse_arc(Polygon& p, double a, double b, double t0, double t1, int n)
+{
+  for(int j = 0; j <= n; ++j) {
+    const double t = (t0 + (t1 - t0) * j / n) * CGAL_PI / 180;
+    p.push_back(Point(a * std::cos(t), b * std::sin(t)));
+  }
+}
+
+} // namespace
+
+TEST(Realize, AnEllipseAsAPolylineGetsFourCornersFromItsTurning)
+{
+  const auto r = mesh_wkt("ellipse_96", 0.3);
+  expect_valid_structured_mesh(r);
+  ASSERT_EQ(r.features.size(), 1u);
+  EXPECT_EQ(r.features[0].source, "smooth run template");
+  EXPECT_TRUE(r.features[0].whole_loop);
+  EXPECT_EQ(r.features[0].corners, 4);
+  // The corners where the turning reaches 45, 135, 225 and 315 degrees: one per quadrant.
+  std::set<int> quadrants;
+  for(const auto& v : r.boundary.vertices)
+    if(v.type == 1) quadrants.insert((v.point.x() > 0) * 2 + (v.point.y() > 0));
+  EXPECT_EQ(quadrants.size(), 4u);
+}
+
+TEST(Realize, ParallelSmoothRunsAreTheTwoSidesOfARing)
+{
+  // A C of two ellipse arcs (not circles: no arc template), the ends cut straight: the convex
+  // and the concave run are a ring, so the C is one strip with its four corners at the cuts.
+  Polygon c;
+  ellipse_arc(c, 5, 4, 45, 315, 30);
+  ellipse_arc(c, 4, 3, 315, 45, 30);
+  ASSERT_TRUE(c.is_simple());
+  S2::Submap_parameters p;
+  p.size = 0.4;
+  const auto r = S2::submap_2(c, p);
+  expect_valid_structured_mesh(r);
+  ASSERT_EQ(r.features.size(), 2u);
+  for(const auto& f : r.features) EXPECT_EQ(f.kind, S2::Feature_kind::RING);
+  EXPECT_EQ(r.number_of_sides, 4u);
+  EXPECT_GT(r.quality.min, 0.5);
+}
+
+TEST(Realize, ATriangularHoleGetsAVirtualCornerAndItsSidesClose)
+{
+  // The hole's vertices (about 300 degrees from the face) would sum to -4 with one REVERSAL and
+  // two CORNERs, but then one axis has a single side: no such loop closes. A CORNER in the
+  // middle of an edge (180 degrees, deviation 90) gives it four sides, at beta 90 against 112.6
+  // for the best closing assignment without it and 124 for an O-grid.
+  const auto r = mesh_wkt("plate_triangle_hole", 0.3);
+  expect_valid_structured_mesh(r);
+  EXPECT_EQ(r.boundary.embedding, S2::Map_embedding::LOGICAL_HOLES);
+  EXPECT_NEAR(r.corners.max_deviation_deg, 90, 1e-9);
+  std::size_t virtual_corners = 0;
+  for(const auto& v : r.boundary.vertices)
+    if(v.is_virtual) {
+      EXPECT_EQ(v.type, -1);
+      EXPECT_EQ(v.loop, 1u);
+      ++virtual_corners;
+    }
+  EXPECT_EQ(virtual_corners, 1u); // the others, left SIDE, were removed
+  EXPECT_EQ(loop_sum(r.boundary, 0), 4);
+  EXPECT_EQ(loop_sum(r.boundary, 1), -4);
+  EXPECT_GT(r.quality.min, 0.5);
+}
+
+TEST(Realize, EveryCornerAssignmentCloses)
+{
+  // Random stars and plates with a triangular hole: on every loop, every direction of an edge
+  // has its opposite, so the interval program can close it.
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> angle(0, 2 * CGAL_PI), radius(0.3, 1.0);
+  int checked = 0;
+  for(int trial = 0; trial < 200; ++trial) {
+    std::vector<double> a(5 + trial % 9);
+    for(double& t : a) t = angle(rng);
+    std::sort(a.begin(), a.end());
+    Polygon star;
+    for(double t : a) { const double r = radius(rng); star.push_back(Point(r * std::cos(t), r * std::sin(t))); }
+    if(!star.is_simple()) continue;
+    Boundary b = classified(Polygon_with_holes(star));
+    try {
+      S2::assign_corners<MIP>(b, S2::Submap_parameters());
+    } catch(const S2::Not_submappable&) {
+      continue;
+    }
+    std::vector<int> type;
+    for(const auto& v : b.vertices) type.push_back(v.type);
+    EXPECT_TRUE(S2::internal::closable(S2::internal::loop_directions(b, 0, type), false)) << "trial " << trial;
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(Realize, OppositeArcsOfDifferentLengthMatch)
+{
+  // Two arcs across from each other (sagittas 0.3 and 0.6): each chord of a sampled arc may take
+  // several intervals, their nodes on the circle, so the two sides match.
+  const auto r = mesh_wkt("bone_arcs", 0.2);
+  expect_valid_structured_mesh(r);
+  EXPECT_EQ(r.boundary.circles.size(), 2u);
+  std::size_t on_chords = 0;
+  for(std::size_t l = 0; l < r.mesh.boundary_loops.size(); ++l)
+    for(std::uint32_t n : r.mesh.boundary_loops[l]) {
+      const auto& p = r.mesh.points[n];
+      for(const auto& c : r.boundary.circles)
+        if(std::abs(std::hypot(p.x() - c.cx, p.y() - c.cy) - c.r) <= 1e-9 * c.r) { ++on_chords; break; }
+    }
+  EXPECT_GT(on_chords, 20u);
+  // The shorter arc's chords took more than one interval each, where it had to match the longer.
+  int chords[2] = {0, 0}, intervals[2] = {0, 0};
+  for(std::size_t e = 0; e < r.boundary.edges.size(); ++e)
+    if(const long c = r.boundary.vertices[e].circle; c >= 0) { ++chords[c]; intervals[c] += r.boundary.edges[e].intervals; }
+  EXPECT_GT(std::max(intervals[0] - chords[0], intervals[1] - chords[1]), 0);
+}
+
+TEST(Realize, ArcsThatMeetAreBothArcsAndMarksFollowReversedRings)
+{
+  // A slot hole of two half circles joined by lines, given counterclockwise (validation reverses
+  // it): each mark covers its own half circle, not the rest of the ring.
+  const auto r = mesh_wkt("plate_slot_hole_arcs", 0.3);
+  expect_valid_structured_mesh(r);
+  ASSERT_EQ(r.features.size(), 2u);
+  for(const auto& f : r.features) {
+    EXPECT_EQ(f.kind, S2::Feature_kind::FILLET);
+    EXPECT_NEAR(std::abs(f.turning_deg), 180, 1e-6);
+  }
+  EXPECT_NEAR(r.corners.max_deviation_deg, 0, 1e-9);
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+}
+
+TEST(Realize, ARealCornerAtAnArcsEndKeepsItsClassification)
+{
+  // A wall meets an arched top at about 140 degrees, a corner, not a tangent join: it may be an
+  // END, and the face reaches its type sum of 4.
+  const auto r = mesh_wkt("tomb_arc", 0.2);
+  expect_valid_structured_mesh(r);
+  int ends = 0;
+  for(const auto& v : r.boundary.vertices) ends += v.type == 1;
+  EXPECT_EQ(ends, 4);
+}
