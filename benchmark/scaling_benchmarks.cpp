@@ -246,8 +246,30 @@ void BM_submap_2_annulus(benchmark::State& state)
   state.counters["sj_min"] = r.quality.min;
 }
 
+// submap_2() end to end on a perforated plate: nx x ny round holes (16-gons, radius 0.3, pitch
+// 1, half a pitch of margin) at size 0.12, about 53 quads a hole; counters with the seconds of
+// the stages that grow with the holes.
+void BM_submap_2_perforated_plate(benchmark::State& state)
+{
+  const std::size_t nx = std::size_t(state.range(0)), ny = std::size_t(state.range(1));
+  CGAL::Polygon_with_holes_2<K> plate(rectangle(double(nx), double(ny)));
+  for(std::size_t i = 0; i < nx; ++i)
+    for(std::size_t j = 0; j < ny; ++j) plate.add_hole(ngon(16, i + 0.5, j + 0.5, 0.3, true));
+  S2::Submap_parameters parameters;
+  parameters.size = 0.12;
+  S2::Submap_result_2<K> r;
+  time_or_skip(state, [&] { return r = S2::submap_2<MIP>(plate, parameters); });
+  state.counters["holes"] = double(nx * ny);
+  state.counters["quads"] = double(r.mesh.number_of_quads());
+  state.counters["sj_min"] = r.quality.min;
+  for(const auto& [stage, seconds] : r.seconds)
+    if(stage == "assign_corners" || stage == "assign_intervals" || stage == "untangle") state.counters[stage + "_s"] = seconds;
+}
+
 } // namespace
 
+BENCHMARK(BM_submap_2_perforated_plate)->Args({1, 1})->Args({4, 4})->Args({10, 10})->Args({25, 20})->Args({50, 40})
+  ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_assign_corners_plate_with_holes)->Arg(1)->Arg(8)->Arg(64)->Arg(512)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_submap_2_annulus)->Arg(10)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_assign_corners_ngon)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond);

@@ -186,18 +186,20 @@ mask = os.umask(0)
 os.umask(mask)
 check_that("output mode", stat.S_IMODE(os.stat(off).st_mode) == 0o666 & ~mask, oct(os.stat(off).st_mode))
 
-# A run killed by SIGTERM leaves its targets as they were and no temporary file.
-holes = [ring([(2 + 2.4 * i, 2 + 2.4 * j), (2 + 2.4 * i, 3 + 2.4 * j), (3 + 2.4 * i, 3 + 2.4 * j), (3 + 2.4 * i, 2 + 2.4 * j)])
-         for i in range(40) for j in range(25)]
-HOLES = write("holes1000.wkt", "POLYGON (" + ring([(0, 0), (100, 0), (100, 64), (0, 64)]) + ", " + ", ".join(holes) + ")")
+# A run killed by SIGTERM while it writes (a 4e6-quad square, seconds of output) leaves its
+# targets as they were and no temporary file.
 off, before = existing("killed.off")
-p = subprocess.Popen([BIN, HOLES, "--size", "0.5", "--output", off, "--report", path("killed.json")],
+p = subprocess.Popen([BIN, write("big_square.wkt", "POLYGON ((0 0, 2000 0, 2000 2000, 0 2000, 0 0))"), "--size", "1",
+                      "--no-smooth", "--output", off, "--report", path("killed.json")],
                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-time.sleep(1.0)
+deadline = time.time() + 60
+while not leftovers() and p.poll() is None and time.time() < deadline:
+    time.sleep(0.01)
+writing = bool(leftovers())
 p.send_signal(signal.SIGTERM)
 p.wait(timeout=60)
-check_that("SIGTERM", p.returncode == -signal.SIGTERM and open(off, "rb").read() == b"precious\n"
-           and not os.path.exists(path("killed.json")) and not leftovers(), (p.returncode, leftovers()))
+check_that("SIGTERM while writing", writing and p.returncode == -signal.SIGTERM and open(off, "rb").read() == b"precious\n"
+           and not os.path.exists(path("killed.json")) and not leftovers(), (writing, p.returncode, leftovers()))
 
 # --- Valid input far from the origin meshes as it does at the origin.
 def shifted(points, dx, dy):
@@ -232,7 +234,9 @@ check_that("letter E at 1e15", rc == 0 and not check_far(path("E_far.wkt"), path
 # --- Bounded time: heavy inputs end, meshed or refused naming the stage, within --time-limit.
 limit = 5
 heavy = {
-    "1,000 square holes": HOLES,
+    "1,000 square holes": write("holes1000.wkt", "POLYGON (" + ring([(0, 0), (100, 0), (100, 64), (0, 64)]) + ", " + ", ".join(
+        ring([(2 + 2.4 * i, 2 + 2.4 * j), (2 + 2.4 * i, 3 + 2.4 * j), (3 + 2.4 * i, 3 + 2.4 * j), (3 + 2.4 * i, 2 + 2.4 * j)])
+        for i in range(40) for j in range(25)) + ")"),
     "400 circular holes": write("circles.wkt", "CURVEPOLYGON ((0 0, 82 0, 82 82, 0 82, 0 0), " + ", ".join(
         f"CIRCULARSTRING ({3 + 4 * i + 1} {3 + 4 * j}, {3 + 4 * i - 1} {3 + 4 * j}, {3 + 4 * i + 1} {3 + 4 * j})"
         for i in range(20) for j in range(20)) + ")"),
@@ -244,10 +248,11 @@ heavy = {
 for name, f in heavy.items():
     start = time.time()
     rc, so, se = run(f, "--size", "0.5", "--output", path("heavy.off"), "--time-limit", limit, "--quiet", timeout=120)
+    elapsed = time.time() - start
     ok = rc == 0 and not check(f, path("heavy.off"))["failures"] if rc == 0 else \
         rc == 3 and se.startswith("error: ") and "internal error" not in se
     check_that(name, ok, f"rc={rc} {se[:200]!r}")
-    print(f"  {name}: rc {rc} after {time.time() - start:.1f} s (limit {limit} s): {se.strip()[:120]}")
+    print(f"  {name}: rc {rc} after {elapsed:.1f} s (limit {limit} s): {se.strip()[:120]}")
 # A finely sampled circle forces its spacing on the mesh: meshed, with a warning that says so.
 rc, so, se = run(write("fine_circle.wkt", "POLYGON (" + ring([(1000 * math.cos(2 * math.pi * k / 2000), 1000 * math.sin(2 * math.pi * k / 2000))
                                                               for k in range(2000)]) + ")"), "--size", "50", "--output", path("c.off"), "--quiet")

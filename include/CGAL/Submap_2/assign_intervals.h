@@ -132,9 +132,17 @@ template <class K>
 std::vector<Embedding_constraint> find_overlaps(const Submap_boundary_2<K>& boundary, const std::vector<std::array<int, 2>>& ik,
                                                 int period)
 {
+  // The vertices sorted by each coordinate (i modulo the period), so that each edge visits only
+  // those within its range: O(n log n) plus the vertices in the edges' bands.
+  std::array<std::vector<std::pair<int, std::size_t>>, 2> sorted;
+  for(int axis = 0; axis < 2; ++axis) {
+    for(std::size_t v = 0; v < ik.size(); ++v) sorted[axis].emplace_back(axis == 0 ? cyclic_index(ik[v][0], period) : ik[v][1], v);
+    std::sort(sorted[axis].begin(), sorted[axis].end());
+  }
   std::vector<Embedding_constraint> found;
+  std::vector<std::pair<std::size_t, int>> near; // (v, the copy of v in periods), in that order
   for(std::size_t e = 0; e < boundary.edges.size(); ++e) {
-    check_time("the interval assignment (embedding check)");
+    if(e % 1024 == 0) check_time("the interval assignment (embedding check)");
     const std::size_t t = boundary.next(e);
     const auto dir = boundary.edges[e].direction;
     const auto step = logical_step(dir);
@@ -144,32 +152,35 @@ std::vector<Embedding_constraint> find_overlaps(const Submap_boundary_2<K>& boun
     // Walked from e's source, so that an O-grid loop's last edge is not cut by the period.
     const int end = ik[e][along] + step[along] * boundary.edges[e].intervals;
     const int lo = std::min(ik[e][along], end), hi = std::max(ik[e][along], end);
-    for(std::size_t v = 0; v < boundary.vertices.size(); ++v) {
-      if(v == e || v == t) continue;
-      std::vector<int> shifts{0};
-      if(period > 0 && along == 0) { // every copy of v inside the range
-        shifts.clear();
-        for(int m = floor_div(lo - ik[v][0], period); ik[v][0] + m * period <= hi; ++m) shifts.push_back(m);
-      } else if(period > 0) { // the copy of v nearest to e, across it
-        shifts = {-floor_div(sign * (ik[v][0] - ik[e][0]) + period / 2, period) * sign};
-      }
-      for(int m : shifts) {
-        const int v_along = ik[v][along] + (along == 0 ? m * period : 0);
-        const int v_across = ik[v][across] + (across == 0 ? m * period : 0);
-        // Strictly inside the range, or on an end of e itself: touching it.
-        const bool inside = v_along > lo && v_along < hi;
-        const bool touching = (v_along == lo || v_along == hi) && v_across == ik[e][across];
-        if(!(inside || touching) || sign * (v_across - ik[e][across]) >= 1) continue;
-        if(CGAL::orientation(boundary.vertices[e].point, boundary.vertices[t].point, boundary.vertices[v].point) !=
-             CGAL::LEFT_TURN ||
-           !sees_edge(boundary, v, e))
-          continue;
-        const int periods = across == 0 ? m : 0;
-        const Separation across_e = sign > 0 ? Separation{v, e, across, periods} : Separation{e, v, across, -periods};
-        if(period > 0) { found.push_back(Embedding_constraint{{across_e}, 0}); continue; }
-        const auto [low, high] = edge_ends(boundary, e, along);
-        found.push_back(embedding_constraint({across_e, Separation{low, v, along}, Separation{v, high, along}}, ik));
-      }
+    // Along an O-grid's i every copy of a vertex inside the range counts: the range is cut
+    // into windows of one period each.
+    const bool cyclic = period > 0 && along == 0;
+    near.clear();
+    for(int block = cyclic ? floor_div(lo, period) : 0; block <= (cyclic ? floor_div(hi, period) : 0); ++block) {
+      const int offset = cyclic ? block * period : 0;
+      const int bottom = (cyclic ? std::max(lo, offset) : lo) - offset, top = (cyclic ? std::min(hi, offset + period - 1) : hi) - offset;
+      const auto& by = sorted[along];
+      for(auto it = std::lower_bound(by.begin(), by.end(), std::make_pair(bottom, std::size_t(0))); it != by.end() && it->first <= top; ++it)
+        if(it->second != e && it->second != t) near.emplace_back(it->second, cyclic ? (it->first + offset - ik[it->second][0]) / period : 0);
+    }
+    std::sort(near.begin(), near.end());
+    for(auto [v, m] : near) {
+      if(period > 0 && !cyclic) m = -floor_div(sign * (ik[v][0] - ik[e][0]) + period / 2, period) * sign; // nearest, across e
+      const int v_along = ik[v][along] + (along == 0 ? m * period : 0);
+      const int v_across = ik[v][across] + (across == 0 ? m * period : 0);
+      // Strictly inside the range, or on an end of e itself: touching it.
+      const bool inside = v_along > lo && v_along < hi;
+      const bool touching = (v_along == lo || v_along == hi) && v_across == ik[e][across];
+      if(!(inside || touching) || sign * (v_across - ik[e][across]) >= 1) continue;
+      if(CGAL::orientation(boundary.vertices[e].point, boundary.vertices[t].point, boundary.vertices[v].point) !=
+           CGAL::LEFT_TURN ||
+         !sees_edge(boundary, v, e))
+        continue;
+      const int periods = across == 0 ? m : 0;
+      const Separation across_e = sign > 0 ? Separation{v, e, across, periods} : Separation{e, v, across, -periods};
+      if(period > 0) { found.push_back(Embedding_constraint{{across_e}, 0}); continue; }
+      const auto [low, high] = edge_ends(boundary, e, along);
+      found.push_back(embedding_constraint({across_e, Separation{low, v, along}, Separation{v, high, along}}, ik));
     }
   }
   return found;
@@ -397,24 +408,29 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
   MIPTraits program;
   std::vector<Variable*> x(n);
   auto* objective = program.create_objective(MIPTraits::Linear_objective::MINIMIZE);
+  // weight * |x - target| for an integer x in [lo, hi], as its interpolation between integers:
+  // x = a + up1 + up2 - down with a = floor(target) clamped into [lo, hi]. The row adds unit
+  // columns to rows that are differences of coordinates, so it keeps the matrix totally
+  // unimodular and the right-hand side integral: the LP relaxation's optimum is integral.
+  const auto deviation = [&](Variable* x, double lo, double hi, double target, double weight) {
+    const double a = std::min(hi, std::max(lo, std::floor(target)));
+    auto* split = program.create_constraint(a, a);
+    split->add_coefficient(x, 1.0);
+    Variable* up1 = program.create_variable(Variable::CONTINUOUS, 0, std::min(1.0, hi - a));
+    Variable* up2 = program.create_variable(Variable::CONTINUOUS, 0, std::max(0.0, hi - a - 1));
+    Variable* down = program.create_variable(Variable::CONTINUOUS, 0, a - lo);
+    split->add_coefficient(up1, -1.0);
+    split->add_coefficient(up2, -1.0);
+    split->add_coefficient(down, 1.0);
+    objective->add_coefficient(up1, weight * (std::abs(a + 1 - target) - std::abs(a - target)));
+    objective->add_coefficient(up2, weight);
+    objective->add_coefficient(down, weight);
+  };
   for(std::size_t e = 0; e < n; ++e) {
     x[e] = program.create_variable(Variable::INTEGER, lo[e], hi[e], "n" + std::to_string(e));
     const auto& edge = boundary.edges[e];
     if(!minimise || edge.user_fixed || lo[e] == hi[e]) continue;
-    // n = a + up1 + up2 - down, with a = floor(g) clamped into [lo, hi]
-    const int a = std::min(hi[e], std::max(lo[e], static_cast<int>(std::floor(edge.goal))));
-    const double g = edge.goal, step = relative_deviation(a + 1, g) - relative_deviation(a, g);
-    auto* split = program.create_constraint(a, a);
-    split->add_coefficient(x[e], 1.0);
-    Variable* up1 = program.create_variable(Variable::CONTINUOUS, 0, std::min(1, hi[e] - a));
-    Variable* up2 = program.create_variable(Variable::CONTINUOUS, 0, std::max(0, hi[e] - a - 1));
-    Variable* down = program.create_variable(Variable::CONTINUOUS, 0, a - lo[e]);
-    split->add_coefficient(up1, -1.0);
-    split->add_coefficient(up2, -1.0);
-    split->add_coefficient(down, 1.0);
-    objective->add_coefficient(up1, step);
-    objective->add_coefficient(up2, 1.0 / g);
-    objective->add_coefficient(down, 1.0 / g);
+    deviation(x[e], lo[e], hi[e], edge.goal, 1.0 / edge.goal);
   }
   // An O-grid's outer loop goes once round the period P in +i, its hole once in -i.
   const bool o_grid = boundary.embedding == Map_embedding::O_GRID;
@@ -431,21 +447,23 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
   for(std::size_t e = 0; e < n; ++e) extent += hi[e];
   // The placement of each hole: integer origins, pulled (weakly) toward the least-squares
   // estimate from the geometry so that the mesh is not sheared.
+  const double placement_weight = 1e-3;
   std::vector<std::array<Variable*, 2>> origin(boundary.number_of_loops(), {{nullptr, nullptr}});
   for(std::size_t l = 1; l < boundary.number_of_loops(); ++l)
     for(int axis = 0; axis < 2; ++axis) {
       origin[l][axis] = program.create_variable(Variable::INTEGER, -extent, extent,
                                                 "origin" + std::to_string(l) + "_" + std::to_string(axis));
       if(!minimise) continue;
+      if(!(o_grid && axis == 0)) { deviation(origin[l][axis], -extent, extent, estimate[l][axis], placement_weight); continue; }
+      // The estimate is a fraction of the period: gap >= |origin - estimate * P|.
       Variable* gap = program.create_variable(Variable::CONTINUOUS, 0, Variable::infinity());
-      const bool of_period = o_grid && axis == 0; // the estimate is a fraction of the period
-      for(double sign : {1.0, -1.0}) { // gap >= |origin - estimate|
-        auto* row = program.create_constraint(of_period ? 0.0 : -sign * estimate[l][axis], Variable::infinity());
+      for(double sign : {1.0, -1.0}) {
+        auto* row = program.create_constraint(0.0, Variable::infinity());
         row->add_coefficient(gap, 1.0);
         row->add_coefficient(origin[l][axis], -sign);
-        if(of_period) row->add_coefficient(period, sign * estimate[l][axis]);
+        row->add_coefficient(period, sign * estimate[l][axis]);
       }
-      objective->add_coefficient(gap, 1e-3);
+      objective->add_coefficient(gap, placement_weight);
     }
   // coordinate(a) - coordinate(b) (+ periods P) >= 1: origins plus the steps from the start of
   // each loop; in the disjunctive program relaxed by `extent` unless its binary `on` is 1.

@@ -40,7 +40,8 @@ namespace internal {
 // the square corner. It is minimised over the interior nodes (the boundary is fixed) by Newton's
 // method, each corner's 4x4 Hessian projected onto the positive semi-definite matrices and the
 // sparse system solved by Eigen's Cholesky factorisation, with eps lowered by the paper's rule
-// from the worst D, until no corner is inverted and the energy has settled.
+// from the worst D, until no corner is inverted and the energy has settled. Only the nodes
+// marked free move; the energy is over the quads that have one.
 template <class K>
 class Foldover_free_untangler
 {
@@ -52,19 +53,21 @@ public:
   static constexpr int max_epsilon_steps = 100;
   static constexpr int max_newton_steps = 5; // per eps: the next eps starts from there anyway
 
-  explicit Foldover_free_untangler(Grid_stencil<K>& g) : m_g(g), m_unknown(g.x.size(), -1)
+  Foldover_free_untangler(Grid_stencil<K>& g, const std::vector<std::uint8_t>& free) : m_g(g), m_unknown(g.x.size(), -1)
   {
     const auto& mesh = g.mesh;
     for(std::size_t v = 0; v < m_unknown.size(); ++v)
-      if(g.movable[v]) m_unknown[v] = m_unknowns++;
+      if(free[v]) m_unknown[v] = m_unknowns++;
+    for(std::uint32_t q = 0; q < mesh.number_of_quads(); ++q)
+      if(std::any_of(mesh.quads[q].begin(), mesh.quads[q].end(), [&](std::uint32_t v) { return free[v] != 0; })) m_quads.push_back(q);
     // The size: the mean quad's side, from the area.
     double area = 0;
-    for(std::uint32_t q = 0; q < mesh.number_of_quads(); ++q) {
+    for(std::uint32_t q : m_quads) {
       std::array<double, 4> x, y;
       for(int c = 0; c < 4; ++c) { x[c] = g.x[mesh.quads[q][c]]; y[c] = g.y[mesh.quads[q][c]]; }
       area += 0.5 * twice_area(x, y);
     }
-    m_h = std::sqrt(std::abs(area) / std::max<std::size_t>(1, mesh.number_of_quads()));
+    m_h = std::sqrt(std::abs(area) / std::max<std::size_t>(1, m_quads.size()));
   }
 
   // Untangles the stencil's coordinates in place; returns true if no corner is inverted.
@@ -113,7 +116,7 @@ private:
   {
     double worst = 1e300;
     std::array<std::uint32_t, 3> nodes;
-    for(std::uint32_t q = 0; q < m_g.mesh.number_of_quads(); ++q)
+    for(std::uint32_t q : m_quads)
       for(int c = 0; c < 4; ++c) worst = std::min(worst, det(corner(q, c, nodes)));
     return worst;
   }
@@ -122,7 +125,7 @@ private:
   {
     double total = 0;
     std::array<std::uint32_t, 3> nodes;
-    for(std::uint32_t q = 0; q < m_g.mesh.number_of_quads(); ++q)
+    for(std::uint32_t q : m_quads)
       for(int c = 0; c < 4; ++c) {
         const Vector4 u = corner(q, c, nodes);
         const double D = det(u);
@@ -148,10 +151,10 @@ private:
       if(out_of_time()) { report.stopped_by_time_limit = true; return; }
       Eigen::VectorXd gradient = Eigen::VectorXd::Zero(n);
       std::vector<Eigen::Triplet<double>> entries;
-      entries.reserve(m_g.mesh.number_of_quads() * 4 * 36);
+      entries.reserve(m_quads.size() * 4 * 36);
       double total = 0;
       std::array<std::uint32_t, 3> nodes;
-      for(std::uint32_t q = 0; q < m_g.mesh.number_of_quads(); ++q)
+      for(std::uint32_t q : m_quads)
         for(int c = 0; c < 4; ++c) {
           const Vector4 u = corner(q, c, nodes);
           Vector4 g;
@@ -221,6 +224,7 @@ private:
   Grid_stencil<K>& m_g;
   std::vector<long> m_unknown; // index of a node's unknowns, or -1 for a fixed node
   long m_unknowns = 0;
+  std::vector<std::uint32_t> m_quads; // those with a free node
   double m_h = 0;
 };
 
@@ -232,14 +236,42 @@ std::size_t count_inverted(const Grid_stencil<K>& g)
   return n;
 }
 
+// The untangler's first region: the interior nodes this many rings of quads from an inverted one.
+constexpr std::size_t first_untangling_rings = 4;
+
+// The interior nodes within `rings` rings of quads of an inverted quad (ring 1: their own nodes).
+template <class K>
+std::vector<std::uint8_t> nodes_near_inverted(const Grid_stencil<K>& g, std::size_t rings)
+{
+  std::vector<std::uint8_t> free(g.x.size(), 0), reached(g.mesh.number_of_quads(), 0);
+  std::vector<std::uint32_t> layer;
+  for(std::uint32_t q = 0; q < g.mesh.number_of_quads(); ++q)
+    if(g.quad_quality(q) <= 0) { layer.push_back(q); reached[q] = 1; }
+  for(std::size_t r = 0; r < rings && !layer.empty(); ++r) {
+    std::vector<std::uint32_t> next;
+    for(std::uint32_t q : layer)
+      for(std::uint32_t v : g.mesh.quads[q]) {
+        if(!g.movable[v] || free[v]) continue;
+        free[v] = 1;
+        for(std::uint32_t n : g.quads_of[v])
+          if(!reached[n]) { reached[n] = 1; next.push_back(n); }
+      }
+    layer.swap(next);
+  }
+  return free;
+}
+
 } // namespace internal
 
 /// \ingroup PkgSubmap2Stages
 /// Makes a folded fill valid where a valid placement of its interior nodes exists: the
 /// foldover-free untangler of Garanzha et al. (2021) on the quads' corner triangles
 /// (`internal::Foldover_free_untangler`), boundary nodes fixed, then the pattern search of
-/// `smooth_mesh()` around any quad still inverted. Does nothing to a mesh without inverted
-/// quads, so a valid fill costs one pass over its quads. The mesh may remain folded (no valid
+/// `smooth_mesh()` around any quad still inverted. The untangler moves the interior nodes
+/// within a few rings of the inverted quads first, and widens the region (by 4x rings) while
+/// some remain, up to the whole mesh: a fold is usually local, and a Newton step costs as
+/// much as the region is large. Does nothing to a mesh without inverted quads, so a valid
+/// fill costs one pass over its quads. The mesh may remain folded (no valid
 /// placement with this topology, or the time limit); the self-check then refuses it. Inside
 /// `submap_2()`, it stops when the run's time limit is reached.
 template <class K>
@@ -254,8 +286,13 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh)
   report.inverted_after = report.inverted_before;
   if(report.inverted_before == 0) return report;
   internal::Grid_stencil<K> g(mesh);
-  internal::Foldover_free_untangler<K>(g).run(report);
-  std::size_t inverted = internal::count_inverted(g);
+  std::size_t inverted = report.inverted_before;
+  for(std::size_t rings = internal::first_untangling_rings; inverted > 0 && !report.stopped_by_time_limit; rings *= 4) {
+    const auto free = internal::nodes_near_inverted(g, rings);
+    internal::Foldover_free_untangler<K>(g, free).run(report);
+    inverted = internal::count_inverted(g);
+    if(std::count(free.begin(), free.end(), 1) == std::count(g.movable.begin(), g.movable.end(), 1)) break; // the whole mesh
+  }
   for(int pass = 0; inverted > 0 && pass < 10 && !report.stopped_by_time_limit; ++pass) {
     bool moved = false;
     for(std::uint32_t q = 0; q < mesh.number_of_quads(); ++q) {
