@@ -93,6 +93,28 @@ TEST(FillInterior, SmoothingNeverInvertsAndUntanglingRepairsFolds)
   }
 }
 
+TEST(FillInterior, UntanglingEndsWhereNoInteriorNodeCanHelp)
+{
+  // A 4 x 4 square with a strip one quad wide: the strip's quads have boundary nodes only.
+  // Folding its last quad by moving a boundary node leaves the untangler nothing to move
+  // there; it must end, leave the fold, and not touch the square's interior nodes, which no
+  // ring round the fold reaches.
+  Polygon_with_holes p;
+  S2::IO::read_polygon_WKT_text("POLYGON ((0 0, 8 0, 8 1, 4 1, 4 4, 0 4, 0 0))", p);
+  auto r = mesh(p, 1, false);
+  ASSERT_EQ(r.mesh.number_of_quads(), 20u);
+  std::size_t corner = r.mesh.number_of_nodes();
+  for(std::size_t v = 0; v < r.mesh.number_of_nodes(); ++v)
+    if(r.mesh.points[v] == Point(8, 1)) corner = v;
+  ASSERT_LT(corner, r.mesh.number_of_nodes());
+  r.mesh.points[corner] = Point(6.5, -0.5);
+  const auto before = r.mesh.points;
+  const auto u = S2::untangle_mesh(r.mesh);
+  EXPECT_EQ(u.inverted_before, 1u);
+  EXPECT_EQ(u.inverted_after, 1u);
+  EXPECT_EQ(r.mesh.points, before);
+}
+
 TEST(FillInterior, CornerAssignmentThatDoesNotMeshGivesWayToTheNextBest)
 {
   // A V with serifs whose best corner assignment has no embedding of its intervals (the

@@ -287,11 +287,11 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh)
   if(report.inverted_before == 0) return report;
   internal::Grid_stencil<K> g(mesh);
   std::size_t inverted = report.inverted_before;
-  for(std::size_t rings = internal::first_untangling_rings; inverted > 0 && !report.stopped_by_time_limit; rings *= 4) {
-    const auto free = internal::nodes_near_inverted(g, rings);
-    internal::Foldover_free_untangler<K>(g, free).run(report);
+  for(std::size_t rings = internal::first_untangling_rings;; rings *= 4) {
+    const bool last = rings >= mesh.number_of_quads(); // then the rings reach every quad they can
+    internal::Foldover_free_untangler<K>(g, internal::nodes_near_inverted(g, rings)).run(report);
     inverted = internal::count_inverted(g);
-    if(std::count(free.begin(), free.end(), 1) == std::count(g.movable.begin(), g.movable.end(), 1)) break; // the whole mesh
+    if(inverted == 0 || last || report.stopped_by_time_limit) break;
   }
   for(int pass = 0; inverted > 0 && pass < 10 && !report.stopped_by_time_limit; ++pass) {
     bool moved = false;
