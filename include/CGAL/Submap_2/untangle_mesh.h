@@ -22,7 +22,7 @@ namespace Submap_2 {
 struct Untangling_report
 {
   std::size_t inverted_before = 0, inverted_after = 0;
-  int epsilon_steps = 0;   ///< rounds of the regularisation (the outer loop)
+  int epsilon_steps = 0;   ///< rounds of the regularisation (the outer loop), over every region
   int newton_steps = 0;    ///< Newton steps in all
   double min_corner_jacobian = 0; ///< the worst corner of any quad at the end, over the size squared
   bool stopped_by_time_limit = false; ///< the run's time limit ended it early
@@ -60,14 +60,15 @@ public:
       if(free[v]) m_unknown[v] = m_unknowns++;
     for(std::uint32_t q = 0; q < mesh.number_of_quads(); ++q)
       if(std::any_of(mesh.quads[q].begin(), mesh.quads[q].end(), [&](std::uint32_t v) { return free[v] != 0; })) m_quads.push_back(q);
-    // The size: the mean quad's side, from the area.
+    // The size: the mean quad's side, from the area of the whole mesh (which folds do not
+    // change; a small folded region's signed area can be near 0).
     double area = 0;
-    for(std::uint32_t q : m_quads) {
+    for(std::uint32_t q = 0; q < mesh.number_of_quads(); ++q) {
       std::array<double, 4> x, y;
       for(int c = 0; c < 4; ++c) { x[c] = g.x[mesh.quads[q][c]]; y[c] = g.y[mesh.quads[q][c]]; }
       area += 0.5 * twice_area(x, y);
     }
-    m_h = std::sqrt(std::abs(area) / std::max<std::size_t>(1, m_quads.size()));
+    m_h = std::sqrt(std::abs(area) / std::max<std::size_t>(1, mesh.number_of_quads()));
   }
 
   // Untangles the stencil's coordinates in place; returns true if no corner is inverted.
@@ -76,7 +77,7 @@ public:
     if(m_unknowns == 0 || !(m_h > 0)) return false;
     double eps = 1;
     double detmin = min_det();
-    for(; report.epsilon_steps < max_epsilon_steps; ++report.epsilon_steps) {
+    for(int round = 0; round < max_epsilon_steps; ++round, ++report.epsilon_steps) {
       if(out_of_time()) { report.stopped_by_time_limit = true; break; }
       const double before = energy(eps);
       minimise(eps, report);
