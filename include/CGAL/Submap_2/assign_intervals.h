@@ -58,8 +58,11 @@ std::pair<std::size_t, std::size_t> edge_ends(const Submap_boundary_2<K>& b, std
 // An overlap to remove, as separations of which one must hold: a vertex inside an edge's range
 // may leave it across the edge, or beyond either end, as it need not stay in the range it was
 // found in (a V's serifs, a glyph's counters); two edges that touch come apart along i or k.
-// `chosen` is the one the solution at hand was nearest to meeting (ties: the first), which
-// is all the LP-tight program sees; the disjunctive program sees every alternative.
+// `chosen` is all the LP-tight program sees, the disjunctive program sees every alternative:
+// for a vertex, across the edge; for two edges, the separation the solution at hand was
+// nearest to meeting (ties: the first). Choosing the nearest for vertices too made 36 of the
+// 490 real outlines infeasible that mesh with "across" (a vertex just past an edge's end is
+// pushed further along, and the glyph's other sides cannot follow).
 struct Embedding_constraint
 {
   std::vector<Separation> alternatives;
@@ -180,7 +183,7 @@ std::vector<Embedding_constraint> find_overlaps(const Submap_boundary_2<K>& boun
       const Separation across_e = sign > 0 ? Separation{v, e, across, periods} : Separation{e, v, across, -periods};
       if(period > 0) { found.push_back(Embedding_constraint{{across_e}, 0}); continue; }
       const auto [low, high] = edge_ends(boundary, e, along);
-      found.push_back(embedding_constraint({across_e, Separation{low, v, along}, Separation{v, high, along}}, ik));
+      found.push_back(Embedding_constraint{{across_e, Separation{low, v, along}, Separation{v, high, along}}, 0});
     }
   }
   return found;
