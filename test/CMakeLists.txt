@@ -33,6 +33,9 @@ add_test(NAME translated_corpus
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_translated_corpus.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 add_test(NAME public_corpus
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/check_corpus.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+# Real outlines (glyphs of FreeFont, faces of Gmsh's examples), judged the same way.
+add_test(NAME real_outlines
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/check_corpus.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/real)
 
 # cmake --install, then a separate project that does find_package(Submap_2).
 add_test(NAME install_and_find_package
