@@ -71,13 +71,14 @@ public:
     m_h = std::sqrt(std::abs(area) / std::max<std::size_t>(1, mesh.number_of_quads()));
   }
 
-  // Untangles the stencil's coordinates in place; returns true if no corner is inverted.
-  bool run(Untangling_report& report)
+  // Untangles the stencil's coordinates in place, in at most `rounds` rounds of eps; returns
+  // true if no corner is inverted.
+  bool run(Untangling_report& report, int rounds = max_epsilon_steps)
   {
     if(m_unknowns == 0 || !(m_h > 0)) return false;
     double eps = 1;
     double detmin = min_det();
-    for(int round = 0; round < max_epsilon_steps; ++round, ++report.epsilon_steps) {
+    for(int round = 0; round < rounds; ++round, ++report.epsilon_steps) {
       if(out_of_time()) { report.stopped_by_time_limit = true; break; }
       const double before = energy(eps);
       minimise(eps, report);
@@ -237,8 +238,11 @@ std::size_t count_inverted(const Grid_stencil<K>& g)
   return n;
 }
 
-// The untangler's first region: the interior nodes this many rings of quads from an inverted one.
+// The untangler's first region: the interior nodes this many rings of quads from an inverted
+// one, with this many rounds of eps (the folds of the corpus and the real outlines that it
+// repairs take at most 8; one it cannot repair then costs a quarter of the whole-mesh run more).
 constexpr std::size_t first_untangling_rings = 4;
+constexpr int local_untangling_rounds = 25;
 
 // The interior nodes within `rings` rings of quads of an inverted quad (ring 1: their own nodes).
 template <class K>
@@ -269,9 +273,9 @@ std::vector<std::uint8_t> nodes_near_inverted(const Grid_stencil<K>& g, std::siz
 /// foldover-free untangler of Garanzha et al. (2021) on the quads' corner triangles
 /// (`internal::Foldover_free_untangler`), boundary nodes fixed, then the pattern search of
 /// `smooth_mesh()` around any quad still inverted. The untangler moves the interior nodes
-/// within a few rings of the inverted quads first, and widens the region (by 4x rings) while
-/// some remain, up to the whole mesh: a fold is usually local, and a Newton step costs as
-/// much as the region is large. Does nothing to a mesh without inverted quads, so a valid
+/// within a few rings of the inverted quads first, then, if some remain, every interior node
+/// connected to them: a fold is usually local, and a Newton step costs as much as the region
+/// is large. Does nothing to a mesh without inverted quads, so a valid
 /// fill costs one pass over its quads. The mesh may remain folded (no valid
 /// placement with this topology, or the time limit); the self-check then refuses it. Inside
 /// `submap_2()`, it stops when the run's time limit is reached.
@@ -288,11 +292,12 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh)
   if(report.inverted_before == 0) return report;
   internal::Grid_stencil<K> g(mesh);
   std::size_t inverted = report.inverted_before;
-  for(std::size_t rings = internal::first_untangling_rings;; rings *= 4) {
-    const bool last = rings >= mesh.number_of_quads(); // then the rings reach every quad they can
-    internal::Foldover_free_untangler<K>(g, internal::nodes_near_inverted(g, rings)).run(report);
+  for(std::size_t rings : {internal::first_untangling_rings, mesh.number_of_quads()}) { // the second reaches all it can
+    const bool local = rings == internal::first_untangling_rings;
+    internal::Foldover_free_untangler<K>(g, internal::nodes_near_inverted(g, rings))
+      .run(report, local ? internal::local_untangling_rounds : internal::Foldover_free_untangler<K>::max_epsilon_steps);
     inverted = internal::count_inverted(g);
-    if(inverted == 0 || last || report.stopped_by_time_limit) break;
+    if(inverted == 0 || report.stopped_by_time_limit) break;
   }
   for(int pass = 0; inverted > 0 && pass < 10 && !report.stopped_by_time_limit; ++pass) {
     bool moved = false;
