@@ -239,8 +239,8 @@ std::size_t count_inverted(const Grid_stencil<K>& g)
 }
 
 // The untangler's first region: the interior nodes this many rings of quads from an inverted
-// one, with this many rounds of eps (the folds of the corpus and the real outlines that it
-// repairs take at most 8; one it cannot repair then costs a quarter of the whole-mesh run more).
+// one, with this many rounds of eps (the 102 scattered folds of a 500-hole plate take 8; a fold
+// the region cannot repair then costs a quarter of a whole-mesh run more).
 constexpr std::size_t first_untangling_rings = 4;
 constexpr int local_untangling_rounds = 25;
 
