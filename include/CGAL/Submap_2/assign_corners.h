@@ -16,6 +16,8 @@
 #include <queue>
 #include <sstream>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -85,6 +87,16 @@ inline const char* classifier_name(Corner_classifier c)
 // candidate deviation at which sum(lo) <= target <= sum(hi). Searching it directly is exact
 // and O(N log N); as a MIP (Eq. 19's min beta) its LP relaxation is 0 on symmetric faces and
 // GLPK's branch and bound ran past 60 s on a 32-gon disk (doc/pipeline.md).
+// The types vertex i may take within beta, as the interval [first, second] (the deviation is
+// convex in the type); empty (first > second) if none.
+inline std::pair<int, int> types_within_beta(double theta, int lo, int hi, double beta)
+{
+  std::pair<int, int> range{hi + 1, lo - 1};
+  for(int a = lo; a <= hi; ++a)
+    if(within_beta(angle_deviation_deg(theta, a), beta)) { range.first = std::min(range.first, a); range.second = std::max(range.second, a); }
+  return range;
+}
+
 inline double smallest_feasible_beta(const std::vector<double>& theta, const std::vector<int>& lo,
                                      const std::vector<int>& hi, const std::vector<std::size_t>& loop,
                                      const std::vector<int>& target)
@@ -97,9 +109,7 @@ inline double smallest_feasible_beta(const std::vector<double>& theta, const std
   const auto feasible = [&](double beta) { // per loop, since each loop has its own sum
     std::vector<long> sum_lo(target.size(), 0), sum_hi(target.size(), 0);
     for(std::size_t i = 0; i < theta.size(); ++i) {
-      int l = hi[i] + 1, h = lo[i] - 1;
-      for(int a = lo[i]; a <= hi[i]; ++a)
-        if(within_beta(angle_deviation_deg(theta[i], a), beta)) { l = std::min(l, a); h = std::max(h, a); }
+      const auto [l, h] = types_within_beta(theta[i], lo[i], hi[i], beta);
       if(l > h) return false;
       sum_lo[loop[i]] += l; sum_hi[loop[i]] += h;
     }
@@ -125,9 +135,7 @@ bool allocate_types(Submap_boundary_2<K>& boundary, const std::vector<double>& t
   const std::size_t n = boundary.vertices.size();
   std::vector<int> type(n), top(n), bottom(n);
   for(std::size_t i = 0; i < n; ++i) {
-    bottom[i] = hi[i] + 1; top[i] = lo[i] - 1;
-    for(int a = lo[i]; a <= hi[i]; ++a)
-      if(within_beta(angle_deviation_deg(theta[i], a), beta)) { bottom[i] = std::min(bottom[i], a); top[i] = std::max(top[i], a); }
+    std::tie(bottom[i], top[i]) = types_within_beta(theta[i], lo[i], hi[i], beta);
     if(bottom[i] > top[i]) return false;
     type[i] = bottom[i];
     for(int a = bottom[i] + 1; a <= top[i]; ++a)

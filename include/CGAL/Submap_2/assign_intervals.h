@@ -578,7 +578,7 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
   }
 
   // Solve, check the embedding, add constraints for what overlaps, until nothing does: first
-  // with each constraint's nearest separation alone (an LP-tight program), then, if that ends
+  // with each constraint's chosen separation alone (an LP-tight program), then, if that ends
   // without an embedding, again with every alternative of every constraint found (binaries).
   const auto estimate = internal::estimate_origins(boundary, parameters.size);
   std::vector<internal::Embedding_constraint> constraints;

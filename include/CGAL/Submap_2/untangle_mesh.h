@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -292,10 +293,11 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh)
   if(report.inverted_before == 0) return report;
   internal::Grid_stencil<K> g(mesh);
   std::size_t inverted = report.inverted_before;
-  for(std::size_t rings : {internal::first_untangling_rings, mesh.number_of_quads()}) { // the second reaches all it can
-    const bool local = rings == internal::first_untangling_rings;
-    internal::Foldover_free_untangler<K>(g, internal::nodes_near_inverted(g, rings))
-      .run(report, local ? internal::local_untangling_rounds : internal::Foldover_free_untangler<K>::max_epsilon_steps);
+  // (rings, rounds of eps): the rings round the folds, then all the rings reach
+  const std::pair<std::size_t, int> regions[] = {{internal::first_untangling_rings, internal::local_untangling_rounds},
+                                                 {mesh.number_of_quads(), internal::Foldover_free_untangler<K>::max_epsilon_steps}};
+  for(const auto& [rings, rounds] : regions) {
+    internal::Foldover_free_untangler<K>(g, internal::nodes_near_inverted(g, rings)).run(report, rounds);
     inverted = internal::count_inverted(g);
     if(inverted == 0 || report.stopped_by_time_limit) break;
   }
