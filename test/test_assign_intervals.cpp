@@ -153,3 +153,42 @@ TEST(DiscretizeBoundary, NodesByArcLengthWithEveryVertex)
   }
   EXPECT_EQ(vertices, 6);
 }
+
+TEST(AssignIntervals, WhatFacesAcrossTheExteriorStaysOutside)
+{
+  // A U whose right prong has a vertex at mid-height on its inner wall. Put on the logical line
+  // of the left prong's inner wall, that vertex sees the wall across the slot: the exterior
+  // separation keeps it at least one interval outside; the face-side one does not apply.
+  const Polygon p = polygon({{0, 0}, {3, 0}, {3, 2}, {2, 2}, {2, 1.5}, {2, 1}, {1, 1}, {1, 2}, {0, 2}});
+  Boundary b = parameterized(Polygon_with_holes(p));
+  const auto at = [&](double x, double y) {
+    for(std::size_t v = 0; v < b.vertices.size(); ++v)
+      if(b.vertices[v].point == Point(x, y)) return v;
+    ADD_FAILURE() << "no vertex at " << x << ", " << y;
+    return std::size_t(0);
+  };
+  const std::size_t middle = at(2, 1.5), wall = at(1, 1); // the wall: the edge from (1, 1) to (1, 2)
+  for(std::size_t e = 0; e < b.edges.size(); ++e)
+    b.edges[e].intervals = int(std::lround(2 * std::sqrt(CGAL::squared_distance(b.vertices[e].point, b.vertices[b.next(e)].point))));
+  b.loop_origin = {{{0, 0}}};
+  auto ik = S2::internal::logical_coordinates(b); // the drawing, two intervals a unit
+  const int across = S2::logical_step(b.edges[wall].direction)[0] != 0 ? 1 : 0;
+  const auto holds = [&](const S2::internal::Separation& s) { return ik[s.a][s.axis] - ik[s.b][s.axis] >= 1; };
+  const auto separation = [&](const std::vector<S2::internal::Embedding_constraint>& found) {
+    for(const auto& c : found) {
+      const auto& s = c.alternatives.front();
+      if(s.axis == across && ((s.a == middle && s.b == wall) || (s.a == wall && s.b == middle))) return std::optional(s);
+    }
+    return std::optional<S2::internal::Separation>();
+  };
+  EXPECT_FALSE(separation(S2::internal::find_overlaps(b, ik, 0, S2::internal::Edge_side::EXTERIOR)));
+  const auto drawn = ik;
+  for(std::size_t v : {at(2, 2), middle, at(2, 1)}) ik[v][across] = ik[wall][across]; // the slot closed
+  const auto found = separation(S2::internal::find_overlaps(b, ik, 0, S2::internal::Edge_side::EXTERIOR));
+  ASSERT_TRUE(found);
+  EXPECT_FALSE(holds(*found));
+  ik = drawn;
+  EXPECT_TRUE(holds(*found)); // the drawing meets it
+  ik[middle][across] = ik[wall][across];
+  EXPECT_FALSE(separation(S2::internal::find_overlaps(b, ik, 0)));
+}

@@ -125,16 +125,25 @@ bool sees_edge(const Submap_boundary_2<K>& b, std::size_t v, std::size_t e)
   return true;
 }
 
+// Which side of an edge `find_overlaps()` keeps a vertex on.
+enum class Edge_side { FACE, EXTERIOR };
+
 // The logical polygon must not overlap itself where the physical one does not. For every edge
 // e and vertex v (of any loop, not an end of e) strictly inside e's logical range or on one of
 // its ends (touching: sides of unit-interval chords have no vertex strictly inside any edge),
 // physically on the face side of e and in sight of it (`sees_edge()`), v must be at least one
 // interval into the face from e. In an O-grid (period P > 0) i is taken modulo P: against an i
 // edge every copy of v counts, against a k edge the nearest. Returns the violated separations.
+// With `Edge_side::EXTERIOR`, the same for a vertex that sees e across the exterior (a serif
+// facing another across a gap, the far wall of a hole): it stays at least one interval outside;
+// not in an O-grid.
 template <class K>
 std::vector<Embedding_constraint> find_overlaps(const Submap_boundary_2<K>& boundary, const std::vector<std::array<int, 2>>& ik,
-                                                int period)
+                                                int period, Edge_side side = Edge_side::FACE)
 {
+  if(side == Edge_side::EXTERIOR && period > 0) return {};
+  const int outward = side == Edge_side::FACE ? 1 : -1;
+  const CGAL::Orientation seen_from = side == Edge_side::FACE ? CGAL::LEFT_TURN : CGAL::RIGHT_TURN;
   // The vertices sorted by each coordinate (i modulo the period), so that each edge visits only
   // those within its range: O(n log n) plus the vertices in the edges' bands.
   std::array<std::vector<std::pair<int, std::size_t>>, 2> sorted;
@@ -174,13 +183,12 @@ std::vector<Embedding_constraint> find_overlaps(const Submap_boundary_2<K>& boun
       // Strictly inside the range, or on an end of e itself: touching it.
       const bool inside = v_along > lo && v_along < hi;
       const bool touching = (v_along == lo || v_along == hi) && v_across == ik[e][across];
-      if(!(inside || touching) || sign * (v_across - ik[e][across]) >= 1) continue;
-      if(CGAL::orientation(boundary.vertices[e].point, boundary.vertices[t].point, boundary.vertices[v].point) !=
-           CGAL::LEFT_TURN ||
+      if(!(inside || touching) || outward * sign * (v_across - ik[e][across]) >= 1) continue;
+      if(CGAL::orientation(boundary.vertices[e].point, boundary.vertices[t].point, boundary.vertices[v].point) != seen_from ||
          !sees_edge(boundary, v, e))
         continue;
       const int periods = across == 0 ? m : 0;
-      const Separation across_e = sign > 0 ? Separation{v, e, across, periods} : Separation{e, v, across, -periods};
+      const Separation across_e = outward * sign > 0 ? Separation{v, e, across, periods} : Separation{e, v, across, -periods};
       if(period > 0) { found.push_back(Embedding_constraint{{across_e}, 0}); continue; }
       const auto [low, high] = edge_ends(boundary, e, along);
       found.push_back(Embedding_constraint{{across_e, Separation{low, v, along}, Separation{v, high, along}}, 0});
@@ -600,24 +608,30 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
                               "match" + std::string(constraints.empty() ? "" : " without the logical polygon overlapping itself") +
                               (parameters.fixed_intervals.empty() ? "" : " with the fixed intervals"));
       const auto ik = internal::logical_coordinates(boundary);
-      auto found = internal::find_overlaps(boundary, ik, boundary.period);
-      // The separations look at vertices against edges: once none applies, check the whole
-      // polygon exactly, so that the fill never meets an overlap let through here, and part
-      // the edges that touch where it overlaps.
-      std::optional<std::array<int, 2>> at;
-      if(found.empty() && (at = internal::embedding_overlap(boundary, ik, boundary.period))) found = internal::edges_touching_near(boundary, ik, *at);
-      std::size_t added = 0;
-      for(const auto& c : found)
-        if(std::find(constraints.begin(), constraints.end(), c) == constraints.end()) {
-          constraints.push_back(c);
-          ++report.embedding_constraints;
-          ++added;
-        }
-      if(added > 0) continue;
-      if(at)
+      const auto add = [&](const std::vector<internal::Embedding_constraint>& found) {
+        std::size_t added = 0;
+        for(const auto& c : found)
+          if(std::find(constraints.begin(), constraints.end(), c) == constraints.end()) {
+            constraints.push_back(c);
+            ++report.embedding_constraints;
+            ++added;
+          }
+        return added;
+      };
+      if(add(internal::find_overlaps(boundary, ik, boundary.period)) > 0) continue;
+      // The separations look at vertices against edges, and a disjunctive solution may meet a
+      // constraint by another alternative than the one found violated: once nothing new applies,
+      // check the whole polygon exactly, so that the fill never meets an overlap let through
+      // here; then part the edges that touch where it overlaps, and keep apart what faces
+      // across the exterior (only then: an embedding may well bring such parts nearer than the
+      // drawing has them).
+      if(const auto at = internal::embedding_overlap(boundary, ik, boundary.period)) {
+        if(add(internal::edges_touching_near(boundary, ik, *at)) + add(internal::find_overlaps(boundary, ik, boundary.period, internal::Edge_side::EXTERIOR)) > 0)
+          continue;
         throw Not_submappable("interval assignment: the logical polygon overlaps itself near (i,k) = (" +
                               std::to_string((*at)[0]) + ", " + std::to_string((*at)[1]) +
                               "), where no separation of a vertex from an edge applies");
+      }
       for(std::size_t e = 0; e < n; ++e) boundary.edges[e].logical_source = ik[e];
       report.status = disjunctive ? "optimal, embedding constraints chosen by the program" : "optimal";
       for(const auto& edge : boundary.edges) {
