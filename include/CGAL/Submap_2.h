@@ -37,6 +37,7 @@
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
+#include <algorithm>
 #include <chrono>
 #include <climits>
 #include <iterator>
@@ -267,15 +268,20 @@ void submap_from_corners(Submap_result_2<K>& r, const Submap_parameters& paramet
                           "); the corner and interval assignment admit no valid mesh with this fill");
 }
 
-// Stages 1 to 7 from the validated boundary in `r`, with the retries of the corner assignment.
-template <class MIPTraits, class K>
-Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameters& parameters)
+// Stages 1 and 2 on the validated boundary in `r`: classification, features, virtual vertices.
+template <class K>
+void classify_and_match(Submap_result_2<K>& r, const Submap_parameters& parameters)
 {
   Stage_timer time(r.seconds);
-  check_size_before_meshing(r.boundary, parameters);
   time("classify", [&] { classify_vertices(r.boundary, parameters); });
   r.features = time("match_features", [&] { return match_features(r.boundary, parameters, r.warnings); });
   place_virtual_vertices(r.boundary, r.features, parameters.size);
+}
+
+// Stages 3 to 7 from the classified boundary in `r`, with the retries of the corner assignment.
+template <class MIPTraits, class K>
+Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Submap_parameters& parameters)
+{
   // The corner objective does not see the later stages: when the best assignment does not mesh
   // (no embedding of the intervals, a fold the untangler cannot undo, an O-grid whose loops
   // cannot share one period), it is excluded and the next best is tried.
@@ -308,6 +314,37 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
       failed.push_back(assigned);
       if(out_of_time())
         throw Time_limit_reached(first_error + " (the time limit was reached before the next best corner assignment)");
+    }
+  }
+}
+
+// Stages 1 to 7 from the validated boundary in `r`. Where the templates found features whose
+// corners do not mesh, the boundary without them is meshed instead: a glyph's round stroke ends
+// and serifs can make their template corners, polyline vertices all, a logical polygon with no
+// embedding, where the face's own corners have one.
+template <class MIPTraits, class K>
+Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameters& parameters)
+{
+  check_size_before_meshing(r.boundary, parameters);
+  Submap_result_2<K> plain = r;
+  classify_and_match(r, parameters);
+  const bool templates_found = std::any_of(r.features.begin(), r.features.end(), [](const Feature_2& f) { return f.source != "user"; });
+  if(!templates_found) return submap_with_retries<MIPTraits>(r, parameters);
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    return submap_with_retries<MIPTraits>(r, parameters);
+  } catch(const Not_submappable& with) {
+    const double failed_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    Submap_parameters without = parameters;
+    without.use_templates = false;
+    try {
+      classify_and_match(plain, without);
+      Submap_result_2<K> p = submap_with_retries<MIPTraits>(plain, without);
+      p.seconds.emplace_back("mesh_with_templates", failed_seconds);
+      p.warnings.push_back(std::string("meshed without the feature templates, whose corners did not mesh (") + with.what() + ")");
+      return p;
+    } catch(const Not_submappable& e) {
+      throw Not_submappable(std::string(with.what()) + "; without the feature templates: " + e.what());
     }
   }
 }
