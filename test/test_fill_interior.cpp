@@ -130,13 +130,15 @@ TEST(FillInterior, CornerAssignmentThatDoesNotMeshGivesWayToTheNextBest)
     S2::submap_2(star, params);
     FAIL() << "the best assignment meshed: the test shape no longer tests the retry";
   } catch(const S2::Not_submappable& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("interval assignment: the logical polygon overlaps itself", 0), 0u) << e.what();
+    // The interval stage refuses it, with the overlap or as infeasible: the fill never sees it.
+    EXPECT_EQ(std::string(e.what()).rfind("interval assignment", 0), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("overlap"), std::string::npos) << e.what();
   }
   params.corner_attempts = 6;
   const auto r = S2::submap_2(star, params);
   expect_valid_structured_mesh(r);
   ASSERT_FALSE(r.warnings.empty());
-  EXPECT_EQ(r.warnings.back().rfind("the best corner assignment did not mesh (interval assignment: the logical polygon overlaps", 0), 0u)
+  EXPECT_EQ(r.warnings.back().rfind("the best corner assignment did not mesh (interval assignment", 0), 0u)
     << r.warnings.back();
   params.corner_attempts = 0;
   EXPECT_THROW(S2::submap_2(star, params), S2::Invalid_input);

@@ -171,3 +171,35 @@ TEST(Realize, ARealCornerAtAnArcsEndKeepsItsClassification)
   for(const auto& v : r.boundary.vertices) ends += v.type == 1;
   EXPECT_EQ(ends, 4);
 }
+
+TEST(Realize, AFaceWhoseTemplateCornersDoNotMeshMeshesWithItsOwnCorners)
+{
+  // A circular segment of 150 degrees in 5 chords: the run turns too little for a second
+  // template corner, so with the templates the types sum to at most 3 (two base corners and
+  // one template END); the face's own corners put two ENDs on the run's 150-degree vertices.
+  Polygon_with_holes segment;
+  S2::IO::read_polygon_WKT_text("POLYGON ((-1 0, 1 0, 0.732050808 0.464101615, 0.267949192 0.732050808, "
+                                "-0.267949192 0.732050808, -0.732050808 0.464101615, -1 0))", segment);
+  S2::Submap_parameters params;
+  params.size = 0.2;
+  S2::Submap_result_2<K> templated;
+  std::vector<std::string> warnings;
+  templated.boundary = S2::validate_polygon(segment, warnings);
+  S2::internal::classify_and_match(templated, params);
+  ASSERT_EQ(templated.features.size(), 1u);
+  EXPECT_EQ(templated.features[0].source, "smooth run template");
+  EXPECT_THROW(S2::internal::submap_with_retries<MIP>(templated, params), S2::Not_submappable);
+
+  const auto r = S2::submap_2(segment, params);
+  expect_valid_structured_mesh(r);
+  EXPECT_TRUE(r.features.empty());
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_EQ(r.warnings.back().rfind("meshed without the feature templates, whose corners did not mesh (corner assignment (optimal): "
+                                    "the admissible types (Eqs. 6-8, eps = 10.000000 deg) can sum to at most 3", 0), 0u)
+    << r.warnings.back();
+  params.use_templates = false;
+  const auto own = S2::submap_2(segment, params);
+  const auto t = types(r.boundary);
+  EXPECT_EQ(t, types(own.boundary));
+  EXPECT_EQ(std::count(t.begin(), t.end(), 1), 4);
+}

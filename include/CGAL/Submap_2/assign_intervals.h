@@ -622,11 +622,13 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
       // The separations look at vertices against edges, and a disjunctive solution may meet a
       // constraint by another alternative than the one found violated: once nothing new applies,
       // check the whole polygon exactly, so that the fill never meets an overlap let through
-      // here; then part the edges that touch where it overlaps, and keep apart what faces
-      // across the exterior (only then: an embedding may well bring such parts nearer than the
-      // drawing has them).
+      // here; then part the edges that touch where it overlaps, or, if none is left to part,
+      // keep apart what faces across the exterior (only then: an embedding may well bring such
+      // parts nearer than the drawing has them, and each such separation taken "across" can
+      // leave the LP-tight program with no solution, a serif H among the real outlines).
       if(const auto at = internal::embedding_overlap(boundary, ik, boundary.period)) {
-        if(add(internal::edges_touching_near(boundary, ik, *at)) + add(internal::find_overlaps(boundary, ik, boundary.period, internal::Edge_side::EXTERIOR)) > 0)
+        if(add(internal::edges_touching_near(boundary, ik, *at)) > 0 ||
+           add(internal::find_overlaps(boundary, ik, boundary.period, internal::Edge_side::EXTERIOR)) > 0)
           continue;
         throw Not_submappable("interval assignment: the logical polygon overlaps itself near (i,k) = (" +
                               std::to_string((*at)[0]) + ", " + std::to_string((*at)[1]) +
