@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -30,13 +31,35 @@ extern "C" void remove_temporaries_and_die(int signal)
   std::raise(signal);
 }
 
+constexpr int handled_signals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGXCPU, SIGXFSZ};
+
 void install_handlers()
 {
   static bool installed = false;
   if(installed) return;
   installed = true;
-  for(int s : {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE, SIGXCPU, SIGXFSZ}) std::signal(s, remove_temporaries_and_die);
+  for(int s : handled_signals) std::signal(s, remove_temporaries_and_die);
 }
+
+// Holds the handled signals back while a temporary file exists but is not yet in the table, so
+// that a signal in between cannot leave it behind; they arrive when the scope ends.
+class Signals_held
+{
+public:
+  Signals_held()
+  {
+    sigset_t held;
+    sigemptyset(&held);
+    for(int s : handled_signals) sigaddset(&held, s);
+    ::sigprocmask(SIG_BLOCK, &held, &m_previous);
+  }
+  ~Signals_held() { ::sigprocmask(SIG_SETMASK, &m_previous, nullptr); }
+  Signals_held(const Signals_held&) = delete;
+  Signals_held& operator=(const Signals_held&) = delete;
+
+private:
+  sigset_t m_previous;
+};
 
 std::string in_quotes(const std::string& path) { return "'" + path + "'"; }
 
@@ -91,6 +114,7 @@ std::ofstream& Output_files::add(const std::string& option, const std::string& p
   o->path = path;
   o->target = target.string();
   std::string name = (target.parent_path() / ("." + target.filename().string() + ".submap-XXXXXX")).string();
+  const Signals_held held;
   const int fd = ::mkstemp(name.data());
   if(fd < 0) throw Output_error("cannot write " + in_quotes(path) + ": " + std::strerror(errno));
   o->temporary = name;

@@ -333,6 +333,8 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
   const auto start = std::chrono::steady_clock::now();
   try {
     return submap_with_retries<MIPTraits>(r, parameters);
+  } catch(const Time_limit_reached&) {
+    throw;
   } catch(const Not_submappable& with) {
     const double failed_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     Submap_parameters without = parameters;
@@ -343,6 +345,8 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
       p.seconds.emplace_back("mesh_with_templates", failed_seconds);
       p.warnings.push_back(std::string("meshed without the feature templates, whose corners did not mesh (") + with.what() + ")");
       return p;
+    } catch(const Time_limit_reached&) {
+      throw;
     } catch(const Not_submappable& e) {
       throw Not_submappable(std::string(with.what()) + "; without the feature templates: " + e.what());
     }
