@@ -329,13 +329,13 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
   Submap_result_2<K> plain = r;
   classify_and_match(r, parameters);
   const bool templates_found = std::any_of(r.features.begin(), r.features.end(), [](const Feature_2& f) { return f.source != "user"; });
-  if(!templates_found) return submap_with_retries<MIPTraits>(r, parameters);
   const auto start = std::chrono::steady_clock::now();
   try {
     return submap_with_retries<MIPTraits>(r, parameters);
   } catch(const Time_limit_reached&) {
     throw;
   } catch(const Not_submappable& with) {
+    if(!templates_found) throw;
     const double failed_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     Submap_parameters without = parameters;
     without.use_templates = false;

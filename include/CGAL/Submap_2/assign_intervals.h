@@ -590,6 +590,16 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
   // without an embedding, again with every alternative of every constraint found (binaries).
   const auto estimate = internal::estimate_origins(boundary, parameters.size);
   std::vector<internal::Embedding_constraint> constraints;
+  const auto add = [&](const std::vector<internal::Embedding_constraint>& found) { // the new ones, counted
+    std::size_t added = 0;
+    for(const auto& c : found)
+      if(std::find(constraints.begin(), constraints.end(), c) == constraints.end()) {
+        constraints.push_back(c);
+        ++report.embedding_constraints;
+        ++added;
+      }
+    return added;
+  };
   const auto embed = [&](bool disjunctive) {
     const auto start = std::chrono::steady_clock::now();
     const auto budget = [&] { // seconds left to the disjunctive program (0: the LP-tight one)
@@ -608,16 +618,6 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
                               "match" + std::string(constraints.empty() ? "" : " without the logical polygon overlapping itself") +
                               (parameters.fixed_intervals.empty() ? "" : " with the fixed intervals"));
       const auto ik = internal::logical_coordinates(boundary);
-      const auto add = [&](const std::vector<internal::Embedding_constraint>& found) {
-        std::size_t added = 0;
-        for(const auto& c : found)
-          if(std::find(constraints.begin(), constraints.end(), c) == constraints.end()) {
-            constraints.push_back(c);
-            ++report.embedding_constraints;
-            ++added;
-          }
-        return added;
-      };
       if(add(internal::find_overlaps(boundary, ik, boundary.period)) > 0) continue;
       // The separations look at vertices against edges, and a disjunctive solution may meet a
       // constraint by another alternative than the one found violated: once nothing new applies,
