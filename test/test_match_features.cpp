@@ -170,6 +170,8 @@ TEST(MatchFeatures, TemplatesBeatAngleOnlyOnTheFigure10Knob)
 
 TEST(MatchFeatures, RoundedRectanglesWithRandomRadii)
 {
+  // The templates' corners are kept although the face's own, two on the coarsest round and
+  // none on the finest, can deviate less: they would shear the mesh (submap_validated()).
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> radius(0.3, 1.5);
   std::uniform_int_distribution<int> segments(3, 8);
@@ -190,6 +192,8 @@ TEST(MatchFeatures, RoundedRectanglesWithRandomRadii)
 
 TEST(MatchFeatures, Figure14MixOfChamferFilletAndRound)
 {
+  // Also the case for measuring both ways: the face's own corners deviate less and give a better
+  // worst quad, but map the L to a distorted rectangle (mean SJ 0.895 against 0.984).
   Polygon p;
   p.push_back(Point(0, 0)); p.push_back(Point(9.5, 0)); p.push_back(Point(10, 0.5)); // chamfer
   p.push_back(Point(10, 3));

@@ -203,3 +203,38 @@ TEST(Realize, AFaceWhoseTemplateCornersDoNotMeshMeshesWithItsOwnCorners)
   EXPECT_EQ(t, types(own.boundary));
   EXPECT_EQ(std::count(t.begin(), t.end(), 1), 4);
 }
+
+TEST(Realize, TheFaceOwnCornersWinWhereTheTemplatesCornersAreFlatter)
+{
+  // A square whose top is a 90-degree arc in 9 chords, bulging up: the arc template puts an
+  // END on the middle chord vertex (170 degrees), so one of the 135-degree corners where the arc
+  // meets the walls must be SIDE (realized beta 80). The face's own corners are the four real
+  // ones (beta 40: the first chord leaves 5 degrees inside the tangent), and their mesh is better.
+  Polygon p = polygon({{0, 0}, {4, 0}});
+  const double r = 2 * std::sqrt(2.0);
+  for(int j = 0; j <= 9; ++j) {
+    const double t = (45 + 10 * j) * CGAL_PI / 180;
+    p.push_back(Point(2 + r * std::cos(t), 2 + r * std::sin(t)));
+  }
+  S2::Submap_parameters params;
+  params.size = 0.3;
+  S2::Submap_result_2<K> templated;
+  std::vector<std::string> warnings;
+  templated.boundary = S2::validate_polygon(Polygon_with_holes(p), warnings);
+  S2::internal::classify_and_match(templated, params);
+  ASSERT_EQ(templated.features.size(), 1u);
+  EXPECT_EQ(templated.features[0].kind, S2::Feature_kind::ROUND);
+  const auto with = S2::internal::best_corners<MIP>(templated.boundary, params);
+  ASSERT_TRUE(with.has_value());
+  EXPECT_NEAR(S2::internal::realized_deviation_deg(*with), 80, 1e-6);
+
+  const auto mesh = S2::submap_2(Polygon_with_holes(p), params);
+  expect_valid_structured_mesh(mesh);
+  EXPECT_FALSE(mesh.templates_used);
+  EXPECT_TRUE(mesh.features.empty());
+  EXPECT_NEAR(S2::internal::realized_deviation_deg(mesh.boundary), 40, 1e-6);
+  const auto t = types(mesh.boundary);
+  EXPECT_EQ(std::count(t.begin(), t.end(), 1), 4);
+  EXPECT_EQ(std::count(t.begin(), t.end(), 0), long(t.size()) - 4);
+  EXPECT_GT(mesh.quality.min, 0.7);
+}

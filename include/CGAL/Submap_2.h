@@ -41,6 +41,7 @@
 #include <chrono>
 #include <climits>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <optional>
 #include <cmath>
@@ -67,6 +68,8 @@ struct Submap_result_2
   Quality_report quality;
   Mesh_check check;
   std::vector<std::string> warnings;
+  /// Whether built-in feature templates placed the mesh's corners (see `submap_2()`).
+  bool templates_used = false;
   /// Curved input, per arc (in ring order): the angle spanned by the chords at its template
   /// corners, 0 for uniform sampling.
   std::vector<double> arc_corner_spans_deg;
@@ -318,10 +321,76 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Submap
   }
 }
 
-// Stages 1 to 7 from the validated boundary in `r`. Where the templates found features whose
-// corners do not mesh, the boundary without them is meshed instead: a glyph's round stroke ends
-// and serifs can make their template corners, polyline vertices all, a logical polygon with no
-// embedding, where the face's own corners have one.
+// The largest deviation of the types from the vertices' own angles (Eq. 9's beta without the
+// templates' effective angles): on a polyline every vertex is a node, so a template corner's
+// quad keeps the vertex's angle, and this is the angle the mesh has there.
+template <class K>
+double realized_deviation_deg(const Submap_boundary_2<K>& b)
+{
+  double worst = 0;
+  for(const auto& v : b.vertices) worst = std::max(worst, angle_deviation_deg(v.angle_deg, v.type));
+  return worst;
+}
+
+// The best corner assignment of a classified boundary (the types set), or none, with the reason
+// in `why`.
+template <class MIPTraits, class K>
+std::optional<Submap_boundary_2<K>> best_corners(Submap_boundary_2<K> b, const Submap_parameters& parameters,
+                                                 std::string* why = nullptr)
+{
+  try {
+    assign_corners<MIPTraits>(b, parameters, {});
+  } catch(const Time_limit_reached&) {
+    throw;
+  } catch(const Not_submappable& e) {
+    if(why) *why = e.what();
+    return std::nullopt;
+  }
+  return b;
+}
+
+// Whether the face's own corners put more corners (vertices that are not SIDE) on the chain of
+// a template feature than the templates do. Fewer is sound: a glyph's shoulder then is part of a
+// bent strip. More is a shear: two corners on the coarsest quarter round of a rounded rectangle
+// and none on the finest bend one logical side through 90 deg (mean SJ 0.71 against 0.96).
+template <class K>
+bool crowds_a_feature(const Submap_boundary_2<K>& own, const Submap_boundary_2<K>& with, const std::vector<Feature_2>& features)
+{
+  std::map<std::pair<std::size_t, std::size_t>, int> own_type; // (loop, input index) -> type
+  for(const auto& v : own.vertices)
+    if(!v.is_virtual) own_type[{v.loop, v.input_index}] = v.type;
+  for(const auto& f : features) {
+    if(f.source == "user") continue;
+    int theirs = 0, ours = 0;
+    for(std::size_t v : f.chain) {
+      const auto& x = with.vertices[v];
+      theirs += x.type != 0;
+      const auto it = own_type.find({x.loop, x.input_index});
+      ours += !x.is_virtual && it != own_type.end() && it->second != 0;
+    }
+    if(ours > theirs) return true;
+  }
+  return false;
+}
+
+// Whether a mesh without the templates is better than the one with them: a better worst quad,
+// and a mean scaled Jacobian at most `mean_slack` lower. The worst quad alone is not enough: on
+// the paper's Fig. 14 face (a chamfer, a fillet and a round), the face's own corners make the L a
+// 4-sided map, worst quad 0.64 against 0.26 but mean 0.895 against 0.984, visibly distorted.
+template <class K>
+bool better_without_templates(const Submap_result_2<K>& own, const Submap_result_2<K>& with)
+{
+  constexpr double mean_slack = 0.05;
+  return own.quality.min > with.quality.min && own.quality.mean >= with.quality.mean - mean_slack;
+}
+
+// Stages 1 to 7 from the validated boundary in `r`. Where the templates found features, the
+// face is also classified without them, and meshed that way when the templates' mesh fails or
+// may lose: on a polyline a template's corners are vertices of its run and keep their angles
+// (a glyph's round stroke end puts an END at a 170 deg vertex, min SJ 0.17), where the face's
+// own corners may be sharp ones. Then both are meshed and measured (doc/pipeline.md, stage 3).
+// Curved faces are meshed without the templates only when theirs fail: there a widened chord
+// changes the angle at a template corner.
 template <class MIPTraits, class K>
 Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameters& parameters)
 {
@@ -329,27 +398,45 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
   Submap_result_2<K> plain = r;
   classify_and_match(r, parameters);
   const bool templates_found = std::any_of(r.features.begin(), r.features.end(), [](const Feature_2& f) { return f.source != "user"; });
+  if(!templates_found) return submap_with_retries<MIPTraits>(r, parameters);
+  r.templates_used = true;
   const auto start = std::chrono::steady_clock::now();
+  std::optional<Submap_result_2<K>> with;
+  std::string with_error;
   try {
-    return submap_with_retries<MIPTraits>(r, parameters);
+    with = submap_with_retries<MIPTraits>(r, parameters);
   } catch(const Time_limit_reached&) {
     throw;
-  } catch(const Not_submappable& with) {
-    if(!templates_found) throw;
-    const double failed_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    Submap_parameters without = parameters;
-    without.use_templates = false;
-    try {
-      classify_and_match(plain, without);
-      Submap_result_2<K> p = submap_with_retries<MIPTraits>(plain, without);
-      p.seconds.emplace_back("mesh_with_templates", failed_seconds);
-      p.warnings.push_back(std::string("meshed without the feature templates, whose corners did not mesh (") + with.what() + ")");
-      return p;
-    } catch(const Time_limit_reached&) {
-      throw;
-    } catch(const Not_submappable& e) {
-      throw Not_submappable(std::string(with.what()) + "; without the feature templates: " + e.what());
+  } catch(const Not_submappable& e) {
+    with_error = e.what();
+  }
+  const double with_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  Submap_parameters without = parameters;
+  without.use_templates = false;
+  classify_and_match(plain, without);
+  if(with) { // the face's own corners may only win where they deviate less and crowd no feature
+    if(!with->boundary.circles.empty()) return *with;
+    const auto own = best_corners<MIPTraits>(plain.boundary, without);
+    if(!own || within_beta(realized_deviation_deg(with->boundary), realized_deviation_deg(*own)) ||
+       crowds_a_feature(*own, with->boundary, with->features))
+      return *with;
+  }
+  try {
+    Submap_result_2<K> own = submap_with_retries<MIPTraits>(plain, without);
+    if(with && !better_without_templates(own, *with)) {
+      with->seconds.emplace_back("mesh_without_templates", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - with_seconds);
+      return *with;
     }
+    own.seconds.emplace_back("mesh_with_templates", with_seconds);
+    if(!with) own.warnings.push_back("meshed without the feature templates, whose corners did not mesh (" + with_error + ")");
+    return own;
+  } catch(const Time_limit_reached&) {
+    if(with) return *with;
+    throw;
+  } catch(const Not_submappable& e) {
+    if(with) return *with;
+    throw Not_submappable(with_error + "; without the feature templates: " + e.what());
   }
 }
 

@@ -89,7 +89,7 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Sub
   }
   out << "],\n  \"embedding\": " << json_string(embedding_name(b.embedding)) << ",\n  \"o_grid_hole\": " << b.o_grid_hole << ",\n  \"period\": " << b.period
       << ",\n  \"embedding_alternative\": " << json_string(r.corners.alternative);
-  out << ",\n  \"templates\": " << (p.use_templates ? "true" : "false") << ",\n  \"features\": [";
+  out << ",\n  \"templates\": " << (r.templates_used ? "true" : "false") << ",\n  \"features\": [";
   for(std::size_t i = 0; i < r.features.size(); ++i) {
     const auto& f = r.features[i];
     const auto indices = [&](const std::vector<std::size_t>& vs) {
