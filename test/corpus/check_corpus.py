@@ -4,6 +4,8 @@ unless every case meets what this release promises (doc/limits in README):
   - cases outside `template` and `holes`: valid, with optimal corners; `error` cases clean;
   - `template` and `holes` cases: a valid mesh (their corners are not checked against the
     oracle, which knows neither templates nor how the turning splits between loops);
+  - a case with `sj_min_at_least` (test/real): a minimum scaled Jacobian at least that, a guard
+    on which corners the face gets (set below the value measured when it was added);
   - nothing crashes or times out.
 
 usage: check_corpus.py SUBMAP_BINARY CORPUS_DIR
@@ -34,6 +36,9 @@ for row in rows:
         ok = verdict.startswith("valid")
     else:
         ok = verdict == "valid" and row.get("max_dev") is not None and row["max_dev"] <= row["oracle_dev"] + 1e-6
+    floor = index[row["name"]].get("sj_min_at_least")
+    if ok and floor is not None and not (row.get("sj_min") is not None and row["sj_min"] >= floor):
+        ok, verdict = False, f"{verdict}, min SJ {row.get('sj_min')} below {floor}"
     if not ok:
         failures.append(f"{row['name']}: {verdict}")
 print(f"{len(rows) - len(failures)} passed, {len(failures)} failed")
