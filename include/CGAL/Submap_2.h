@@ -332,18 +332,15 @@ double realized_deviation_deg(const Submap_boundary_2<K>& b)
   return worst;
 }
 
-// The best corner assignment of a classified boundary (the types set), or none, with the reason
-// in `why`.
+// The best corner assignment of a classified boundary (the types set), or none.
 template <class MIPTraits, class K>
-std::optional<Submap_boundary_2<K>> best_corners(Submap_boundary_2<K> b, const Submap_parameters& parameters,
-                                                 std::string* why = nullptr)
+std::optional<Submap_boundary_2<K>> best_corners(Submap_boundary_2<K> b, const Submap_parameters& parameters)
 {
   try {
     assign_corners<MIPTraits>(b, parameters, {});
   } catch(const Time_limit_reached&) {
     throw;
-  } catch(const Not_submappable& e) {
-    if(why) *why = e.what();
+  } catch(const Not_submappable&) {
     return std::nullopt;
   }
   return b;
@@ -410,34 +407,38 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
   } catch(const Not_submappable& e) {
     with_error = e.what();
   }
-  const double with_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const auto seconds_since = [](std::chrono::steady_clock::time_point t) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+  };
+  const double with_seconds = seconds_since(start);
 
   Submap_parameters without = parameters;
   without.use_templates = false;
   classify_and_match(plain, without);
   if(with) { // the face's own corners may only win where they deviate less and crowd no feature
     if(!with->boundary.circles.empty()) return *with;
-    const auto own = best_corners<MIPTraits>(plain.boundary, without);
-    if(!own || within_beta(realized_deviation_deg(with->boundary), realized_deviation_deg(*own)) ||
-       crowds_a_feature(*own, with->boundary, with->features))
+    const auto own_corners = best_corners<MIPTraits>(plain.boundary, without);
+    if(!own_corners || within_beta(realized_deviation_deg(with->boundary), realized_deviation_deg(*own_corners)) ||
+       crowds_a_feature(*own_corners, with->boundary, with->features))
       return *with;
   }
+  std::optional<Submap_result_2<K>> own;
+  std::string own_error;
   try {
-    Submap_result_2<K> own = submap_with_retries<MIPTraits>(plain, without);
-    if(with && !better_without_templates(own, *with)) {
-      with->seconds.emplace_back("mesh_without_templates", std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - with_seconds);
-      return *with;
-    }
-    own.seconds.emplace_back("mesh_with_templates", with_seconds);
-    if(!with) own.warnings.push_back("meshed without the feature templates, whose corners did not mesh (" + with_error + ")");
-    return own;
+    own = submap_with_retries<MIPTraits>(plain, without);
   } catch(const Time_limit_reached&) {
-    if(with) return *with;
-    throw;
+    if(!with) throw;
   } catch(const Not_submappable& e) {
-    if(with) return *with;
-    throw Not_submappable(with_error + "; without the feature templates: " + e.what());
+    own_error = e.what();
   }
+  if(with && !(own && better_without_templates(*own, *with))) {
+    with->seconds.emplace_back("mesh_without_templates", seconds_since(start) - with_seconds);
+    return *with;
+  }
+  if(!own) throw Not_submappable(with_error + "; without the feature templates: " + own_error);
+  own->seconds.emplace_back("mesh_with_templates", with_seconds);
+  if(!with) own->warnings.push_back("meshed without the feature templates, whose corners did not mesh (" + with_error + ")");
+  return *own;
 }
 
 // The result moved back from the local frame to the input's coordinates, and checked there: the
@@ -500,7 +501,9 @@ Local_frame_2<K> local_frame(const Submap_boundary_2<K>& b)
 /// smooth, measure and check. The returned mesh has passed `check_mesh()`. If the best corner
 /// assignment does not mesh (a later stage refuses it), the next best is tried, up to
 /// `parameters.corner_attempts` in all, with a warning; an O-grid that cannot be built thus
-/// gives way to a logical hole.
+/// gives way to a logical hole. Where feature templates matched, the face is also meshed with
+/// its own corners if the templates' fail, or if its own deviate less from the vertices' angles;
+/// then the better mesh is kept (`Submap_result_2::templates_used` says which).
 ///
 /// \tparam MIPTraits a model of `MixedIntegerProgramTraits`; GLPK by default.
 /// \throws Invalid_input for a bad polygon or bad parameters, Not_submappable for a valid
