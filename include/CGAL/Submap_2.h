@@ -349,7 +349,7 @@ std::optional<Submap_boundary_2<K>> best_corners(Submap_boundary_2<K> b, const S
 // Whether the face's own corners put more corners (vertices that are not SIDE) on the chain of
 // a template feature than the templates do. Fewer is sound: a glyph's shoulder then is part of a
 // bent strip. More is a shear: two corners on the coarsest quarter round of a rounded rectangle
-// and none on the finest bend one logical side through 90 deg (mean SJ 0.71 against 0.96).
+// and none on the finest bend one logical side through 90 deg (mean SJ 0.71 against 0.99).
 template <class K>
 bool crowds_a_feature(const Submap_boundary_2<K>& own, const Submap_boundary_2<K>& with, const std::vector<Feature_2>& features)
 {
