@@ -38,6 +38,15 @@ void ellipse_arc(Polygon& p, double a, double b, double t0, double t1, int n)
   }
 }
 
+// Stages 0 to 2 of a polygon: validated, classified, its features matched (and placed).
+S2::Submap_result_2<K> with_features(const Polygon_with_holes& p, const S2::Submap_parameters& params)
+{
+  S2::Submap_result_2<K> r;
+  r.boundary = S2::validate_polygon(p, r.warnings);
+  S2::internal::classify_and_match(r, params);
+  return r;
+}
+
 } // namespace
 
 TEST(Realize, AnEllipseAsAPolylineGetsFourCornersFromItsTurning)
@@ -182,10 +191,7 @@ TEST(Realize, AFaceWhoseTemplateCornersDoNotMeshMeshesWithItsOwnCorners)
                                 "-0.267949192 0.732050808, -0.732050808 0.464101615, -1 0))", segment);
   S2::Submap_parameters params;
   params.size = 0.2;
-  S2::Submap_result_2<K> templated;
-  std::vector<std::string> warnings;
-  templated.boundary = S2::validate_polygon(segment, warnings);
-  S2::internal::classify_and_match(templated, params);
+  const auto templated = with_features(segment, params);
   ASSERT_EQ(templated.features.size(), 1u);
   EXPECT_EQ(templated.features[0].source, "smooth run template");
   EXPECT_THROW(S2::internal::submap_with_retries<MIP>(templated, params), S2::Not_submappable);
@@ -218,10 +224,7 @@ TEST(Realize, TheFaceOwnCornersWinWhereTheTemplatesCornersAreFlatter)
   }
   S2::Submap_parameters params;
   params.size = 0.3;
-  S2::Submap_result_2<K> templated;
-  std::vector<std::string> warnings;
-  templated.boundary = S2::validate_polygon(Polygon_with_holes(p), warnings);
-  S2::internal::classify_and_match(templated, params);
+  const auto templated = with_features(Polygon_with_holes(p), params);
   ASSERT_EQ(templated.features.size(), 1u);
   EXPECT_EQ(templated.features[0].kind, S2::Feature_kind::ROUND);
   const auto with = S2::internal::best_corners<MIP>(templated.boundary, params);

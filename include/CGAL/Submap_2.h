@@ -397,26 +397,23 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
   const bool templates_found = std::any_of(r.features.begin(), r.features.end(), [](const Feature_2& f) { return f.source != "user"; });
   if(!templates_found) return submap_with_retries<MIPTraits>(r, parameters);
   r.templates_used = true;
-  const auto start = std::chrono::steady_clock::now();
+  // Each way's time, added to the stage times of the mesh that is kept when the other way is.
+  std::vector<std::pair<std::string, double>> with_time, own_time;
   std::optional<Submap_result_2<K>> with;
   std::string with_error;
   try {
-    with = submap_with_retries<MIPTraits>(r, parameters);
+    with = Stage_timer(with_time)("mesh_with_templates", [&] { return submap_with_retries<MIPTraits>(r, parameters); });
   } catch(const Time_limit_reached&) {
     throw;
   } catch(const Not_submappable& e) {
     with_error = e.what();
   }
-  const auto seconds_since = [](std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
-  };
-  const double with_seconds = seconds_since(start);
+  if(with && !with->boundary.circles.empty()) return *with;
 
   Submap_parameters without = parameters;
   without.use_templates = false;
   classify_and_match(plain, without);
   if(with) { // the face's own corners may only win where they deviate less and crowd no feature
-    if(!with->boundary.circles.empty()) return *with;
     const auto own_corners = best_corners<MIPTraits>(plain.boundary, without);
     if(!own_corners || within_beta(realized_deviation_deg(with->boundary), realized_deviation_deg(*own_corners)) ||
        crowds_a_feature(*own_corners, with->boundary, with->features))
@@ -425,18 +422,18 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
   std::optional<Submap_result_2<K>> own;
   std::string own_error;
   try {
-    own = submap_with_retries<MIPTraits>(plain, without);
+    own = Stage_timer(own_time)("mesh_without_templates", [&] { return submap_with_retries<MIPTraits>(plain, without); });
   } catch(const Time_limit_reached&) {
     if(!with) throw;
   } catch(const Not_submappable& e) {
     own_error = e.what();
   }
   if(with && !(own && better_without_templates(*own, *with))) {
-    with->seconds.emplace_back("mesh_without_templates", seconds_since(start) - with_seconds);
+    with->seconds.insert(with->seconds.end(), own_time.begin(), own_time.end());
     return *with;
   }
   if(!own) throw Not_submappable(with_error + "; without the feature templates: " + own_error);
-  own->seconds.emplace_back("mesh_with_templates", with_seconds);
+  own->seconds.insert(own->seconds.end(), with_time.begin(), with_time.end());
   if(!with) own->warnings.push_back("meshed without the feature templates, whose corners did not mesh (" + with_error + ")");
   return *own;
 }
