@@ -20,6 +20,14 @@ usage (with /usr/bin/python3: it needs Debian's python3-fonttools and python3-gm
       a markdown table per group (glyphs by font, gmsh polyline, gmsh arcs) of the --json output
       of run_corpus.py; with the --json output of `warnings`, refusals are bucketed on the full
       error message and faces meshed with a worse corner assignment are counted.
+  real_shapes.py composite OUTDIR --factor F [--bin build/bin/submap] [--check check_mesh.py]
+                [--json OUT.json]
+      what --composite-tolerance (F times each face's size) buys on the POLYGON faces: each is
+      meshed with the option; where the composite face's mesh is kept, that mesh is judged by
+      check_mesh.py against the polygon without the dropped vertices, every dropped vertex's
+      distance from the edge that replaced it is measured against the tolerance, and the face is
+      meshed without the option for comparison (elsewhere the two runs are the same). A table
+      per group: faces meshed off and on, median min SJ off and on, faces gained.
   real_shapes.py warnings OUTDIR [--bin build/bin/submap] [--json OUT.json]
       runs the CLI on every face (timeout 60 s) and lists the faces whose run warns that the best
       corner assignment did not mesh.
@@ -911,6 +919,92 @@ def warnings_run(outdir, binary, json_out=None):
     if json_out:
         json.dump({"faces": faces}, open(json_out, "w"), indent=1)
 
+def polygon_rings(wkt):
+    """The rings of a POLYGON as point lists, without the closing point."""
+    rings = []
+    for body in re.findall(r"\(([^()]*)\)", wkt):
+        pts = [tuple(float(c) for c in p.split()) for p in body.split(",")]
+        rings.append(pts[:-1] if pts[0] == pts[-1] else pts)
+    return rings
+
+
+def segment_distance(p, a, b):
+    dx, dy = b[0] - a[0], b[1] - a[1]
+    l2 = dx * dx + dy * dy
+    t = 0.0 if l2 == 0 else max(0.0, min(1.0, ((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2))
+    return math.hypot(p[0] - a[0] - t * dx, p[1] - a[1] - t * dy)
+
+
+def run_cli(binary, wkt, size, extra, off, report):
+    try:
+        p = subprocess.run([binary, wkt, "--size", repr(size), "--output", off, "--report", report, "--quiet"] + extra,
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, timeout=RUN_TIMEOUT)
+    except subprocess.TimeoutExpired:
+        return None
+    r = json.load(open(report)) if os.path.exists(report) else {}
+    return r if p.returncode == 0 and r.get("status") == "ok" else None
+
+
+def composite_run(outdir, factor, binary, checker, json_out=None):
+    idx = [cs for cs in json.load(open(os.path.join(outdir, "index.json"))) if "arcs" not in cs["tags"]]
+    tmp = tempfile.mkdtemp(prefix="real_shapes_composite_")
+    off, rep, reduced = (os.path.join(tmp, n) for n in ("x.off", "x.json", "reduced.wkt"))
+    faces = []
+    try:
+        for cs in idx:
+            wkt = os.path.join(outdir, cs["file"])
+            tol = factor * cs["size"]
+            on = run_cli(binary, wkt, cs["size"], ["--composite-tolerance", repr(tol)], off, rep)
+            face = {"name": cs["name"], "group": group_of(cs["name"]), "on": on and on["quality"]["scaled_jacobian"]["min"]}
+            dropped = on["composite_dropped"] if on else []
+            face["dropped"] = len(dropped)
+            if dropped:
+                rings = polygon_rings(open(wkt).read())
+                gone = set(map(tuple, dropped))
+                kept = [[p for i, p in enumerate(r) if (l, i) not in gone] for l, r in enumerate(rings)]
+                deviation = 0.0
+                for l, r in enumerate(rings):
+                    n = len(r)
+                    for i in range(n):
+                        if (l, i) not in gone:
+                            continue
+                        a, b = (i - 1) % n, (i + 1) % n
+                        while (l, a) in gone:
+                            a = (a - 1) % n
+                        while (l, b) in gone:
+                            b = (b + 1) % n
+                        deviation = max(deviation, segment_distance(r[i], r[a], r[b]))
+                face["deviation_rel"] = deviation / tol
+                open(reduced, "w").write("POLYGON (" + ", ".join(
+                    "(" + ", ".join("%r %r" % p for p in r + r[:1]) + ")" for r in kept) + ")\n")
+                chk = subprocess.run([sys.executable, checker, reduced, off, "--json"], stdout=subprocess.PIPE)
+                face["failures"] = json.loads(chk.stdout.decode())["failures"] if chk.stdout else ["checker failed"]
+                plain = run_cli(binary, wkt, cs["size"], [], off, rep)
+                face["off"] = plain and plain["quality"]["scaled_jacobian"]["min"]
+            else:
+                face["off"] = face["on"]
+            faces.append(face)
+            if dropped:
+                print("%s: %s -> %.3f, %d vertices dropped, deviation %.2f of the tolerance%s" % (
+                    cs["name"], "refused" if face["off"] is None else "%.3f" % face["off"], face["on"], len(dropped),
+                    face["deviation_rel"], "" if not face["failures"] else ", INVALID: %s" % face["failures"]))
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    groups = {}
+    for f in faces:
+        groups.setdefault(f["group"], []).append(f)
+    print("\n| group | faces | meshed, off | meshed, on | median min SJ, off | median min SJ, on | composite kept | invalid |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+    med = lambda fs, k: statistics.median([f[k] if f[k] is not None else 0.0 for f in fs])
+    for g in group_order(groups) + ["all"]:
+        fs = faces if g == "all" else groups[g]
+        print("| %s | %d | %d | %d | %.3f | %.3f | %d | %d |" % (
+            g, len(fs), sum(f["off"] is not None for f in fs), sum(f["on"] is not None for f in fs), med(fs, "off"),
+            med(fs, "on"), sum(f["dropped"] > 0 for f in fs), sum(bool(f.get("failures")) or f.get("deviation_rel", 0) > 1 + 1e-9 for f in fs)))
+    print("(a refused face counts as 0 in the medians)")
+    if json_out:
+        json.dump({"factor": factor, "faces": faces}, open(json_out, "w"), indent=1)
+
 
 def arg(name, default=None):
     return sys.argv[sys.argv.index(name) + 1] if name in sys.argv else default
@@ -924,6 +1018,9 @@ def main():
         generate(sys.argv[2])
     elif cmd == "summarize":
         summarize(sys.argv[2], arg("--errors"))
+    elif cmd == "composite":
+        composite_run(sys.argv[2], float(arg("--factor", "0.1")), arg("--bin", "build/bin/submap"),
+                      arg("--check", "../shared/tools/check_mesh.py"), arg("--json"))
     elif cmd == "warnings":
         warnings_run(sys.argv[2], arg("--bin", "build/bin/submap"), arg("--json"))
     elif cmd == "_gmsh_dump":

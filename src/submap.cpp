@@ -36,7 +36,8 @@ const char* usage =
   "              [--classifier optimal|angle|restricted] [--embedding auto|holes|o-grid] [--eps DEG]\n"
   "              [--vertex-type N=END|SIDE|CORNER|REVERSAL]...\n"
   "              [--intervals N=COUNT]... [--no-templates] [--no-smooth] [--smoothing-iterations N]\n"
-  "              [--corner-attempts N] [--time-limit SECONDS] [--memory-limit BYTES[K|M|G]] [--quiet]\n"
+  "              [--corner-attempts N] [--composite-tolerance D] [--time-limit SECONDS]\n"
+  "              [--memory-limit BYTES[K|M|G]] [--quiet]\n"
   "  N is a vertex index of the outer ring as written in the input (0-based), or RING:INDEX.\n"
   "  exit 0: mesh written; 2: bad input or usage; 3: valid input that cannot be submapped.\n";
 
@@ -121,6 +122,11 @@ Options parse(int argc, char** argv)
     else if(a == "--smoothing-iterations") o.parameters.smoothing_iterations = parse_count(a, value(), 0);
     else if(a == "--corner-attempts") o.parameters.corner_attempts = parse_count(a, value(), 1);
     else if(a == "--memory-limit") o.parameters.memory_limit = parse_bytes(a, value());
+    else if(a == "--composite-tolerance") {
+      o.parameters.composite_tolerance = parse_number(a, value());
+      if(!(o.parameters.composite_tolerance >= 0) || !std::isfinite(o.parameters.composite_tolerance))
+        throw Usage_error("--composite-tolerance needs a distance of at least 0 (0: off), got '" + std::string(argv[i]) + "'");
+    }
     else if(a == "--time-limit") {
       o.parameters.time_limit = parse_number(a, value());
       if(!(o.parameters.time_limit > 0))
@@ -173,7 +179,7 @@ double since(std::chrono::steady_clock::time_point t)
 bool takes_value(const std::string& a)
 {
   for(const char* f : {"--size", "--output", "-o", "--report", "--svg", "--eps", "--smoothing-iterations",
-                       "--corner-attempts", "--time-limit", "--memory-limit", "--classifier", "--embedding", "--vertex-type", "--intervals"})
+                       "--corner-attempts", "--composite-tolerance", "--time-limit", "--memory-limit", "--classifier", "--embedding", "--vertex-type", "--intervals"})
     if(a == f) return true;
   return false;
 }

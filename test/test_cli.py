@@ -101,6 +101,12 @@ rc, so, se = run(data("v_notch_50"), "--size", "0.4", "--output", out("v.off"), 
 check("--no-smooth", rc == 0 and json.load(open(out("v.json")))["smoothing"]["enabled"] is False, se)
 rc, so, se = run(data("rect"), "--size", "0.5", "--output", out("r.off"), "--eps", "20", "--report", out("r.json"))
 check("--eps in report", rc == 0 and json.load(open(out("r.json")))["eps_deg"] == 20, se)
+rc, so, se = run(data("ellipse_96"), "--size", "0.3", "--output", out("c.off"), "--composite-tolerance", "0.05",
+                 "--report", out("c.json"))
+c = json.load(open(out("c.json")))
+check("--composite-tolerance", rc == 0 and c["composite_tolerance"] == 0.05 and len(c["composite_dropped"]) > 0 and
+      all(d[0] == 0 and 0 <= d[1] < 96 for d in c["composite_dropped"]) and 0 < c["composite_max_deviation"] <= 0.05 and
+      len(c["vertices"]) + len(c["composite_dropped"]) == 96, c.get("composite_dropped"))
 
 # Bad input: exit 2, message naming the problem.
 bad = {
@@ -139,6 +145,10 @@ usage = [
     ([data("rect"), "--size", "0.5", "--output", out("x.stl")], "error: --output must end in .off, .obj, .ply or .vtk"),
     ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--frobnicate"], "error: unknown option --frobnicate"),
     ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--classifier", "best"], "error: --classifier must be"),
+    ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--composite-tolerance", "-1"],
+     "error: --composite-tolerance needs a distance of at least 0 (0: off), got '-1'"),
+    ([data("tomb_arc"), "--size", "0.5", "--output", out("x.off"), "--composite-tolerance", "0.1"],
+     "error: the composite tolerance applies to polygons; a face with arcs is meshed on its arcs"),
     ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--vertex-type", "1=PEAK"], "error: --vertex-type: 'PEAK'"),
     ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--vertex-type", "9=SIDE"], "error: fixed vertex type: ring 0 has no vertex 9"),
     ([os.path.join(TMP, "missing.wkt"), "--size", "0.5", "--output", out("x.off")], "error: cannot read"),

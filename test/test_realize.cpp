@@ -241,3 +241,131 @@ TEST(Realize, TheFaceOwnCornersWinWhereTheTemplatesCornersAreFlatter)
   EXPECT_EQ(std::count(t.begin(), t.end(), 0), long(t.size()) - 4);
   EXPECT_GT(mesh.quality.min, 0.7);
 }
+
+namespace {
+
+// A tomb: a 4 x 2 base under a half circle of radius 2 in 10-degree chords, tangent to the walls,
+// so that its only sharp vertices are the two at the base.
+Polygon tangent_tomb()
+{
+  Polygon p = polygon({{0, 0}, {4, 0}, {4, 2}});
+  for(int j = 1; j < 18; ++j) p.push_back(Point(2 + 2 * std::cos(j * CGAL_PI / 18), 2 + 2 * std::sin(j * CGAL_PI / 18)));
+  p.push_back(Point(0, 2));
+  return p;
+}
+
+// Distance from p to the segment ab.
+double segment_distance(const Point& p, const Point& a, const Point& b)
+{
+  return std::sqrt(CGAL::to_double(CGAL::squared_distance(p, K::Segment_2(a, b))));
+}
+
+} // namespace
+
+TEST(CompositeSmoothRuns, DropsOnlySmoothVerticesEachWithinTheToleranceOfItsNewEdge)
+{
+  std::vector<std::string> warnings;
+  const Polygon p = tangent_tomb();
+  const Boundary b = S2::validate_polygon(Polygon_with_holes(p), warnings);
+  const auto c = S2::composite_smooth_runs(b, 0.1, {{0, 10}});
+  const auto& ring = c.polygon.outer_boundary();
+  ASSERT_EQ(ring.size(), c.input_index[0].size());
+  for(std::size_t k = 0; k < ring.size(); ++k) EXPECT_EQ(ring[k], p[c.input_index[0][k]]); // the index map is right
+  const auto& kept = c.input_index[0];
+  EXPECT_NE(std::find(kept.begin(), kept.end(), 0u), kept.end()); // the sharp base corners stay
+  EXPECT_NE(std::find(kept.begin(), kept.end(), 1u), kept.end());
+  EXPECT_NE(std::find(kept.begin(), kept.end(), 10u), kept.end()); // so does the vertex to keep
+  ASSERT_EQ(c.dropped.size() + kept.size(), p.size());
+  EXPECT_GE(c.dropped.size(), 8u);
+  // Every dropped vertex lies within the tolerance of the edge between the kept vertices around it.
+  double deviation = 0;
+  for(const auto& [ring_index, i] : c.dropped) {
+    EXPECT_EQ(ring_index, 0u);
+    std::size_t a = i, z = i;
+    while(std::find(kept.begin(), kept.end(), a) == kept.end()) a = (a + p.size() - 1) % p.size();
+    while(std::find(kept.begin(), kept.end(), z) == kept.end()) z = (z + 1) % p.size();
+    deviation = std::max(deviation, segment_distance(p[i], p[a], p[z]));
+  }
+  EXPECT_LE(deviation, 0.1);
+  EXPECT_NEAR(deviation, c.max_deviation, 1e-12);
+  // Chords of a circle all deviate: a tolerance below the smallest sagitta drops nothing.
+  EXPECT_TRUE(S2::composite_smooth_runs(b, 1e-3, {}).dropped.empty());
+}
+
+TEST(CompositeSmoothRuns, KeepsTheRingsApart)
+{
+  // A small hole under the top of the arc, nearer to it than the tolerance: the outer ring
+  // simplified without the hole cuts it, so with the hole other vertices are kept.
+  std::vector<std::string> warnings;
+  const Polygon hole = polygon({{1.95, 3.85}, {1.95, 3.9}, {2.05, 3.9}, {2.05, 3.85}});
+  Polygon_with_holes holed(tangent_tomb());
+  holed.add_hole(hole);
+  const auto alone = S2::composite_smooth_runs(S2::validate_polygon(Polygon_with_holes(tangent_tomb()), warnings), 0.3, {});
+  const auto with_hole = S2::composite_smooth_runs(S2::validate_polygon(holed, warnings), 0.3, {});
+  Polygon_with_holes cut(alone.polygon.outer_boundary());
+  cut.add_hole(hole);
+  EXPECT_THROW(S2::validate_polygon(cut, warnings), S2::Invalid_input);
+  EXPECT_NO_THROW(S2::validate_polygon(with_hole.polygon, warnings)); // simple rings, the hole inside
+  EXPECT_LT(with_hole.input_index[0].size(), tangent_tomb().size()); // and the arc is still coarsened
+  EXPECT_EQ(with_hole.input_index[1].size(), 4u); // the hole's corners are sharp
+}
+
+TEST(Realize, CompositeSmoothRunsLetTheCornersLeaveTheArcsNearly180DegreeVertices)
+{
+  // As given, two ENDs sit on 170-degree chord vertices of the arc (min SJ sin 170 = 0.17). With
+  // a tolerance of 0.1 (5 % of the radius), the arc's vertices need not be nodes: the face is
+  // meshed with fewer, sharper ones too, and that mesh is kept.
+  S2::Submap_parameters params;
+  params.size = 0.25;
+  const Polygon p = tangent_tomb();
+  const auto given = S2::submap_2(p, params);
+  expect_valid_structured_mesh(given);
+  EXPECT_LT(given.quality.min, 0.18);
+  EXPECT_TRUE(given.composite_dropped.empty());
+  params.composite_tolerance = 0.1;
+  const auto r = S2::submap_2(p, params);
+  expect_valid_structured_mesh(r);
+  EXPECT_GT(r.quality.min, given.quality.min + 0.2);
+  ASSERT_FALSE(r.composite_dropped.empty());
+  EXPECT_EQ(r.boundary.vertices.size() + r.composite_dropped.size(), p.size());
+  EXPECT_LE(r.composite_deviation, 0.1);
+  // Every input vertex is a node or within the tolerance of the mesh's boundary.
+  std::vector<std::pair<Point, Point>> edges;
+  std::map<std::size_t, int> uses;
+  for(const auto& q : r.mesh.quads)
+    for(int k = 0; k < 4; ++k) ++uses[std::min(q[k], q[(k + 1) % 4]) * r.mesh.points.size() + std::max(q[k], q[(k + 1) % 4])];
+  for(const auto& [key, n] : uses)
+    if(n == 1) edges.push_back({r.mesh.points[key / r.mesh.points.size()], r.mesh.points[key % r.mesh.points.size()]});
+  for(const auto& v : p) {
+    double d = std::numeric_limits<double>::infinity();
+    for(const auto& [a, b] : edges) d = std::min(d, segment_distance(v, a, b));
+    EXPECT_LE(d, 0.1 * (1 + 1e-9)) << v;
+  }
+  // The user's types are read on input indices: a fixed vertex stays a node with its type.
+  params.fixed_types[{0, 9}] = S2::Vertex_type::SIDE;
+  const auto fixed = S2::submap_2(p, params);
+  EXPECT_TRUE(std::none_of(fixed.composite_dropped.begin(), fixed.composite_dropped.end(),
+                           [](const S2::Loop_index& i) { return i == S2::Loop_index{0, 9}; }));
+}
+
+TEST(Realize, TheCompositeToleranceIsForPolygons)
+{
+  S2::Submap_parameters params;
+  params.size = 0.25;
+  params.composite_tolerance = -1;
+  try {
+    S2::submap_2(tangent_tomb(), params);
+    FAIL();
+  } catch(const S2::Invalid_input& e) {
+    EXPECT_EQ(std::string(e.what()), "the composite tolerance must be a finite distance, at least 0 (0: off), got -1");
+  }
+  S2::Curve_polygon_2<K> face;
+  S2::IO::read_curve_polygon_WKT_file(std::string(SUBMAP_TEST_CORPUS) + "/tomb_arc.wkt", face);
+  params.composite_tolerance = 0.1;
+  try {
+    S2::submap_2(face, params);
+    FAIL();
+  } catch(const S2::Invalid_input& e) {
+    EXPECT_EQ(std::string(e.what()), "the composite tolerance applies to polygons; a face with arcs is meshed on its arcs");
+  }
+}

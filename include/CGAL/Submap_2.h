@@ -17,6 +17,7 @@
 #include <CGAL/Submap_2/validate_curve_polygon.h>
 #include <CGAL/Submap_2/sample_arcs.h>
 #include <CGAL/Submap_2/validate_polygon.h>
+#include <CGAL/Submap_2/composite_smooth_runs.h>
 #include <CGAL/Submap_2/classify_vertices.h>
 #include <CGAL/Submap_2/match_features.h>
 #include <CGAL/Submap_2/place_virtual_vertices.h>
@@ -44,6 +45,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -73,6 +75,11 @@ struct Submap_result_2
   /// Curved input, per arc (in ring order): the angle spanned by the chords at its template
   /// corners, 0 for uniform sampling.
   std::vector<double> arc_corner_spans_deg;
+  /// With `Submap_parameters::composite_tolerance`, when the composite face's mesh was kept: the
+  /// input vertices that are no mesh nodes, sorted, and the largest distance of one from the
+  /// mesh's boundary.
+  std::vector<Loop_index> composite_dropped;
+  double composite_deviation = 0;
   /// Wall time of every stage, in pipeline order, in seconds.
   std::vector<std::pair<std::string, double>> seconds;
 
@@ -118,6 +125,8 @@ inline void check_parameters(const Submap_parameters& p)
     throw Invalid_input("the time limit must be a positive number of seconds, got " + shortest_text(p.time_limit));
   if(!(p.memory_limit >= 0) || !std::isfinite(p.memory_limit))
     throw Invalid_input("the memory limit must be a finite number of bytes (0: the machine's), got " + shortest_text(p.memory_limit));
+  if(!(p.composite_tolerance >= 0) || !std::isfinite(p.composite_tolerance))
+    throw Invalid_input("the composite tolerance must be a finite distance, at least 0 (0: off), got " + shortest_text(p.composite_tolerance));
 }
 
 // Refuses, before any stage allocates by the size, a mesh that cannot fit: at least area / h^2
@@ -438,6 +447,70 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
   return *own;
 }
 
+// The input vertices the user's parameters name, which must stay nodes: fixed types, both ends
+// of an edge with fixed intervals (its end is the next vertex in input order), a mark's ends.
+template <class K>
+std::set<Loop_index> named_vertices(const Submap_boundary_2<K>& b, const Submap_parameters& p)
+{
+  std::set<Loop_index> named;
+  for(const auto& t : p.fixed_types) named.insert(t.first);
+  for(const auto& m : p.marked_features) { named.insert({m.loop, m.first}); named.insert({m.loop, m.last}); }
+  for(std::size_t v = 0; v < b.vertices.size(); ++v) {
+    const Loop_index at{b.vertices[v].loop, b.vertices[v].input_index};
+    if(!p.fixed_intervals.count(at)) continue;
+    const std::size_t end = b.loop_reversed(at.first) ? b.prev(v) : b.next(v);
+    named.insert(at);
+    named.insert({at.first, b.vertices[end].input_index});
+  }
+  return named;
+}
+
+// With a composite tolerance the face is meshed as given and with the vertices of its smooth
+// runs dropped (composite_smooth_runs()); the better worst quad wins, as between the samplings
+// of arcs, and either way may mesh where the other fails. Each way's time is recorded under its
+// name in the mesh that is kept.
+template <class MIPTraits, class K>
+Submap_result_2<K> submap_composite(Submap_result_2<K> r, const Submap_parameters& parameters)
+{
+  Submap_result_2<K> coarse;
+  const Composite_polygon_2<K> composite = Stage_timer(r.seconds)("composite", [&] {
+    return composite_smooth_runs(r.boundary, parameters.composite_tolerance, named_vertices(r.boundary, parameters));
+  });
+  if(composite.dropped.empty()) return submap_validated<MIPTraits>(std::move(r), parameters);
+  coarse.seconds = r.seconds;
+  coarse.boundary = validate_polygon(composite.polygon, coarse.warnings);
+  for(auto& v : coarse.boundary.vertices) v.input_index = composite.input_index[v.loop][v.input_index];
+  coarse.composite_dropped = composite.dropped;
+  coarse.composite_deviation = composite.max_deviation;
+
+  std::vector<std::pair<std::string, double>> given_time, composite_time;
+  std::optional<Submap_result_2<K>> given, merged;
+  std::string given_error, composite_error;
+  try {
+    given = Stage_timer(given_time)("mesh_as_given", [&] { return submap_validated<MIPTraits>(std::move(r), parameters); });
+  } catch(const Time_limit_reached&) {
+    throw;
+  } catch(const Not_submappable& e) {
+    given_error = e.what();
+  }
+  try {
+    merged = Stage_timer(composite_time)("mesh_composite", [&] { return submap_validated<MIPTraits>(std::move(coarse), parameters); });
+  } catch(const Time_limit_reached&) {
+    if(!given) throw;
+    given->warnings.push_back("the time limit ended the meshing of the composite smooth runs; the mesh as given is kept");
+  } catch(const Not_submappable& e) {
+    composite_error = e.what();
+  }
+  if(given && !(merged && merged->quality.min > given->quality.min)) {
+    given->seconds.insert(given->seconds.end(), composite_time.begin(), composite_time.end());
+    return *given;
+  }
+  if(!merged) throw Not_submappable(given_error + "; with its smooth runs as composite curves: " + composite_error);
+  merged->seconds.insert(merged->seconds.end(), given_time.begin(), given_time.end());
+  if(!given) merged->warnings.push_back("meshed with its smooth runs as composite curves only: as given, " + given_error);
+  return *merged;
+}
+
 // The result moved back from the local frame to the input's coordinates, and checked there: the
 // mesh handed back is the one that passed the check.
 template <class K>
@@ -520,7 +593,8 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& poly
   // Meshed in local coordinates, so that the face meshes the same wherever it lies.
   const internal::Local_frame_2<K> frame = internal::local_frame(r.boundary);
   for(auto& v : r.boundary.vertices) v.point = frame.to_local(v.point);
-  r = internal::submap_validated<MIPTraits>(std::move(r), parameters);
+  r = parameters.composite_tolerance > 0 ? internal::submap_composite<MIPTraits>(std::move(r), parameters)
+                                         : internal::submap_validated<MIPTraits>(std::move(r), parameters);
   internal::to_input_frame(r, frame);
   return r;
 }
@@ -545,6 +619,8 @@ template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>,
 Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_parameters& parameters = Submap_parameters())
 {
   internal::check_parameters(parameters);
+  if(parameters.composite_tolerance > 0)
+    throw Invalid_input("the composite tolerance applies to polygons; a face with arcs is meshed on its arcs");
   const internal::Deadline_scope deadline(parameters.time_limit);
   validate_curve_polygon(face);
   // Sampled and meshed in local coordinates, as a polygon is.

@@ -71,6 +71,11 @@ struct Submap_parameters
   /// Bytes of memory a run may take; 0: the machine's (physical memory, or a smaller cgroup or
   /// address-space limit). Runs whose estimate exceeds it are refused before any large allocation.
   double memory_limit = 0;
+  /// Composite curves (`composite_smooth_runs()`): with a distance D > 0, a polygon's vertices
+  /// on smooth runs need not be nodes; the face is also meshed with them dropped as long as
+  /// each stays within D of the mesh's boundary, and the better worst quad is kept. 0: off,
+  /// every input vertex is a node. Polygons only.
+  double composite_tolerance = 0;
 };
 
 } // namespace Submap_2

@@ -66,7 +66,11 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Sub
   const auto& b = r.boundary;
   int type_sum = 0;
   out << "{\n  \"status\": \"ok\",\n  \"size\": " << json_number(p.size) << ",\n  \"eps_deg\": " << json_number(p.eps_deg)
-      << ",\n  \"time_limit_s\": " << json_number(p.time_limit) << ",\n  \"classifier\": " << json_string(r.corners.classifier) << ",\n  \"arc_corner_spans_deg\": " << json_numbers(r.arc_corner_spans_deg) << ",\n  \"holes\": " << b.number_of_holes()
+      << ",\n  \"time_limit_s\": " << json_number(p.time_limit) << ",\n  \"classifier\": " << json_string(r.corners.classifier) << ",\n  \"arc_corner_spans_deg\": " << json_numbers(r.arc_corner_spans_deg)
+      << ",\n  \"composite_tolerance\": " << json_number(p.composite_tolerance) << ",\n  \"composite_dropped\": [";
+  for(std::size_t i = 0; i < r.composite_dropped.size(); ++i)
+    out << (i ? ", " : "") << "[" << r.composite_dropped[i].first << ", " << r.composite_dropped[i].second << "]";
+  out << "],\n  \"composite_max_deviation\": " << json_number(r.composite_deviation) << ",\n  \"holes\": " << b.number_of_holes()
       << ",\n  \"vertices\": [\n";
   for(std::size_t v = 0; v < b.vertices.size(); ++v) {
     const auto& x = b.vertices[v];

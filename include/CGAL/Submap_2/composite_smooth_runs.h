@@ -1,0 +1,125 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2, after stage 0: a polygon's smooth runs as composite curves (Cubit's term), whose
+// vertices need not be mesh nodes, within a chord error the user gives.
+#ifndef CGAL_SUBMAP_2_COMPOSITE_SMOOTH_RUNS_H
+#define CGAL_SUBMAP_2_COMPOSITE_SMOOTH_RUNS_H
+
+#include <CGAL/Submap_2/Submap_boundary_2.h>
+#include <CGAL/Submap_2/Submap_parameters.h>
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Constrained_triangulation_plus_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/Polyline_simplification_2/simplify.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace CGAL {
+namespace Submap_2 {
+
+/// \ingroup PkgSubmap2Ref
+/// A face whose smooth runs were coarsened: the polygon of the vertices kept, and for each of
+/// its vertices the index it had in its input ring.
+template <class K>
+struct Composite_polygon_2
+{
+  CGAL::Polygon_with_holes_2<K> polygon;
+  std::vector<std::vector<std::size_t>> input_index; ///< per ring, per vertex of `polygon`
+  std::vector<Loop_index> dropped;                    ///< the input vertices that are no longer vertices
+  double max_deviation = 0; ///< largest distance of a dropped vertex from the edge that replaced it
+};
+
+namespace internal {
+
+inline double distance_to_segment(double px, double py, double ax, double ay, double bx, double by)
+{
+  const double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
+  const double t = l2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / l2, 0.0, 1.0) : 0.0;
+  return std::hypot(px - ax - t * dx, py - ay - t * dy);
+}
+
+} // namespace internal
+
+/// \ingroup PkgSubmap2Stages
+/// Drops the vertices of the smooth runs of a validated boundary while every dropped vertex
+/// stays within `tolerance` of the edge that replaces it, with CGAL's
+/// `Polyline_simplification_2` (squared-distance cost, stopped above `tolerance` squared): it
+/// removes a vertex only if the rings stay simple and apart. A vertex is on a smooth run when
+/// its interior angle is a SIDE's by Eq. 1 (it turns by less than 45 degrees): the corners the
+/// paper reads off angles never need a node there. The others, and those in `keep` (named by
+/// the user's parameters), stay. Each ring starts at its sharpest vertex, which the simplification never removes.
+/// \pre `b` passed `validate_polygon()`, `tolerance > 0`.
+template <class K>
+Composite_polygon_2<K> composite_smooth_runs(const Submap_boundary_2<K>& b, double tolerance, const std::set<Loop_index>& keep)
+{
+  namespace PS = CGAL::Polyline_simplification_2;
+  using Vb = PS::Vertex_base_2<K>;
+  using Fb = CGAL::Constrained_triangulation_face_base_2<K>;
+  using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+  using Ct = CGAL::Constrained_triangulation_plus_2<CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>>;
+
+  const auto xy = [&](std::size_t v) {
+    return std::array<double, 2>{{CGAL::to_double(b.vertices[v].point.x()), CGAL::to_double(b.vertices[v].point.y())}};
+  };
+  const auto turn = [&](std::size_t v) { // |turning| at vertex v, in radians
+    const auto a = xy(b.prev(v)), p = xy(v), c = xy(b.next(v));
+    const double ux = p[0] - a[0], uy = p[1] - a[1], vx = c[0] - p[0], vy = c[1] - p[1];
+    return std::abs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
+  };
+  Ct ct;
+  std::vector<typename Ct::Constraint_id> rings;
+  std::map<typename Ct::Vertex_handle, std::size_t> vertex_of; // triangulation vertex -> boundary vertex
+  for(std::size_t l = 0; l < b.number_of_loops(); ++l) {
+    std::size_t start = b.loop_begin[l];
+    for(std::size_t v = b.loop_begin[l]; v < b.loop_begin[l + 1]; ++v)
+      if(turn(v) > turn(start)) start = v;
+    std::vector<typename K::Point_2> points;
+    for(std::size_t v = start;; v = b.next(v)) {
+      points.push_back(b.vertices[v].point);
+      if(b.next(v) == start) break;
+    }
+    rings.push_back(ct.insert_constraint(points.begin(), points.end(), true));
+    std::size_t v = start;
+    for(auto it = ct.vertices_in_constraint_begin(rings.back()); it != ct.vertices_in_constraint_end(rings.back()); ++it) {
+      vertex_of.emplace(*it, v);
+      if(!(turn(v) < CGAL_PI / 4) || keep.count({b.vertices[v].loop, b.vertices[v].input_index}))
+        (*it)->set_removable(false);
+      v = b.next(v);
+    }
+  }
+  PS::simplify(ct, PS::Squared_distance_cost(), PS::Stop_above_cost_threshold(tolerance * tolerance), false);
+
+  Composite_polygon_2<K> out;
+  std::vector<typename CGAL::Polygon_with_holes_2<K>::Polygon_2> polygons;
+  for(std::size_t l = 0; l < rings.size(); ++l) {
+    std::vector<std::size_t> kept;
+    for(auto it = ct.vertices_in_constraint_begin(rings[l]); it != ct.vertices_in_constraint_end(rings[l]); ++it)
+      kept.push_back(vertex_of.at(*it));
+    kept.pop_back(); // the closing repetition of the first vertex
+    polygons.emplace_back();
+    out.input_index.emplace_back();
+    for(std::size_t k = 0; k < kept.size(); ++k) {
+      const std::size_t u = kept[k], w = kept[(k + 1) % kept.size()];
+      polygons.back().push_back(b.vertices[u].point);
+      out.input_index.back().push_back(b.vertices[u].input_index);
+      for(std::size_t v = b.next(u); v != w; v = b.next(v)) {
+        out.dropped.push_back({l, b.vertices[v].input_index});
+        const auto p = xy(v), a = xy(u), c = xy(w);
+        out.max_deviation = std::max(out.max_deviation, internal::distance_to_segment(p[0], p[1], a[0], a[1], c[0], c[1]));
+      }
+    }
+  }
+  std::sort(out.dropped.begin(), out.dropped.end());
+  out.polygon = CGAL::Polygon_with_holes_2<K>(polygons[0], polygons.begin() + 1, polygons.end());
+  return out;
+}
+
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_COMPOSITE_SMOOTH_RUNS_H
