@@ -42,3 +42,19 @@ add_test(NAME install_and_find_package
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.cmake)
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 600)
+
+# Every header compiles on its own, as CGAL's check_headers targets check: one generated source
+# per header, compiled with -fsyntax-only by a target outside the default build, which the test
+# builds (so a header that needs an include it lacks fails here, not in a user's program).
+file(GLOB_RECURSE SUBMAP_2_HEADERS RELATIVE ${PROJECT_SOURCE_DIR}/include CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/include/CGAL/*.h)
+set(header_sources)
+foreach(header ${SUBMAP_2_HEADERS})
+  string(MAKE_C_IDENTIFIER ${header} name)
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/headers/${name}.cpp CONTENT "#include <${header}>\n")
+  list(APPEND header_sources ${CMAKE_CURRENT_BINARY_DIR}/headers/${name}.cpp)
+endforeach()
+add_library(header_checks OBJECT EXCLUDE_FROM_ALL ${header_sources})
+target_link_libraries(header_checks PRIVATE Submap_2)
+target_compile_options(header_checks PRIVATE -fsyntax-only)
+add_test(NAME headers_compile_alone COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target header_checks --parallel 2)
+set_tests_properties(headers_compile_alone PROPERTIES TIMEOUT 1200)

@@ -9,6 +9,9 @@
 #include <CGAL/Submap_2/internal/resolution.h>
 #include <CGAL/Submap_2/internal/solve_program.h>
 
+#include <CGAL/number_utils.h>
+#include <CGAL/squared_distance_2.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>

@@ -11,6 +11,11 @@
 #include <CGAL/Submap_2/internal/resolution.h>
 #include <CGAL/Submap_2/internal/solve_program.h>
 
+#include <CGAL/Kernel/global_functions_2.h>
+#include <CGAL/intersection_2.h>
+#include <CGAL/number_utils.h>
+#include <CGAL/squared_distance_2.h>
+
 #include <algorithm>
 #include <chrono>
 #include <climits>

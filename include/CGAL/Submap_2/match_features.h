@@ -11,6 +11,10 @@
 #include <CGAL/Submap_2/Submap_parameters.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 
+#include <CGAL/Kernel/global_functions_2.h>
+#include <CGAL/number_utils.h>
+#include <CGAL/squared_distance_2.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>

@@ -7,6 +7,9 @@
 #include <CGAL/Submap_2/Submap_error.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 
+#include <CGAL/number_utils.h>
+#include <CGAL/squared_distance_2.h>
+
 #include <cmath>
 
 namespace CGAL {

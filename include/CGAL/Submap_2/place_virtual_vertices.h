@@ -7,6 +7,10 @@
 #include <CGAL/Submap_2/Feature_2.h>
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 
+#include <CGAL/Kernel/global_functions_2.h>
+#include <CGAL/number_utils.h>
+#include <CGAL/squared_distance_2.h>
+
 #include <cmath>
 #include <vector>
 

@@ -3,6 +3,8 @@
 #ifndef CGAL_SUBMAP_2_INTERNAL_QUAD_GEOMETRY_H
 #define CGAL_SUBMAP_2_INTERNAL_QUAD_GEOMETRY_H
 
+#include <CGAL/number_utils.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
