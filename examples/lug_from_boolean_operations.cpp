@@ -10,6 +10,7 @@
 #include <CGAL/Submap_2.h>
 #include <CGAL/boost/graph/IO/OFF.h>
 
+#include <cstdlib>
 #include <iostream>
 #include <iterator>
 #include <list>
@@ -54,6 +55,6 @@ int main(int argc, char** argv)
     return result.check.valid() && CGAL::IO::write_OFF(output, mesh) ? 0 : 1;
   } catch(const S2::Submap_error& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return e.exit_code();
+    return EXIT_FAILURE;
   }
 }

@@ -7,6 +7,7 @@
 #include <CGAL/Submap_2/IO/read_WKT.h>
 #include <CGAL/boost/graph/IO/OFF.h>
 
+#include <cstdlib>
 #include <iostream>
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -29,6 +30,6 @@ int main(int argc, char** argv)
     return result.boundary.embedding == S2::Map_embedding::O_GRID && CGAL::IO::write_OFF(output, mesh) ? 0 : 1;
   } catch(const S2::Submap_error& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return e.exit_code();
+    return EXIT_FAILURE;
   }
 }

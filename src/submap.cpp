@@ -234,6 +234,12 @@ void print_summary(const Options& o, const S2::Submap_result_2<K>& r)
   std::printf("  meshed in %.3f s; wrote %s\n", r.meshing_seconds(), o.output.c_str());
 }
 
+// The exit status of doc/cli.md for each kind of error.
+int exit_status(S2::Error_code code)
+{
+  return code == S2::Error_code::INVALID_INPUT ? 2 : 3;
+}
+
 } // namespace
 
 int main(int argc, char** argv)
@@ -300,7 +306,7 @@ int main(int argc, char** argv)
   } catch(const submap::Output_error& e) {
     return fail(files, nullptr, e.what(), 2);
   } catch(const S2::Submap_error& e) {
-    return fail(files, report_out, e.what(), e.exit_code());
+    return fail(files, report_out, e.what(), exit_status(e.code()));
   } catch(const std::bad_alloc&) {
     return fail(files, report_out, "out of memory; use a larger --size", 3);
   } catch(const std::exception& e) {

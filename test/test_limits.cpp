@@ -58,7 +58,7 @@ TEST(TimeLimit, ReachedBeforeAnyMeshIsARefusalNamingTheStage)
   } catch(const S2::Time_limit_reached& e) {
     EXPECT_EQ(std::string(e.what()),
               "the time limit of 1e-09 s was reached in the corner assignment; allow more time (--time-limit) or use a larger size");
-    EXPECT_EQ(e.exit_code(), 3);
+    EXPECT_EQ(e.code(), S2::Error_code::TIME_LIMIT_REACHED);
   }
 }
 

@@ -314,7 +314,7 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Submap
       throw;
     } catch(const Not_submappable& e) {
       if(failed.empty()) first_error = e.what();
-      const bool corners_failed = t.corners.status == "not run"; // nothing was assigned to exclude
+      const bool corners_failed = assigned.types.empty(); // nothing was assigned to exclude
       if(corners_failed || attempt >= parameters.corner_attempts) {
         if(attempt == 1) throw;
         const int others = corners_failed ? attempt - 2 : attempt - 1; // tried after the best

@@ -10,36 +10,47 @@ namespace CGAL {
 namespace Submap_2 {
 
 /// \ingroup PkgSubmap2Ref
-/// Base class of all errors of the package. `exit_code()` is the CLI's exit status for it.
+/// What kind of error a `Submap_error` is, as `Surface_mesh_parameterization`'s `Error_code`.
+/// The library says what went wrong; what a program makes of it (the CLI's exit status) is the
+/// program's business.
+enum class Error_code {
+  INVALID_INPUT,     ///< the face or the parameters are not valid
+  NOT_SUBMAPPABLE,   ///< a valid face that cannot be submapped with these parameters
+  TIME_LIMIT_REACHED ///< the time limit came before any mesh could be returned
+};
+
+/// \ingroup PkgSubmap2Ref
+/// Base class of all errors of the package; `code()` says which kind it is.
 class Submap_error : public std::runtime_error
 {
 public:
-  Submap_error(const std::string& what, int exit_code) : std::runtime_error(what), m_exit_code(exit_code) {}
-  int exit_code() const { return m_exit_code; }
+  Submap_error(const std::string& what, Error_code code) : std::runtime_error(what), m_code(code) {}
+  Error_code code() const { return m_code; }
 private:
-  int m_exit_code;
+  Error_code m_code;
 };
 
-/// The input is not a valid polygon (self-intersection, non-finite coordinates, ...): exit code 2.
+/// The input is not a valid polygon (self-intersection, non-finite coordinates, ...).
 class Invalid_input : public Submap_error
 {
 public:
-  explicit Invalid_input(const std::string& what) : Submap_error(what, 2) {}
+  explicit Invalid_input(const std::string& what) : Submap_error(what, Error_code::INVALID_INPUT) {}
 };
 
-/// The input is a valid polygon that cannot be submapped with the given parameters: exit code 3.
+/// The input is a valid polygon that cannot be submapped with the given parameters.
 class Not_submappable : public Submap_error
 {
 public:
-  explicit Not_submappable(const std::string& what) : Submap_error(what, 3) {}
+  explicit Not_submappable(const std::string& what, Error_code code = Error_code::NOT_SUBMAPPABLE)
+    : Submap_error(what, code) {}
 };
 
 /// The run reached its time limit (`Submap_parameters::time_limit`) before any mesh it could
-/// return: exit code 3. The message names the stage that was running.
+/// return. The message names the stage that was running.
 class Time_limit_reached : public Not_submappable
 {
 public:
-  explicit Time_limit_reached(const std::string& what) : Not_submappable(what) {}
+  explicit Time_limit_reached(const std::string& what) : Not_submappable(what, Error_code::TIME_LIMIT_REACHED) {}
 };
 
 } // namespace Submap_2

@@ -452,12 +452,11 @@ bool close_loops(const Submap_boundary_2<K>& b, const std::vector<double>& theta
   return true;
 }
 
-// Thrown when an embedding's least beta is above the best another embedding reached: the
-// comparison is decided without the choice program.
-struct Beaten { double beta; };
-
+// Returns false, with `report.max_deviation_deg` the least beta it has reached, once that is
+// above `beta_limit` (the best another embedding reached): the comparison is decided without
+// the choice program.
 template <class MIPTraits, class K>
-void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>& lo, const std::vector<int>& hi,
+bool solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>& lo, const std::vector<int>& hi,
                           const std::vector<std::vector<int>>& excluded, double beta_limit, Corner_assignment_report& report)
 {
   const std::size_t n = boundary.vertices.size();
@@ -468,8 +467,12 @@ void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
   for(std::size_t i = 0; i < n; ++i) loop[i] = boundary.vertices[i].loop;
   for(std::size_t l = 0; l < boundary.number_of_loops(); ++l) target.push_back(boundary.required_loop_sum(l));
   double beta = smallest_feasible_beta(theta, lo, hi, loop, target);
-  const auto check_limit = [&] { if(!within_beta(beta, beta_limit)) throw Beaten{beta}; };
-  check_limit();
+  const auto beaten = [&] {
+    if(within_beta(beta, beta_limit)) return false;
+    report.max_deviation_deg = beta;
+    return true;
+  };
+  if(beaten()) return false;
   // The best assignment left may need a larger beta, when assignments are excluded or when
   // none at this one closes: the next candidates.
   std::vector<double> larger;
@@ -496,23 +499,24 @@ void solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
                             (excluded.empty() ? std::string() : " once the " + std::to_string(excluded.size()) +
                                                                 " that did not mesh are excluded"));
     beta = larger[step];
-    check_limit();
+    if(beaten()) return false;
   }
   for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = type[i];
   report.status = excluded.empty() ? "optimal" : "optimal among those not excluded";
   if(reclosed) report.status += " (sides closed by the loop program)";
   const auto range = tied_types(theta, type, lo, hi, beta);
-  if(range.empty() || reclosed) return;
-  if(boundary.number_of_loops() > 1) { report.status += " (ties left to the solver)"; return; }
+  if(range.empty() || reclosed) return true;
+  if(boundary.number_of_loops() > 1) { report.status += " (ties left to the solver)"; return true; }
   break_ties(boundary, range, boundary.required_type_sum());
   std::vector<int> broken(n);
   for(std::size_t i = 0; i < n; ++i) broken[i] = boundary.vertices[i].type;
   if(std::find(excluded.begin(), excluded.end(), broken) != excluded.end() || // keep the solver's
      !closable(loop_directions(boundary, 0, broken), boundary.is_periodic_loop(0))) {
     for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = type[i];
-    return;
+    return true;
   }
   report.status += ", ties broken by edge directions";
+  return true;
 }
 
 // How reports name an embedding: "logical holes", "O-grid", or "O-grid around hole h" when
@@ -525,16 +529,17 @@ std::string embedding_label(const Submap_boundary_2<K>& b)
   return label;
 }
 
-// The corner assignment for the embedding already set in `boundary`.
+// The corner assignment for the embedding already set in `boundary`, into `report`. False, with
+// the least beta reached in `report.max_deviation_deg`, when it cannot stay within `beta_limit`.
 template <class MIPTraits, class K>
-Corner_assignment_report assign_corners_in(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters,
-                                           const std::vector<Corner_assignment>& excluded,
-                                           double beta_limit = std::numeric_limits<double>::infinity())
+bool assign_corners_in(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters,
+                       const std::vector<Corner_assignment>& excluded, Corner_assignment_report& report,
+                       double beta_limit = std::numeric_limits<double>::infinity())
 {
   std::vector<std::vector<int>> cut;
   for(const auto& a : excluded)
     if(a.embedding == boundary.embedding && a.o_grid_hole == boundary.o_grid_hole) cut.push_back(a.types);
-  Corner_assignment_report report;
+  report = Corner_assignment_report();
   report.embedding = embedding_label(boundary);
   report.classifier = internal::classifier_name(parameters.classifier);
   const std::size_t n = boundary.vertices.size();
@@ -588,8 +593,8 @@ Corner_assignment_report assign_corners_in(Submap_boundary_2<K>& boundary, const
       throw Not_submappable("corner assignment (angle): the angle-based types are the only assignment, and they did not mesh");
     for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = lo[i];
     report.status = "angle-based types are valid";
-  } else {
-    internal::solve_corner_program<MIPTraits>(boundary, lo, hi, cut, beta_limit, report);
+  } else if(!internal::solve_corner_program<MIPTraits>(boundary, lo, hi, cut, beta_limit, report)) {
+    return false;
   }
 
   int sum = 0;
@@ -604,7 +609,7 @@ Corner_assignment_report assign_corners_in(Submap_boundary_2<K>& boundary, const
   if(sum != target)
     throw Not_submappable("corner assignment: the solver returned types that sum to " + std::to_string(sum) + ", but the face needs " +
                           std::to_string(target));
-  return report;
+  return true;
 }
 
 // The O-grid version of a boundary: an arc that is a whole loop (a round hole, a disk's rim)
@@ -699,7 +704,9 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Su
     for(std::size_t h : internal::largest_holes(boundary)) candidates.push_back(internal::as_o_grid(boundary, h));
   if(candidates.size() == 1) {
     boundary = std::move(candidates.front());
-    return internal::assign_corners_in<MIPTraits>(boundary, parameters, excluded);
+    Corner_assignment_report report;
+    internal::assign_corners_in<MIPTraits>(boundary, parameters, excluded, report); // no limit to beat
+    return report;
   }
   // Each candidate is solved only if its least beta does not exceed the best so far. `scores`
   // says how each did, for the report's runner-up.
@@ -708,11 +715,14 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Su
   double best_beta = std::numeric_limits<double>::infinity();
   for(std::size_t c = 0; c < candidates.size(); ++c) {
     try {
-      reports[c] = internal::assign_corners_in<MIPTraits>(candidates[c], parameters, excluded, best_beta);
-      best_beta = std::min(best_beta, reports[c]->max_deviation_deg);
-      scores[c] = internal::describe(*reports[c]);
-    } catch(const internal::Beaten& b) {
-      scores[c] = internal::embedding_label(candidates[c]) + ": beta " + internal::one_decimal(b.beta) + " deg";
+      Corner_assignment_report report;
+      if(!internal::assign_corners_in<MIPTraits>(candidates[c], parameters, excluded, report, best_beta)) {
+        scores[c] = internal::embedding_label(candidates[c]) + ": beta " + internal::one_decimal(report.max_deviation_deg) + " deg";
+        continue;
+      }
+      reports[c] = report;
+      best_beta = std::min(best_beta, report.max_deviation_deg);
+      scores[c] = internal::describe(report);
     } catch(const Not_submappable& e) {
       errors[c] = e.what();
       scores[c] = internal::embedding_label(candidates[c]) + ": " + errors[c];
