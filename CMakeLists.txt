@@ -20,6 +20,11 @@ include(CGAL_GLPK_support)
 find_package(Eigen3 3.3 REQUIRED)
 include(CGAL_Eigen3_support)
 
+# The project's programs, and with them every header they instantiate, build clean at these.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra -Wshadow)
+endif()
+
 # The package: header-only.
 add_library(Submap_2 INTERFACE)
 add_library(Submap_2::Submap_2 ALIAS Submap_2)

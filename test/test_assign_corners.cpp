@@ -40,7 +40,7 @@ std::pair<double, double> brute_force(const Boundary& b, bool restricted)
     if(sum == b.required_type_sum() && (beta < best.first - 1e-9 || (beta < best.first + 1e-9 && total < best.second)))
       best = {beta, total};
     std::size_t i = 0;
-    while(i < n && a[i] == hi[i]) a[i++] = lo[i];
+    while(i < n && a[i] == hi[i]) { a[i] = lo[i]; ++i; }
     if(i == n) break;
     ++a[i];
   }

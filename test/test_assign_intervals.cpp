@@ -127,7 +127,7 @@ TEST(AssignIntervals, CombTeethDoNotGoThroughTheBack)
   EXPECT_GT(report.embedding_constraints, 0);
   EXPECT_GT(report.rounds, 1);
   for(std::size_t v = 0; v < b.vertices.size(); ++v)
-    if(b.vertices[v].point.y() == 0.2) EXPECT_GE(b.edges[v].logical_source[1], 1) << "gap vertex " << v;
+    if(b.vertices[v].point.y() == 0.2) { EXPECT_GE(b.edges[v].logical_source[1], 1) << "gap vertex " << v; }
   const auto r = S2::submap_2(Polygon_with_holes(p), params);
   expect_valid_structured_mesh(r);
 }

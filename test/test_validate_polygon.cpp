@@ -105,7 +105,7 @@ TEST(ValidatePolygon, ClockwiseIsNormalisedAndKeepsInputIndices)
   for(const auto& v : b.vertices) points.push_back(v.point);
   EXPECT_EQ(CGAL::orientation_2(points.begin(), points.end(), K()), CGAL::COUNTERCLOCKWISE);
   for(const auto& v : b.vertices)
-    if(v.input_index == 1) EXPECT_EQ(v.point, Point(0, 1));
+    if(v.input_index == 1) { EXPECT_EQ(v.point, Point(0, 1)); }
 }
 
 TEST(ValidatePolygon, HoleErrorsNameTheHole)

@@ -428,13 +428,13 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
   // x = a + up1 + up2 - down with a = floor(target) clamped into [lo, hi]. The row adds unit
   // columns to rows that are differences of coordinates, so it keeps the matrix totally
   // unimodular and the right-hand side integral: the LP relaxation's optimum is integral.
-  const auto deviation = [&](Variable* x, double lo, double hi, double target, double weight) {
-    const double a = std::min(hi, std::max(lo, std::floor(target)));
+  const auto deviation = [&](Variable* count, double low, double high, double target, double weight) {
+    const double a = std::min(high, std::max(low, std::floor(target)));
     auto* split = program.create_constraint(a, a);
-    split->add_coefficient(x, 1.0);
-    Variable* up1 = program.create_variable(Variable::CONTINUOUS, 0, std::min(1.0, hi - a));
-    Variable* up2 = program.create_variable(Variable::CONTINUOUS, 0, std::max(0.0, hi - a - 1));
-    Variable* down = program.create_variable(Variable::CONTINUOUS, 0, a - lo);
+    split->add_coefficient(count, 1.0);
+    Variable* up1 = program.create_variable(Variable::CONTINUOUS, 0, std::min(1.0, high - a));
+    Variable* up2 = program.create_variable(Variable::CONTINUOUS, 0, std::max(0.0, high - a - 1));
+    Variable* down = program.create_variable(Variable::CONTINUOUS, 0, a - low);
     split->add_coefficient(up1, -1.0);
     split->add_coefficient(up2, -1.0);
     split->add_coefficient(down, 1.0);

@@ -74,8 +74,8 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
     std::array<double, 4> x, y;
     internal::quad_coordinates(mesh, q, x, y);
     if(internal::scaled_jacobian(x, y) <= 0) ++r.inverted;
-    const double a = 0.5 * internal::twice_area(x, y), t = mesh_area + a;
-    compensation += std::abs(mesh_area) >= std::abs(a) ? (mesh_area - t) + a : (a - t) + mesh_area;
+    const double area = 0.5 * internal::twice_area(x, y), t = mesh_area + area;
+    compensation += std::abs(mesh_area) >= std::abs(area) ? (mesh_area - t) + area : (area - t) + mesh_area;
     mesh_area = t;
     for(int c = 0; c < 4; ++c) {
       const std::uint32_t a = mesh.quads[q][c], b = mesh.quads[q][(c + 1) % 4];

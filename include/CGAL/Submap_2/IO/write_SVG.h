@@ -54,10 +54,10 @@ bool write_SVG(std::ostream& out, const Submap_boundary_2<K>& boundary, const Qu
   }
   out << "\"/>\n";
   for(std::size_t v = 0; v < boundary.vertices.size(); ++v) { // feature chains, in orange
-    const std::size_t w = boundary.next(v);
-    if(boundary.vertices[v].feature >= 0 && boundary.vertices[v].feature == boundary.vertices[w].feature)
+    const std::size_t u = boundary.next(v);
+    if(boundary.vertices[v].feature >= 0 && boundary.vertices[v].feature == boundary.vertices[u].feature)
       out << "<line x1=\"" << X(boundary.vertices[v].point) << "\" y1=\"" << Y(boundary.vertices[v].point) << "\" x2=\""
-          << X(boundary.vertices[w].point) << "\" y2=\"" << Y(boundary.vertices[w].point)
+          << X(boundary.vertices[u].point) << "\" y2=\"" << Y(boundary.vertices[u].point)
           << "\" stroke=\"#f08c00\" stroke-width=\"4\"/>\n";
   }
   const char* colour[] = {"#7b2cbf", "#1f5fd1", "#8a8a8a", "#d62828"}; // alpha + 2
