@@ -26,7 +26,8 @@ usage (with /usr/bin/python3: it needs Debian's python3-fonttools and python3-gm
       meshed with the option; where the composite face's mesh is kept, that mesh is judged by
       check_mesh.py against the polygon without the dropped vertices, every dropped vertex's
       distance from the edge that replaced it is measured against the tolerance, and the face is
-      meshed without the option for comparison (elsewhere the two runs are the same). A table
+      meshed without the option for comparison, as is every face refused with it (elsewhere the
+      two runs are the same). A table
       per group: faces meshed off and on, median min SJ off and on, faces gained.
   real_shapes.py warnings OUTDIR [--bin build/bin/submap] [--json OUT.json]
       runs the CLI on every face (timeout 60 s) and lists the faces whose run warns that the best
@@ -979,6 +980,9 @@ def composite_run(outdir, factor, binary, checker, json_out=None):
                     "(" + ", ".join("%r %r" % p for p in r + r[:1]) + ")" for r in kept) + ")\n")
                 chk = subprocess.run([sys.executable, checker, reduced, off, "--json"], stdout=subprocess.PIPE)
                 face["failures"] = json.loads(chk.stdout.decode())["failures"] if chk.stdout else ["checker failed"]
+                plain = run_cli(binary, wkt, cs["size"], [], off, rep)
+                face["off"] = plain and plain["quality"]["scaled_jacobian"]["min"]
+            elif on is None:  # refused or out of time with the option; without it, the face alone
                 plain = run_cli(binary, wkt, cs["size"], [], off, rep)
                 face["off"] = plain and plain["quality"]["scaled_jacobian"]["min"]
             else:
