@@ -6,14 +6,15 @@
 
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/classify_vertices.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Constrained_triangulation_plus_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
 #include <CGAL/Polyline_simplification_2/simplify.h>
+#include <CGAL/squared_distance_2.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -34,17 +35,6 @@ struct Composite_polygon_2
   double max_deviation = 0; ///< largest distance of a dropped vertex from the edge that replaced it
 };
 
-namespace internal {
-
-inline double distance_to_segment(double px, double py, double ax, double ay, double bx, double by)
-{
-  const double dx = bx - ax, dy = by - ay, l2 = dx * dx + dy * dy;
-  const double t = l2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / l2, 0.0, 1.0) : 0.0;
-  return std::hypot(px - ax - t * dx, py - ay - t * dy);
-}
-
-} // namespace internal
-
 /// \ingroup PkgSubmap2Stages
 /// Drops the vertices of the smooth runs of a validated boundary while every dropped vertex
 /// stays within `tolerance` of the edge that replaces it, with CGAL's
@@ -63,13 +53,9 @@ Composite_polygon_2<K> composite_smooth_runs(const Submap_boundary_2<K>& b, doub
   using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
   using Ct = CGAL::Constrained_triangulation_plus_2<CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>>;
 
-  const auto xy = [&](std::size_t v) {
-    return std::array<double, 2>{{CGAL::to_double(b.vertices[v].point.x()), CGAL::to_double(b.vertices[v].point.y())}};
-  };
-  const auto turn = [&](std::size_t v) { // |turning| at vertex v, in radians
-    const auto a = xy(b.prev(v)), p = xy(v), c = xy(b.next(v));
-    const double ux = p[0] - a[0], uy = p[1] - a[1], vx = c[0] - p[0], vy = c[1] - p[1];
-    return std::abs(std::atan2(ux * vy - uy * vx, ux * vx + uy * vy));
+  const auto turn = [&](std::size_t v) { // |turning| at vertex v, in degrees, from stage 1's angle
+    return std::abs(180 - internal::interior_angle_deg<K>(b.vertices[b.prev(v)].point, b.vertices[v].point,
+                                                          b.vertices[b.next(v)].point));
   };
   Ct ct;
   std::vector<typename Ct::Constraint_id> rings;
@@ -87,7 +73,7 @@ Composite_polygon_2<K> composite_smooth_runs(const Submap_boundary_2<K>& b, doub
     std::size_t v = start;
     for(auto it = ct.vertices_in_constraint_begin(rings.back()); it != ct.vertices_in_constraint_end(rings.back()); ++it) {
       vertex_of.emplace(*it, v);
-      if(!(turn(v) < CGAL_PI / 4) || keep.count({b.vertices[v].loop, b.vertices[v].input_index}))
+      if(!(turn(v) < 45) || keep.count({b.vertices[v].loop, b.vertices[v].input_index}))
         (*it)->set_removable(false);
       v = b.next(v);
     }
@@ -109,8 +95,8 @@ Composite_polygon_2<K> composite_smooth_runs(const Submap_boundary_2<K>& b, doub
       out.input_index.back().push_back(b.vertices[u].input_index);
       for(std::size_t v = b.next(u); v != w; v = b.next(v)) {
         out.dropped.push_back({l, b.vertices[v].input_index});
-        const auto p = xy(v), a = xy(u), c = xy(w);
-        out.max_deviation = std::max(out.max_deviation, internal::distance_to_segment(p[0], p[1], a[0], a[1], c[0], c[1]));
+        const typename K::Segment_2 edge(b.vertices[u].point, b.vertices[w].point);
+        out.max_deviation = std::max(out.max_deviation, std::sqrt(CGAL::to_double(CGAL::squared_distance(b.vertices[v].point, edge))));
       }
     }
   }
