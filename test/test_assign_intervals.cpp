@@ -192,3 +192,19 @@ TEST(AssignIntervals, WhatFacesAcrossTheExteriorStaysOutside)
   ik[middle][across] = ik[wall][across];
   EXPECT_FALSE(separation(S2::internal::find_overlaps(b, ik, 0)));
 }
+
+TEST(AssignIntervals, ConstraintsFoundAtAFinerSizeWhereTheGivenOneFindsNone)
+{
+  // FreeSerif's "L" at em/50: its serifs and the sampled curves into them are one interval
+  // thick, and parting what overlaps "across" at that size leaves no solution; at half the size
+  // the overlaps are the drawing's own, and an embedding there guides the choices back here.
+  S2::Submap_parameters params;
+  params.size = 20;
+  Boundary b = parameterized(read_corpus("../real/free_serif_L"), params);
+  const auto report = S2::assign_intervals<MIP>(b, params);
+  EXPECT_EQ(report.status, "optimal, embedding constraints found at 1/2 of the size");
+  expect_closed(b);
+  EXPECT_FALSE(S2::internal::embedding_overlap(b, S2::internal::logical_coordinates(b), 0));
+  for(const auto& e : b.edges) EXPECT_EQ(e.goal, std::max(1.0, S2::internal::quantize(e.length / 20, S2::internal::goal_quantum)));
+  EXPECT_LT(report.max_relative_deviation, 1.5);
+}

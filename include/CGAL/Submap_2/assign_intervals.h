@@ -87,6 +87,21 @@ inline Embedding_constraint embedding_constraint(std::vector<Separation> alterna
   return c;
 }
 
+// How far the embedding at `ik` is past meeting separation s (>= 0: it meets it); not for an
+// O-grid's separations across the period.
+inline int slack(const Separation& s, const std::vector<std::array<int, 2>>& ik) { return ik[s.a][s.axis] - ik[s.b][s.axis] - 1; }
+
+// The constraint with the alternative chosen that a known embedding at `guide` meets, so that
+// the LP-tight program keeps that embedding among its solutions: the one chosen already if the
+// guide meets it, else the one the guide meets with most room.
+inline Embedding_constraint guided(Embedding_constraint c, const std::vector<std::array<int, 2>>& guide)
+{
+  if(slack(c.alternatives[c.chosen], guide) >= 0) return c;
+  for(std::size_t k = 0; k < c.alternatives.size(); ++k)
+    if(slack(c.alternatives[k], guide) > slack(c.alternatives[c.chosen], guide)) c.chosen = k;
+  return c;
+}
+
 // An index modulo `period` (> 0), or as it is.
 inline int cyclic_index(int c, int period) { return period > 0 ? ((c % period) + period) % period : c; }
 
@@ -265,6 +280,10 @@ std::vector<Embedding_constraint> edges_touching_near(const Submap_boundary_2<K>
 // together (its binaries choose between embedding constraints, and GLPK's branch and bound can
 // run on; the LP-tight program closes at the root).
 constexpr double max_disjunctive_seconds = 3;
+
+// The sizes, as fractions of the given one, at which `assign_intervals()` looks for the
+// constraints that the given size alone does not find.
+constexpr double finer_sizes[] = {2, 4};
 
 // Compressed lattices larger than this are not checked here (the fill checks the real one).
 constexpr double max_compressed_cells = 2e7;
@@ -571,7 +590,6 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
     auto& edge = boundary.edges[e];
     edge.length = std::sqrt(CGAL::to_double(CGAL::squared_distance(boundary.vertices[e].point,
                                                                    boundary.vertices[boundary.next(e)].point)));
-    edge.goal = std::max(1.0, internal::quantize(edge.length / parameters.size, internal::goal_quantum));
     edge.user_fixed = false;
   }
   for(const auto& [where, count] : parameters.fixed_intervals) {
@@ -593,13 +611,21 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
   // Solve, check the embedding, add constraints for what overlaps, until nothing does: first
   // with each constraint's chosen separation alone (an LP-tight program), then, if that ends
   // without an embedding, again with every alternative of every constraint found (binaries).
-  const auto estimate = internal::estimate_origins(boundary, parameters.size);
+  // The goals, and where the holes go, for a size: the given one but where the search below
+  // looks at a finer one.
+  std::vector<std::array<double, 2>> estimate;
+  const auto at_size = [&](double size) {
+    for(auto& edge : boundary.edges) edge.goal = std::max(1.0, internal::quantize(edge.length / size, internal::goal_quantum));
+    estimate = internal::estimate_origins(boundary, size);
+  };
+  at_size(parameters.size);
   std::vector<internal::Embedding_constraint> constraints;
+  std::optional<std::vector<std::array<int, 2>>> guide; // an embedding found at a finer size
   const auto add = [&](const std::vector<internal::Embedding_constraint>& found) { // the new ones, counted
     std::size_t added = 0;
     for(const auto& c : found)
       if(std::find(constraints.begin(), constraints.end(), c) == constraints.end()) {
-        constraints.push_back(c);
+        constraints.push_back(guide && boundary.period == 0 ? internal::guided(c, *guide) : c);
         ++report.embedding_constraints;
         ++added;
       }
@@ -650,12 +676,47 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
     throw Not_submappable("interval assignment: the logical polygon still overlaps itself after " +
                           std::to_string(parameters.max_embedding_rounds) + " rounds of embedding constraints");
   };
+  // Where the LP-tight program runs out of solutions at the given size, find the constraints at
+  // a finer one and start from them: at one or two intervals a serif or a sampled curve's
+  // vertices share logical coordinates, so "across" is often the wrong side to part them on,
+  // while at half the size the first solution is near the drawing and its overlaps are the
+  // drawing's own. Every constraint is a separation of vertices, the same at any size, and the
+  // fine solution meets them all, so the program at the given size starts feasible.
+  const auto embeds = [&] { // embed(false), a refusal as false
+    try {
+      embed(false);
+      return true;
+    } catch(const Time_limit_reached&) {
+      throw;
+    } catch(const Not_submappable&) {
+      return false;
+    }
+  };
+  const auto from_finer = [&] {
+    const std::vector<internal::Embedding_constraint> coarse = constraints;
+    for(double factor : internal::finer_sizes) {
+      constraints.clear();
+      at_size(parameters.size / factor);
+      const bool found = embeds();
+      if(found) guide = internal::logical_coordinates(boundary);
+      at_size(parameters.size);
+      const bool meshed = found && embeds();
+      guide.reset();
+      if(meshed) {
+        report.status = "optimal, embedding constraints found at 1/" + internal::shortest_text(factor) + " of the size";
+        return true;
+      }
+    }
+    constraints = coarse;
+    return false;
+  };
   try {
     embed(false);
   } catch(const Time_limit_reached&) {
     throw;
   } catch(const Not_submappable&) {
     if(constraints.empty()) throw; // no choice of constraint to revisit
+    if(from_finer()) return report;
     try {
       embed(true);
     } catch(const Time_limit_reached&) {
