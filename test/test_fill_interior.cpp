@@ -115,25 +115,6 @@ TEST(FillInterior, UntanglingEndsWhereNoInteriorNodeCanHelp)
   EXPECT_EQ(r.mesh.points, before);
 }
 
-TEST(FillInterior, UntanglingGivesUpAFoldThatStalls)
-{
-  // An 8 x 8 square whose corner node is moved to the far side: the quads at the corner cannot
-  // be valid whatever the interior nodes do. The untangler stops once the worst corner stops
-  // improving, well before its rounds of eps run out, and leaves the fold to the self-check.
-  Polygon_with_holes p;
-  S2::IO::read_polygon_WKT_text("POLYGON ((0 0, 8 0, 8 8, 0 8, 0 0))", p);
-  auto r = mesh(p, 1, false);
-  std::size_t corner = r.mesh.number_of_nodes();
-  for(std::size_t v = 0; v < r.mesh.number_of_nodes(); ++v)
-    if(r.mesh.points[v] == Point(8, 8)) corner = v;
-  ASSERT_LT(corner, r.mesh.number_of_nodes());
-  r.mesh.points[corner] = Point(1, 1);
-  const auto u = S2::untangle_mesh(r.mesh);
-  EXPECT_GT(u.inverted_before, 0u);
-  EXPECT_GT(u.inverted_after, 0u);
-  EXPECT_LT(u.epsilon_steps, S2::internal::Foldover_free_untangler<K>::max_epsilon_steps / 2) << u.epsilon_steps;
-}
-
 TEST(FillInterior, CornerAssignmentThatDoesNotMeshGivesWayToTheNextBest)
 {
   // A V with serifs whose best corner assignment has no embedding of its intervals (the

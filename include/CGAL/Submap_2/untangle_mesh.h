@@ -53,10 +53,6 @@ public:
   static constexpr double theta = 1.0 / 128; // weight of the area term, as in the paper's code
   static constexpr int max_epsilon_steps = 100;
   static constexpr int max_newton_steps = 5; // per eps: the next eps starts from there anyway
-  // Rounds without a better worst corner after which a region is given up: a fold that this
-  // topology cannot undo stalls, while one being undone gains every round or two (the rounds
-  // of a serif "g" at em/50 gain 0.03 each for 44 rounds).
-  static constexpr int max_stalled_rounds = 10;
 
   Foldover_free_untangler(Grid_stencil<K>& g, const std::vector<std::uint8_t>& free) : m_g(g), m_unknown(g.x.size(), -1)
   {
@@ -76,21 +72,19 @@ public:
     m_h = std::sqrt(std::abs(area) / std::max<std::size_t>(1, mesh.number_of_quads()));
   }
 
-  // Untangles the stencil's coordinates in place, in at most `max_epsilon_steps` rounds of eps;
-  // returns true if no corner is inverted.
-  bool run(Untangling_report& report)
+  // Untangles the stencil's coordinates in place, in at most `rounds` rounds of eps; returns
+  // true if no corner is inverted.
+  bool run(Untangling_report& report, int rounds = max_epsilon_steps)
   {
     if(m_unknowns == 0 || !(m_h > 0)) return false;
     double eps = 1;
-    double detmin = min_det(), best = detmin;
-    for(int round = 0, stalled = 0; round < max_epsilon_steps; ++round, ++report.epsilon_steps) {
+    double detmin = min_det();
+    for(int round = 0; round < rounds; ++round, ++report.epsilon_steps) {
       if(out_of_time()) { report.stopped_by_time_limit = true; break; }
       const double before = energy(eps);
       minimise(eps, report);
       const double after = energy(eps);
       detmin = min_det();
-      if(detmin > best) best = detmin, stalled = 0;
-      else if(detmin <= 0 && ++stalled >= max_stalled_rounds) break;
       // Done once no corner is inverted and the energy, a pure barrier by then, has settled.
       if(detmin > 0 && eps <= 1e-9 && std::abs(before - after) <= 1e-4 * after) break;
       const double sigma = std::max(1 - after / before, 0.1);
@@ -246,9 +240,10 @@ std::size_t count_inverted(const Grid_stencil<K>& g)
 }
 
 // The untangler's first region: the interior nodes this many rings of quads from an inverted
-// one (the 102 scattered folds of a 500-hole plate take 8 rounds of eps there). Where it holds
-// most of the movable nodes anyway, the whole mesh is the region at once.
+// one, with this many rounds of eps (the 102 scattered folds of a 500-hole plate take 8; a fold
+// the region cannot repair then costs a quarter of a whole-mesh run more).
 constexpr std::size_t first_untangling_rings = 4;
+constexpr int local_untangling_rounds = 25;
 
 // The interior nodes within `rings` rings of quads of an inverted quad (ring 1: their own nodes).
 template <class K>
@@ -298,11 +293,11 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh)
   if(report.inverted_before == 0) return report;
   internal::Grid_stencil<K> g(mesh);
   std::size_t inverted = report.inverted_before;
-  const auto movable = std::count(g.movable.begin(), g.movable.end(), 1);
-  for(std::size_t rings : {internal::first_untangling_rings, std::size_t(mesh.number_of_quads())}) { // round the folds, then all
-    const auto free = internal::nodes_near_inverted(g, rings);
-    if(rings == internal::first_untangling_rings && 2 * std::count(free.begin(), free.end(), 1) > movable) continue;
-    internal::Foldover_free_untangler<K>(g, free).run(report);
+  // (rings, rounds of eps): the rings round the folds, then all the rings reach
+  const std::pair<std::size_t, int> regions[] = {{internal::first_untangling_rings, internal::local_untangling_rounds},
+                                                 {mesh.number_of_quads(), internal::Foldover_free_untangler<K>::max_epsilon_steps}};
+  for(const auto& [rings, rounds] : regions) {
+    internal::Foldover_free_untangler<K>(g, internal::nodes_near_inverted(g, rings)).run(report, rounds);
     inverted = internal::count_inverted(g);
     if(inverted == 0 || report.stopped_by_time_limit) break;
   }
