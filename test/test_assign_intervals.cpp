@@ -206,5 +206,13 @@ TEST(AssignIntervals, ConstraintsFoundAtAFinerSizeWhereTheGivenOneFindsNone)
   expect_closed(b);
   EXPECT_FALSE(S2::internal::embedding_overlap(b, S2::internal::logical_coordinates(b), 0));
   for(const auto& e : b.edges) EXPECT_EQ(e.goal, std::max(1.0, S2::internal::quantize(e.length / 20, S2::internal::goal_quantum)));
+  int total = 0;
+  double deviation = 0;
+  for(const auto& e : b.edges) {
+    total += e.intervals;
+    deviation = std::max(deviation, std::abs(e.intervals - e.goal) / e.goal);
+  }
+  EXPECT_EQ(report.total_intervals, total); // of the mesh at the given size, not the finer one too
+  EXPECT_DOUBLE_EQ(report.max_relative_deviation, deviation);
   EXPECT_LT(report.max_relative_deviation, 1.5);
 }

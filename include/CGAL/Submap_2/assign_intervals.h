@@ -610,7 +610,8 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
 
   // Solve, check the embedding, add constraints for what overlaps, until nothing does: first
   // with each constraint's chosen separation alone (an LP-tight program), then, if that ends
-  // without an embedding, again with every alternative of every constraint found (binaries).
+  // without an embedding, from the constraints found at a finer size, and last with every
+  // alternative of every constraint found (binaries).
   // The goals, and where the holes go, for a size: the given one but where the search below
   // looks at a finer one.
   std::vector<std::array<double, 2>> estimate;
@@ -667,6 +668,8 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
       }
       for(std::size_t e = 0; e < n; ++e) boundary.edges[e].logical_source = ik[e];
       report.status = disjunctive ? "optimal, embedding constraints chosen by the program" : "optimal";
+      report.max_relative_deviation = 0; // of this solve alone: a finer size's may come first
+      report.total_intervals = 0;
       for(const auto& edge : boundary.edges) {
         report.max_relative_deviation = std::max(report.max_relative_deviation, std::abs(edge.intervals - edge.goal) / edge.goal);
         report.total_intervals += edge.intervals;
@@ -676,12 +679,6 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
     throw Not_submappable("interval assignment: the logical polygon still overlaps itself after " +
                           std::to_string(parameters.max_embedding_rounds) + " rounds of embedding constraints");
   };
-  // Where the LP-tight program runs out of solutions at the given size, find the constraints at
-  // a finer one and start from them: at one or two intervals a serif or a sampled curve's
-  // vertices share logical coordinates, so "across" is often the wrong side to part them on,
-  // while at half the size the first solution is near the drawing and its overlaps are the
-  // drawing's own. Every constraint is a separation of vertices, the same at any size, and the
-  // fine solution meets them all, so the program at the given size starts feasible.
   const auto embeds = [&] { // embed(false), a refusal as false
     try {
       embed(false);
@@ -692,6 +689,13 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
       return false;
     }
   };
+  // Where the LP-tight program runs out of solutions at the given size, find the constraints at
+  // a finer one and start from them: at one or two intervals a serif or a sampled curve's
+  // vertices share logical coordinates, so "across" is often the wrong side to part them on,
+  // while at half the size the first solution is near the drawing and its overlaps are the
+  // drawing's own. Every constraint is a separation of vertices, the same at any size; the fine
+  // embedding meets them all, and guides the side of every one added after, so the program at
+  // the given size keeps it among its solutions.
   const auto from_finer = [&] {
     const std::vector<internal::Embedding_constraint> coarse = constraints;
     for(double factor : internal::finer_sizes) {
