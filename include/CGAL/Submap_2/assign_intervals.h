@@ -75,21 +75,18 @@ struct Embedding_constraint
   bool operator==(const Embedding_constraint& o) const { return alternatives == o.alternatives; }
 };
 
-inline Embedding_constraint embedding_constraint(std::vector<Separation> alternatives, const std::vector<std::array<int, 2>>& ik)
-{
-  Embedding_constraint c{std::move(alternatives), 0};
-  int least = INT_MAX;
-  for(std::size_t k = 0; k < c.alternatives.size(); ++k) {
-    const Separation& s = c.alternatives[k];
-    const int missing = 1 - (ik[s.a][s.axis] - ik[s.b][s.axis]);
-    if(missing < least) { least = missing; c.chosen = k; }
-  }
-  return c;
-}
-
 // How far the embedding at `ik` is past meeting separation s (>= 0: it meets it); not for an
 // O-grid's separations across the period.
 inline int slack(const Separation& s, const std::vector<std::array<int, 2>>& ik) { return ik[s.a][s.axis] - ik[s.b][s.axis] - 1; }
+
+inline Embedding_constraint embedding_constraint(std::vector<Separation> alternatives, const std::vector<std::array<int, 2>>& ik)
+{
+  Embedding_constraint c{std::move(alternatives), 0};
+  int most = INT_MIN;
+  for(std::size_t k = 0; k < c.alternatives.size(); ++k)
+    if(slack(c.alternatives[k], ik) > most) { most = slack(c.alternatives[k], ik); c.chosen = k; }
+  return c;
+}
 
 // The constraint with the alternative chosen that a known embedding at `guide` meets, so that
 // the LP-tight program keeps that embedding among its solutions: the one chosen already if the
