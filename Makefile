@@ -8,7 +8,7 @@ SIZE ?= 0.25
 FUZZ_SECONDS ?= 60
 SANITIZE_FLAGS = -O1 -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer
 
-.PHONY: all deps build demo test benchmark fuzz sanitize clean
+.PHONY: all deps build demo test doc benchmark fuzz sanitize clean
 
 all: build
 
@@ -33,6 +33,14 @@ demo: build
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
+
+# The package documentation in CGAL's form (doc/Submap_2/: the manual, the concepts, the
+# reference from the headers, the examples) as HTML in $(BUILD)/doc/html; a Doxygen warning fails.
+doc:
+	@bash scripts/install-deps.sh doc
+	@mkdir -p $(BUILD)/doc
+	cd doc/Submap_2 && SUBMAP_DOC_OUTPUT=$(abspath $(BUILD))/doc doxygen Doxyfile
+	@echo "== $(BUILD)/doc/html/index.html"
 
 # The libFuzzer harnesses of test/fuzz (clang, ASan, UBSan), FUZZ_SECONDS each, seeded from the
 # corpus and the regressions; a finding is written to build-fuzz/findings/ and stops the run.

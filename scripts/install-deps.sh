@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian packages that building, testing and the demo need, skipping those
 # already present. Uses sudo when not root. `install-deps.sh fuzz` adds clang and libFuzzer
-# (make fuzz).
+# (make fuzz); `install-deps.sh doc` installs only Doxygen (make doc).
 set -euo pipefail
 packages=(cmake make g++ libcgal-dev libglpk-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
           libgtest-dev libgmock-dev libbenchmark-dev python3)
 if [ "${1:-}" = fuzz ]; then packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev); fi
+if [ "${1:-}" = doc ]; then packages=(doxygen); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

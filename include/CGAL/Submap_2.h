@@ -59,17 +59,17 @@ namespace Submap_2 {
 template <class K>
 struct Submap_result_2
 {
-  Submap_boundary_2<K> boundary;
-  std::vector<Feature_2> features;
-  std::size_t number_of_sides = 0;
-  Quad_mesh_2<K> mesh;
-  Corner_assignment_report corners;
-  Interval_assignment_report intervals;
-  Untangling_report untangling;
-  Smoothing_report smoothing;
-  Quality_report quality;
-  Mesh_check check;
-  std::vector<std::string> warnings;
+  Submap_boundary_2<K> boundary;       ///< the classified boundary, with types, directions and intervals
+  std::vector<Feature_2> features;     ///< what the feature templates and the user's marks found
+  std::size_t number_of_sides = 0;     ///< logical sides of all loops (`parameterize_sides()`)
+  Quad_mesh_2<K> mesh;                 ///< the structured mesh, which passed `check_mesh()`
+  Corner_assignment_report corners;    ///< stage 3
+  Interval_assignment_report intervals; ///< stage 4b
+  Untangling_report untangling;        ///< stage 5b
+  Smoothing_report smoothing;          ///< stage 5c
+  Quality_report quality;              ///< stage 6
+  Mesh_check check;                    ///< stage 7
+  std::vector<std::string> warnings;   ///< what was done that the user may not expect, in order
   /// Whether built-in feature templates placed the mesh's corners (see `submap_2()`).
   bool templates_used = false;
   /// Curved input, per arc (in ring order): the angle spanned by the chords at its template
@@ -79,10 +79,11 @@ struct Submap_result_2
   /// input vertices that are no mesh nodes, sorted, and the largest distance of one from the
   /// mesh's boundary.
   std::vector<Loop_index> composite_dropped;
-  double composite_deviation = 0;
+  double composite_deviation = 0; ///< the largest distance of a dropped vertex from the mesh's boundary
   /// Wall time of every stage, in pipeline order, in seconds.
   std::vector<std::pair<std::string, double>> seconds;
 
+  /// The sum of `seconds`: the time of the meshing, without reading and writing.
   double meshing_seconds() const
   {
     double total = 0;

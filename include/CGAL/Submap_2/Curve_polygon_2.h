@@ -24,8 +24,9 @@ namespace Submap_2 {
 template <class K>
 struct Curve_segment_2
 {
-  typename K::Point_2 source, target;
-  bool is_arc = false;
+  typename K::Point_2 source; ///< where the segment starts
+  typename K::Point_2 target; ///< where it ends: the next segment's source
+  bool is_arc = false;        ///< a circular arc rather than a straight segment
   /// For an arc: a point on the arc strictly between `source` and `target`.
   /// The origin for a straight segment, which has no use for it.
   typename K::Point_2 through = typename K::Point_2(CGAL::ORIGIN);
@@ -43,7 +44,7 @@ using Curve_ring_2 = std::vector<Curve_segment_2<K>>;
 template <class K>
 struct Curve_polygon_2
 {
-  std::vector<Curve_ring_2<K>> rings;
+  std::vector<Curve_ring_2<K>> rings; ///< the outer boundary, then the holes
 
   /// Whether any segment of any ring is an arc.
   bool has_arcs() const

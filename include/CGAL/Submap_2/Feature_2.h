@@ -18,6 +18,7 @@ namespace Submap_2 {
 /// arc concentric with another arc of the same loop (the paper's Fig. 7).
 enum class Feature_kind { ROUND, FILLET, CHAMFER, RING };
 
+/// "round", "fillet", "chamfer" or "concentric ring", as the report writes it.
 inline const char* feature_kind_name(Feature_kind k)
 {
   switch(k) {
@@ -34,16 +35,16 @@ inline const char* feature_kind_name(Feature_kind k)
 /// vertices its treatment makes the corners of the map.
 struct Feature_2
 {
-  Feature_kind kind = Feature_kind::ROUND;
+  Feature_kind kind = Feature_kind::ROUND; ///< what it is, which decides its treatment
   std::string source = "template"; ///< the template that found it, or "user"
-  std::size_t loop = 0;
-  std::vector<std::size_t> chain;
+  std::size_t loop = 0;             ///< the boundary loop it lies on
+  std::vector<std::size_t> chain;   ///< its vertices, consecutive in loop order
   double turning_deg = 0;            ///< sum of (180 - angle) along the chain: > 0 convex
-  std::array<double, 2> center{{0, 0}};
+  std::array<double, 2> center{{0, 0}}; ///< arcs only: the centre of the circle
   double radius = 0;                 ///< arcs only
   int corners = 0;                   ///< k = round(|turning| / 90): virtual vertices of the template
   std::vector<std::size_t> virtual_vertices; ///< where they went: chain vertices (see match_features.h)
-  bool whole_loop = false;
+  bool whole_loop = false;          ///< the chain is its whole loop (a round hole)
   /// Where the template corners go along the chain: at fractions of its arc length (an arc), or
   /// of its turning (a smooth run that is no circle, where the turning is what a corner needs).
   bool placed_by_turning = false;
@@ -56,7 +57,9 @@ struct Feature_2
 /// ring and about the same centre (the paper's Fig. 7).
 struct Feature_mark
 {
-  std::size_t loop = 0, first = 0, last = 0;
+  std::size_t loop = 0;  ///< the ring: 0 the outer boundary, h hole h
+  std::size_t first = 0; ///< input index of the chain's first vertex
+  std::size_t last = 0;  ///< input index of its last vertex
 };
 
 } // namespace Submap_2

@@ -44,9 +44,9 @@ class GLPK_mixed_integer_program_traits : public CGAL::Mixed_integer_program_tra
   using Base = CGAL::Mixed_integer_program_traits<FT>;
 
 public:
-  using Variable = typename Base::Variable;
-  using Linear_constraint = typename Base::Linear_constraint;
-  using Linear_objective = typename Base::Linear_objective;
+  using Variable = typename Base::Variable;                   ///< as in `MixedIntegerProgramTraits`
+  using Linear_constraint = typename Base::Linear_constraint; ///< as in `MixedIntegerProgramTraits`
+  using Linear_objective = typename Base::Linear_objective;   ///< as in `MixedIntegerProgramTraits`
 
   /// Limits every later `solve()` to `seconds` (infinity, the default: no limit).
   void set_time_limit(double seconds) { m_time_limit = seconds; }

@@ -16,22 +16,22 @@ namespace Submap_2 {
 template <class K>
 struct Quad_mesh_2
 {
-  using Quad = std::array<std::uint32_t, 4>;
-  static constexpr std::int32_t no_neighbor = -1;
+  using Quad = std::array<std::uint32_t, 4>;      ///< the four node indices of a quad
+  static constexpr std::int32_t no_neighbor = -1; ///< in `neighbors`: the side is on the boundary
 
-  std::vector<typename K::Point_2> points;
+  std::vector<typename K::Point_2> points;           ///< the position of every node
   std::vector<std::array<int, 2>> logical;           ///< (i,k) of every node
   std::vector<std::uint8_t> on_boundary;             ///< 1 for boundary nodes
   std::vector<long> boundary_vertex;                 ///< boundary vertex a node is, or -1
-  std::vector<Quad> quads;
+  std::vector<Quad> quads;                           ///< every quad, counter-clockwise
   /// Quad across the side from node s to node s+1 of each quad (south, east, north, west), or
   /// `no_neighbor` on the boundary.
   std::vector<std::array<std::int32_t, 4>> neighbors;
   /// Node sequences of the boundary loops, the face on the left.
   std::vector<std::vector<std::uint32_t>> boundary_loops;
 
-  std::size_t number_of_nodes() const { return points.size(); }
-  std::size_t number_of_quads() const { return quads.size(); }
+  std::size_t number_of_nodes() const { return points.size(); } ///< the number of nodes
+  std::size_t number_of_quads() const { return quads.size(); }  ///< the number of quads
 };
 
 } // namespace Submap_2

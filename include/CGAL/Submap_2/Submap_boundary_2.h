@@ -19,7 +19,7 @@ namespace Submap_2 {
 template <class Traits>
 struct Boundary_vertex_2
 {
-  typename Traits::Point_2 point;
+  typename Traits::Point_2 point; ///< where it is, exactly as given (or a chord's midpoint if virtual)
   std::size_t loop = 0;        ///< 0 = outer boundary, h = hole h
   std::size_t input_index = 0; ///< index in the input ring (virtual vertices: of the vertex before)
   bool is_virtual = false;     ///< inserted by the corner stage, not an input vertex
@@ -32,8 +32,8 @@ struct Boundary_vertex_2
   double effective_angle_deg = 0; ///< the angle the corner program sees: angle_deg, or a template's
   int angle_type = 0;          ///< Eq. 1, ties toward SIDE (see doc/pipeline.md)
   int min_type = -2;           ///< admissible types (Eqs. 6-8, or the user's fixed type)
-  int max_type = 1;
-  bool user_fixed = false;
+  int max_type = 1;            ///< the largest admissible type (`min_type` the least)
+  bool user_fixed = false;     ///< its type was fixed by the user
 
   // match_features()
   long feature = -1;           ///< index of the feature it belongs to, or -1
@@ -43,7 +43,7 @@ struct Boundary_vertex_2
   // assign_corners()
   int type = 0;                ///< the final alpha
 
-  Vertex_type vertex_type() const { return vertex_type_from_alpha(type); }
+  Vertex_type vertex_type() const { return vertex_type_from_alpha(type); } ///< `type` as a `Vertex_type`
 };
 
 /// \ingroup PkgSubmap2Ref
@@ -54,13 +54,16 @@ struct Boundary_vertex_2
 /// the map inside the O-grid), and the mesh has no seam (the paper's Fig. 7d).
 enum class Map_embedding { LOGICAL_HOLES, O_GRID };
 
+/// "O-grid" or "logical holes", as the report writes it.
 inline const char* embedding_name(Map_embedding e) { return e == Map_embedding::O_GRID ? "O-grid" : "logical holes"; }
 
 /// \ingroup PkgSubmap2Ref
 /// A circle that chords of the boundary lie on (a circular arc of the input, sampled).
 struct Boundary_circle_2
 {
-  double cx = 0, cy = 0, r = 0;
+  double cx = 0; ///< the centre's x
+  double cy = 0; ///< the centre's y
+  double r = 0;  ///< the radius
 };
 
 /// \ingroup PkgSubmap2Ref
@@ -68,13 +71,13 @@ struct Boundary_circle_2
 struct Boundary_edge_2
 {
   // parameterize_sides()
-  Logical_direction direction = Logical_direction::PLUS_I;
+  Logical_direction direction = Logical_direction::PLUS_I; ///< which way it runs in logical space
   std::size_t side = 0;          ///< logical side (maximal run of edges joined by SIDE vertices)
   // assign_intervals()
-  double length = 0;
+  double length = 0;             ///< physical length
   double goal = 0;               ///< length / size, at least 1
-  int intervals = 0;
-  bool user_fixed = false;
+  int intervals = 0;             ///< the number of mesh edges along it
+  bool user_fixed = false;       ///< `intervals` was fixed by the user
   std::array<int, 2> logical_source{{0, 0}}; ///< (i,k) of the source vertex
 };
 
@@ -85,9 +88,9 @@ struct Boundary_edge_2
 template <class Traits>
 struct Submap_boundary_2
 {
-  std::vector<Boundary_vertex_2<Traits>> vertices;
-  std::vector<Boundary_edge_2> edges;
-  std::vector<std::size_t> loop_begin{0};
+  std::vector<Boundary_vertex_2<Traits>> vertices; ///< every vertex, loop after loop
+  std::vector<Boundary_edge_2> edges;              ///< edge `e` leaves vertex `e`
+  std::vector<std::size_t> loop_begin{0};          ///< first vertex of every loop, and the end
   /// The circles of the input's arcs (see `Boundary_vertex_2::circle`).
   std::vector<Boundary_circle_2> circles;
   /// assign_intervals(): the (i,k) of every loop's first vertex; (0,0) for the outer loop, the
@@ -95,19 +98,21 @@ struct Submap_boundary_2
   std::vector<std::array<int, 2>> loop_origin;
   /// assign_corners(): the embedding of the loops, and for an O-grid the hole it runs around.
   Map_embedding embedding = Map_embedding::LOGICAL_HOLES;
-  std::size_t o_grid_hole = 0;
+  std::size_t o_grid_hole = 0; ///< the loop the O-grid runs around
   /// assign_intervals(): for an O-grid, the number of intervals once around the hole (i is
   /// taken modulo it); 0 for a planar map.
   int period = 0;
 
-  std::size_t number_of_loops() const { return loop_begin.size() - 1; }
-  std::size_t number_of_holes() const { return number_of_loops() - 1; }
-  std::size_t loop_of(std::size_t v) const { return vertices[v].loop; }
+  std::size_t number_of_loops() const { return loop_begin.size() - 1; } ///< the outer loop and the holes
+  std::size_t number_of_holes() const { return number_of_loops() - 1; } ///< the loops but the outer one
+  std::size_t loop_of(std::size_t v) const { return vertices[v].loop; } ///< the loop of vertex `v`
+  /// The vertex after `v` on its loop (the target of edge `v`).
   std::size_t next(std::size_t v) const
   {
     const std::size_t l = vertices[v].loop;
     return v + 1 == loop_begin[l + 1] ? loop_begin[l] : v + 1;
   }
+  /// The vertex before `v` on its loop.
   std::size_t prev(std::size_t v) const
   {
     const std::size_t l = vertices[v].loop;

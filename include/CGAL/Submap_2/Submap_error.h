@@ -24,32 +24,41 @@ enum class Error_code {
 class Submap_error : public std::runtime_error
 {
 public:
+  /// An error of kind `code`, whose `what()` is the message `what`.
   Submap_error(const std::string& what, Error_code code) : std::runtime_error(what), m_code(code) {}
+  /// The kind of error.
   Error_code code() const { return m_code; }
 private:
   Error_code m_code;
 };
 
+/// \ingroup PkgSubmap2Ref
 /// The input is not a valid polygon (self-intersection, non-finite coordinates, ...).
 class Invalid_input : public Submap_error
 {
 public:
+  /// The message names what is wrong and where.
   explicit Invalid_input(const std::string& what) : Submap_error(what, Error_code::INVALID_INPUT) {}
 };
 
+/// \ingroup PkgSubmap2Ref
 /// The input is a valid polygon that cannot be submapped with the given parameters.
 class Not_submappable : public Submap_error
 {
 public:
+  /// The message names the stage and the reason; `code` is `NOT_SUBMAPPABLE` but for the
+  /// derived `Time_limit_reached`.
   explicit Not_submappable(const std::string& what, Error_code code = Error_code::NOT_SUBMAPPABLE)
     : Submap_error(what, code) {}
 };
 
+/// \ingroup PkgSubmap2Ref
 /// The run reached its time limit (`Submap_parameters::time_limit`) before any mesh it could
 /// return. The message names the stage that was running.
 class Time_limit_reached : public Not_submappable
 {
 public:
+  /// The message names the stage that was running.
   explicit Time_limit_reached(const std::string& what) : Not_submappable(what, Error_code::TIME_LIMIT_REACHED) {}
 };
 

@@ -36,6 +36,7 @@ enum class Embedding_choice {
 using Loop_index = std::pair<std::size_t, std::size_t>;
 
 /// \ingroup PkgSubmap2Ref
+/// The options of `submap_2()` and of the stages that take them, with their defaults.
 struct Submap_parameters
 {
   /// Target element size, in the units of the input. Must be finite and positive.
@@ -43,8 +44,8 @@ struct Submap_parameters
   /// Angle tolerance of Eqs. 6-7, in degrees: a vertex of at least `180 - eps_deg` cannot be
   /// END, one of at least `360 - eps_deg` cannot be SIDE either.
   double eps_deg = 10.0;
-  Corner_classifier classifier = Corner_classifier::OPTIMAL;
-  Embedding_choice embedding = Embedding_choice::AUTOMATIC;
+  Corner_classifier classifier = Corner_classifier::OPTIMAL; ///< how the vertex types are chosen
+  Embedding_choice embedding = Embedding_choice::AUTOMATIC;  ///< how the holes sit in the map
   /// Recognise fillets, rounds and chamfers by the built-in templates (match_features.h).
   bool use_templates = true;
   /// Features marked by hand, treated as arcs whether or not a template finds them.

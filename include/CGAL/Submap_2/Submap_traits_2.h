@@ -21,11 +21,11 @@ template <class K>
 class Submap_traits_2 : public K
 {
 public:
-  using Kernel = K;
-  using Exact_kernel = CGAL::Simple_cartesian<CGAL::Exact_rational>;
-  using To_exact = CGAL::Cartesian_converter<K, Exact_kernel>;
+  using Kernel = K;                                                  ///< the kernel of the input
+  using Exact_kernel = CGAL::Simple_cartesian<CGAL::Exact_rational>; ///< where angle ties are decided
+  using To_exact = CGAL::Cartesian_converter<K, Exact_kernel>;       ///< from `Kernel` to `Exact_kernel`
 
-  To_exact to_exact_object() const { return To_exact(); }
+  To_exact to_exact_object() const { return To_exact(); } ///< the converter
 };
 
 } // namespace Submap_2

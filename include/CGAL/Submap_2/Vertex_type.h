@@ -16,9 +16,12 @@ namespace Submap_2 {
 /// the `"v:vertex_type"` property map of the output mesh.
 enum class Vertex_type : int { REVERSAL = -2, CORNER = -1, SIDE = 0, END = 1, INTERIOR = 2 };
 
+/// The type's alpha: its number of quarter turns.
 inline int alpha(Vertex_type t) { return static_cast<int>(t); }
+/// The type of an alpha in [-2, 2].
 inline Vertex_type vertex_type_from_alpha(int a) { return static_cast<Vertex_type>(a); }
 
+/// The type's name in capitals, as the CLI and the report write it.
 inline const char* vertex_type_name(Vertex_type t)
 {
   switch(t) {
@@ -46,6 +49,7 @@ inline std::optional<Vertex_type> parse_vertex_type(std::string s)
 /// turns counter-clockwise from +i, so a vertex of type `alpha` turns the direction by `alpha`.
 enum class Logical_direction : int { PLUS_I = 0, PLUS_K = 1, MINUS_I = 2, MINUS_K = 3 };
 
+/// `d` turned counter-clockwise by `quarter_turns` (negative: clockwise).
 inline Logical_direction turn(Logical_direction d, int quarter_turns)
 {
   return static_cast<Logical_direction>(((static_cast<int>(d) + quarter_turns) % 4 + 4) % 4);
@@ -58,6 +62,7 @@ inline std::array<int, 2> logical_step(Logical_direction d)
   return steps[static_cast<int>(d)];
 }
 
+/// "+i", "+k", "-i" or "-k".
 inline const char* direction_name(Logical_direction d)
 {
   static const char* names[] = {"+i", "+k", "-i", "-k"};

@@ -33,9 +33,9 @@ struct Corner_assignment_report
   std::string classifier;         ///< "optimal", "angle" or "restricted"
   std::string status = "not run"; ///< "optimal", "angle-based types are valid", ...
   double seconds = 0;             ///< time spent in the MIP solver
-  int solver_calls = 0;
+  int solver_calls = 0;           ///< programs handed to the MIP solver
   double max_deviation_deg = 0;   ///< beta: the largest |theta - (180 - 90 alpha)|
-  double sum_deviation_deg = 0;
+  double sum_deviation_deg = 0;   ///< the sum of |theta - (180 - 90 alpha)| over the vertices
   std::string embedding = "logical holes"; ///< the chosen `Map_embedding`
   /// Faces with one hole: how the other embedding did ("O-grid: beta 90 deg, sum 360 deg, 4
   /// corners", or why it is infeasible); empty otherwise.
@@ -48,15 +48,18 @@ struct Corner_assignment_report
 /// `Submap_boundary_2::vertices`.
 struct Corner_assignment
 {
-  Map_embedding embedding = Map_embedding::LOGICAL_HOLES;
-  std::size_t o_grid_hole = 0;
-  std::vector<int> types;
+  Map_embedding embedding = Map_embedding::LOGICAL_HOLES; ///< how the loops sit in the map
+  std::size_t o_grid_hole = 0;                            ///< for an O-grid, the loop it runs around
+  std::vector<int> types;                                 ///< alpha of every vertex
+  /// The same embedding and types.
   bool operator==(const Corner_assignment& o) const
   {
     return embedding == o.embedding && o_grid_hole == o.o_grid_hole && types == o.types;
   }
 };
 
+/// \ingroup PkgSubmap2Ref
+/// The embedding and the types that `assign_corners()` left in `b`.
 template <class K>
 Corner_assignment corner_assignment_of(const Submap_boundary_2<K>& b)
 {

@@ -29,15 +29,16 @@ namespace CGAL {
 namespace Submap_2 {
 
 /// \ingroup PkgSubmap2Ref
+/// What the interval assignment did.
 struct Interval_assignment_report
 {
-  std::string status = "not run";
-  double seconds = 0;
-  int solver_calls = 0;
+  std::string status = "not run";    ///< "optimal", or how the embedding constraints were found
+  double seconds = 0;                ///< time spent in the MIP solver
+  int solver_calls = 0;              ///< programs handed to the MIP solver
   int rounds = 0;                    ///< solve / check-embedding rounds
   int embedding_constraints = 0;     ///< constraints added because the logical polygon overlapped
   double max_relative_deviation = 0; ///< max |n_e - g_e| / g_e
-  int total_intervals = 0;
+  int total_intervals = 0;           ///< the sum of the intervals over the edges
 };
 
 namespace internal {

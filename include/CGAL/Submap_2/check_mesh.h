@@ -17,6 +17,7 @@ namespace CGAL {
 namespace Submap_2 {
 
 /// \ingroup PkgSubmap2Ref
+/// What the self-check found: every count is 0 in a mesh that `submap_2()` returns.
 struct Mesh_check
 {
   std::size_t inverted = 0;                  ///< quads with a corner Jacobian <= 0
@@ -26,12 +27,15 @@ struct Mesh_check
   std::size_t nodes_off_boundary = 0;        ///< boundary nodes off their polygon edge
   double area_relative_error = 0;            ///< |mesh area - polygon area| / polygon area
 
+  /// Every interior node in 4 quads, every boundary node in 2 - alpha.
   bool structured() const { return irregular_interior_nodes == 0 && wrong_vertex_types == 0; }
+  /// Structured, with no inverted quad, conforming to the polygon and covering its area.
   bool valid() const
   {
     return inverted == 0 && structured() && nonconforming_edges == 0 && nodes_off_boundary == 0 &&
            area_relative_error <= 1e-9;
   }
+  /// What failed, as text ("3 inverted quads; ..."); empty for a valid mesh.
   std::string failures() const
   {
     std::string s;

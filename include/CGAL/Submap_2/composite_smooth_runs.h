@@ -29,7 +29,7 @@ namespace Submap_2 {
 template <class K>
 struct Composite_polygon_2
 {
-  CGAL::Polygon_with_holes_2<K> polygon;
+  CGAL::Polygon_with_holes_2<K> polygon;              ///< the face with the vertices kept
   std::vector<std::vector<std::size_t>> input_index; ///< per ring, per vertex of `polygon`
   std::vector<Loop_index> dropped;                    ///< the input vertices that are no longer vertices
   double max_deviation = 0; ///< largest distance of a dropped vertex from the edge that replaced it

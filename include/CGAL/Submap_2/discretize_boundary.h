@@ -17,8 +17,8 @@ namespace Submap_2 {
 template <class K>
 struct Boundary_node_2
 {
-  typename K::Point_2 point;
-  std::array<int, 2> logical;
+  typename K::Point_2 point;   ///< where it is
+  std::array<int, 2> logical;  ///< its (i,k)
   long vertex = -1; ///< the boundary vertex it is, or -1 inside an edge
   std::size_t edge; ///< the edge it starts (its node 0 is the edge's source)
 };

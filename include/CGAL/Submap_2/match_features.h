@@ -95,13 +95,6 @@ inline void pair_concentric_arcs(std::vector<Feature_2>& out, std::size_t first,
 
 } // namespace internal
 
-/// \ingroup PkgSubmap2Concepts
-/// The concept `SubmapFeatureTemplate_2` asks for one member function,
-/// `template <class K> void detect(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out) const`,
-/// which appends the features it recognises on a classified boundary (kind, loop, chain,
-/// turning, corners). It only identifies: the treatment is decided by the feature's kind, in
-/// `apply_feature()`. `Arc_template` and `Chamfer_template` are models.
-
 /// \ingroup PkgSubmap2Ref
 /// Polyline arcs: runs of consecutive vertices that turn the same way by at most
 /// `max_vertex_turning_deg` each, grown while they stay on the circle through the run's first,
@@ -111,13 +104,15 @@ inline void pair_concentric_arcs(std::vector<Feature_2>& out, std::size_t first,
 /// degrees. At least 3 vertices.
 /// A convex and a concave arc of one loop whose centres agree to within `circle_tolerance`
 /// times the radius are a concentric ring. All tolerances are relative: to the radius, or angles.
+/// \cgalModels `SubmapFeatureTemplate_2`
 struct Arc_template
 {
   double max_vertex_turning_deg = 46; ///< a little over 45: two segments per quarter still make an arc
-  double circle_tolerance = 1e-3;
+  double circle_tolerance = 1e-3;     ///< distance from the circle, relative to the radius
   double quarter_tolerance_deg = 20;  ///< a quarter turns 70 to 110 degrees: a 60-degree arc is no feature
   double turning_tolerance_deg = 35;  ///< half and three quarters: the corpus's Fig. 10 knob spans 240 degrees
 
+  /// Appends the arcs and rings of `b` to `out` (`SubmapFeatureTemplate_2`).
   template <class K>
   void detect(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out) const
   {
@@ -196,11 +191,13 @@ private:
 /// Chamfers: an edge whose two vertices turn the same way by 30 to 60 degrees each, 90 in all
 /// to within `corner_tolerance_deg`, and that is at most `max_relative_length` times as long as
 /// either neighbouring edge.
+/// \cgalModels `SubmapFeatureTemplate_2`
 struct Chamfer_template
 {
-  double corner_tolerance_deg = 20;
-  double max_relative_length = 0.5;
+  double corner_tolerance_deg = 20; ///< how far from 90 degrees the two vertices may turn in all
+  double max_relative_length = 0.5; ///< the chamfer's length over the shorter neighbouring edge's
 
+  /// Appends the chamfers of `b` to `out` (`SubmapFeatureTemplate_2`).
   template <class K>
   void detect(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out) const
   {
@@ -230,11 +227,13 @@ struct Chamfer_template
 /// a spline or a font's round stroke end flattened into a polyline). Treated as a round or a
 /// fillet whose k = round(|T| / 90) template corners go where the run's turning reaches
 /// (2j-1)/(2k) of it. Vertices already in a feature of `out` (a circular arc) are left to it.
+/// \cgalModels `SubmapFeatureTemplate_2`
 struct Smooth_run_template
 {
-  double max_vertex_turning_deg = 35;
+  double max_vertex_turning_deg = 35; ///< the most one vertex of a run may turn
   double min_turning_deg = 70; ///< as the arc template's quarter: a 60-degree bend is no feature
 
+  /// Appends the smooth runs of `b` that no arc took to `out` (`SubmapFeatureTemplate_2`).
   template <class K>
   void detect(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out) const
   {
@@ -303,6 +302,7 @@ private:
   }
 
 public:
+  /// A convex and a concave run that turn as much to within this, side by side, are a bent stroke.
   double ring_turning_tolerance_deg = 30;
 
 private:

@@ -14,10 +14,13 @@ namespace CGAL {
 namespace Submap_2 {
 
 /// \ingroup PkgSubmap2Ref
+/// The scaled Jacobian of the quads: the least over a quad's four corners of the sine of the
+/// angle between its two sides there (1 for a rectangle, <= 0 for an inverted corner).
 struct Quality_report
 {
   std::vector<double> scaled_jacobian; ///< per quad, in [-1, 1]
-  double min = 1, mean = 0;
+  double min = 1;                      ///< over the quads
+  double mean = 0;                     ///< over the quads
   /// Quads per tenth of [0, 1]: bin b counts b/10 <= SJ < (b+1)/10 (SJ = 1 in the last bin,
   /// SJ <= 0, which a returned mesh never has, in the first).
   std::array<std::size_t, 10> histogram{};

@@ -26,13 +26,25 @@ namespace Submap_2 {
 template <class K>
 struct Sampled_curve_polygon_2
 {
-  CGAL::Polygon_with_holes_2<K> polygon;
-  std::vector<Feature_mark> arcs;
+  CGAL::Polygon_with_holes_2<K> polygon; ///< the face with its arcs sampled
+  std::vector<Feature_mark> arcs;        ///< each arc's samples, marked as a feature
   /// Per arc: its ring, its first sample (the arc's source) and its number of chords.
-  struct Chords { std::size_t ring, first, count; };
-  std::vector<Chords> chords;
+  struct Chords
+  {
+    std::size_t ring;  ///< the ring of the arc
+    std::size_t first; ///< the input index of its first sample, the arc's source
+    std::size_t count; ///< its number of chords
+  };
+  std::vector<Chords> chords;            ///< per arc, in ring order
   std::map<Loop_index, int> chord_intervals; ///< the widened chords, one interval each
-  struct Circle { std::size_t ring; double cx, cy, r; };
+  /// A circle that chords of a ring lie on.
+  struct Circle
+  {
+    std::size_t ring; ///< the ring of the arc
+    double cx;        ///< the centre's x
+    double cy;        ///< the centre's y
+    double r;         ///< the radius
+  };
   std::vector<Circle> circles; ///< the circle of each arc
   std::vector<bool> widened;   ///< per arc: its corner chords were widened (`corner_spans_deg`)
 };

@@ -15,9 +15,10 @@ namespace CGAL {
 namespace Submap_2 {
 
 /// \ingroup PkgSubmap2Ref
+/// What the smoothing did.
 struct Smoothing_report
 {
-  int sweeps = 0;
+  int sweeps = 0;                 ///< sweeps over the interior nodes
   std::size_t moves_rejected = 0; ///< moves refused because they would have spoiled a quad
   double last_max_move = 0;       ///< largest node move of the last sweep
   std::size_t nodes_optimized = 0; ///< moves of the local optimisation of poor quads

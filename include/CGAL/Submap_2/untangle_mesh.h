@@ -20,9 +20,11 @@ namespace CGAL {
 namespace Submap_2 {
 
 /// \ingroup PkgSubmap2Ref
+/// What the untangling did.
 struct Untangling_report
 {
-  std::size_t inverted_before = 0, inverted_after = 0;
+  std::size_t inverted_before = 0; ///< inverted quads of the fill
+  std::size_t inverted_after = 0;  ///< inverted quads left (0 for a mesh `submap_2()` returns)
   int epsilon_steps = 0;   ///< rounds of the regularisation (the outer loop), over every region
   int newton_steps = 0;    ///< Newton steps in all
   double min_corner_jacobian = 0; ///< the worst corner of any quad at the end, over the size squared

@@ -14,9 +14,10 @@ namespace CGAL {
 namespace Submap_2 {
 namespace IO {
 
-// A JSON string of any bytes: valid UTF-8 passes, control characters are escaped, and a byte
-// that is not part of a valid UTF-8 sequence becomes the code point of its value (as Latin-1
-// would read it), so that the report of binary input is still valid JSON.
+/// \ingroup PkgSubmap2IO
+/// A JSON string of any bytes: valid UTF-8 passes, control characters are escaped, and a byte
+/// that is not part of a valid UTF-8 sequence becomes the code point of its value (as Latin-1
+/// would read it), so that the report of binary input is still valid JSON.
 inline std::string json_string(const std::string& s)
 {
   std::string out = "\"";
@@ -41,6 +42,8 @@ inline std::string json_string(const std::string& s)
   return out + "\"";
 }
 
+/// \ingroup PkgSubmap2IO
+/// A JSON number that reads back as `x` exactly, or `null` if `x` is not finite.
 inline std::string json_number(double x)
 {
   if(!std::isfinite(x)) return "null";
@@ -49,9 +52,8 @@ inline std::string json_number(double x)
   return buf;
 }
 
-/// \ingroup PkgSubmap2IO
-/// Writes the report of a successful run. `extra_seconds` (file reading and writing) are
-/// reported beside the stages; `meshing_total` counts the stages only.
+namespace internal {
+
 inline std::string json_numbers(const std::vector<double>& xs)
 {
   std::string s = "[";
@@ -59,6 +61,11 @@ inline std::string json_numbers(const std::vector<double>& xs)
   return s + "]";
 }
 
+} // namespace internal
+
+/// \ingroup PkgSubmap2IO
+/// Writes the report of a successful run. `extra_seconds` (file reading and writing) are
+/// reported beside the stages; `meshing_total` counts the stages only.
 template <class K>
 void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Submap_parameters& p,
                        const std::vector<std::pair<std::string, double>>& extra_seconds = {})
@@ -66,7 +73,7 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Sub
   const auto& b = r.boundary;
   int type_sum = 0;
   out << "{\n  \"status\": \"ok\",\n  \"size\": " << json_number(p.size) << ",\n  \"eps_deg\": " << json_number(p.eps_deg)
-      << ",\n  \"time_limit_s\": " << json_number(p.time_limit) << ",\n  \"classifier\": " << json_string(r.corners.classifier) << ",\n  \"arc_corner_spans_deg\": " << json_numbers(r.arc_corner_spans_deg)
+      << ",\n  \"time_limit_s\": " << json_number(p.time_limit) << ",\n  \"classifier\": " << json_string(r.corners.classifier) << ",\n  \"arc_corner_spans_deg\": " << internal::json_numbers(r.arc_corner_spans_deg)
       << ",\n  \"composite_tolerance\": " << json_number(p.composite_tolerance) << ",\n  \"composite_dropped\": [";
   for(std::size_t i = 0; i < r.composite_dropped.size(); ++i)
     out << (i ? ", " : "") << "[" << r.composite_dropped[i].first << ", " << r.composite_dropped[i].second << "]";
