@@ -2,6 +2,7 @@
 // Stages 5-7: fill, untangling, smoothing and the self-check, on every kind of shape.
 #include "test_support.h"
 
+#include <algorithm>
 #include <random>
 
 using namespace submap_test;
@@ -140,6 +141,13 @@ TEST(FillInterior, CornerAssignmentThatDoesNotMeshGivesWayToTheNextBest)
   ASSERT_FALSE(r.warnings.empty());
   EXPECT_EQ(r.warnings.back().rfind("the best corner assignment did not mesh (interval assignment", 0), 0u)
     << r.warnings.back();
+  // The failed attempts' time is reported, before the stages of the one that meshed, and
+  // counted in the meshing time.
+  const auto failed = std::find_if(r.seconds.begin(), r.seconds.end(), [](const auto& s) { return s.first == "failed_corner_attempts"; });
+  ASSERT_NE(failed, r.seconds.end());
+  EXPECT_GT(failed->second, 0);
+  EXPECT_LT(failed - r.seconds.begin(), std::find_if(r.seconds.begin(), r.seconds.end(), [](const auto& s) { return s.first == "fill"; }) - r.seconds.begin());
+  EXPECT_GE(r.meshing_seconds(), failed->second);
   params.corner_attempts = 0;
   EXPECT_THROW(S2::submap_2(star, params), S2::Invalid_input);
 }

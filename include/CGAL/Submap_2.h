@@ -300,11 +300,15 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Submap
   // cannot share one period), it is excluded and the next best is tried.
   std::vector<Corner_assignment> failed;
   std::string first_error;
+  double failed_seconds = 0; // the attempts that did not mesh, whose stage times are gone with them
   for(int attempt = 1;; ++attempt) {
     Submap_result_2<K> t = r;
     Corner_assignment assigned;
+    const auto start = std::chrono::steady_clock::now();
     try {
       submap_from_corners<MIPTraits>(t, parameters, failed, assigned);
+      if(!failed.empty()) // before this attempt's own stages
+        t.seconds.emplace(t.seconds.begin() + std::ptrdiff_t(r.seconds.size()), "failed_corner_attempts", failed_seconds);
       if(!failed.empty())
         t.warnings.push_back("the best corner assignment did not mesh (" + first_error + "); meshed with the " +
                              std::to_string(attempt) + ordinal_suffix(attempt) + " best (" +
@@ -314,6 +318,7 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Submap
     } catch(const Time_limit_reached&) {
       throw;
     } catch(const Not_submappable& e) {
+      failed_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if(failed.empty()) first_error = e.what();
       const bool corners_failed = assigned.types.empty(); // nothing was assigned to exclude
       if(corners_failed || attempt >= parameters.corner_attempts) {
