@@ -143,10 +143,13 @@ TEST(FillInterior, CornerAssignmentThatDoesNotMeshGivesWayToTheNextBest)
     << r.warnings.back();
   // The failed attempts' time is reported, before the stages of the one that meshed, and
   // counted in the meshing time.
-  const auto failed = std::find_if(r.seconds.begin(), r.seconds.end(), [](const auto& s) { return s.first == "failed_corner_attempts"; });
+  const auto stage = [&](const char* name) {
+    return std::find_if(r.seconds.begin(), r.seconds.end(), [&](const auto& s) { return s.first == name; });
+  };
+  const auto failed = stage("failed_corner_attempts");
   ASSERT_NE(failed, r.seconds.end());
   EXPECT_GT(failed->second, 0);
-  EXPECT_LT(failed - r.seconds.begin(), std::find_if(r.seconds.begin(), r.seconds.end(), [](const auto& s) { return s.first == "fill"; }) - r.seconds.begin());
+  EXPECT_LT(failed, stage("fill"));
   EXPECT_GE(r.meshing_seconds(), failed->second);
   params.corner_attempts = 0;
   EXPECT_THROW(S2::submap_2(star, params), S2::Invalid_input);

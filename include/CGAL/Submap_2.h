@@ -300,25 +300,28 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Submap
   // cannot share one period), it is excluded and the next best is tried.
   std::vector<Corner_assignment> failed;
   std::string first_error;
-  double failed_seconds = 0; // the attempts that did not mesh, whose stage times are gone with them
+  // Every attempt's time: the stage times of those that did not mesh are gone with them.
+  std::vector<std::pair<std::string, double>> attempts;
   for(int attempt = 1;; ++attempt) {
     Submap_result_2<K> t = r;
     Corner_assignment assigned;
-    const auto start = std::chrono::steady_clock::now();
     try {
-      submap_from_corners<MIPTraits>(t, parameters, failed, assigned);
-      if(!failed.empty()) // before this attempt's own stages
-        t.seconds.emplace(t.seconds.begin() + std::ptrdiff_t(r.seconds.size()), "failed_corner_attempts", failed_seconds);
-      if(!failed.empty())
+      Stage_timer time(attempts);
+      time("failed_corner_attempts", [&] { submap_from_corners<MIPTraits>(t, parameters, failed, assigned); });
+      attempts.pop_back(); // this one meshed: its stages are in t.seconds
+      if(!failed.empty()) {
+        double failed_seconds = 0;
+        for(const auto& a : attempts) failed_seconds += a.second;
+        t.seconds.emplace(t.seconds.begin() + std::ptrdiff_t(r.seconds.size()), attempts.front().first, failed_seconds); // before its own stages
         t.warnings.push_back("the best corner assignment did not mesh (" + first_error + "); meshed with the " +
                              std::to_string(attempt) + ordinal_suffix(attempt) + " best (" +
                              (t.boundary.number_of_holes() > 0 ? t.corners.embedding + ", " : std::string()) + "beta " +
                              std::to_string(t.corners.max_deviation_deg) + " deg)");
+      }
       return t;
     } catch(const Time_limit_reached&) {
       throw;
     } catch(const Not_submappable& e) {
-      failed_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if(failed.empty()) first_error = e.what();
       const bool corners_failed = assigned.types.empty(); // nothing was assigned to exclude
       if(corners_failed || attempt >= parameters.corner_attempts) {

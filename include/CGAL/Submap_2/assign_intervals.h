@@ -18,7 +18,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <climits>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -83,9 +82,8 @@ inline int slack(const Separation& s, const std::vector<std::array<int, 2>>& ik)
 inline Embedding_constraint embedding_constraint(std::vector<Separation> alternatives, const std::vector<std::array<int, 2>>& ik)
 {
   Embedding_constraint c{std::move(alternatives), 0};
-  int most = INT_MIN;
-  for(std::size_t k = 0; k < c.alternatives.size(); ++k)
-    if(slack(c.alternatives[k], ik) > most) { most = slack(c.alternatives[k], ik); c.chosen = k; }
+  for(std::size_t k = 1; k < c.alternatives.size(); ++k)
+    if(slack(c.alternatives[k], ik) > slack(c.alternatives[c.chosen], ik)) c.chosen = k;
   return c;
 }
 
