@@ -3,6 +3,9 @@
 // the smoothing scale with the size of the problem; and Surface_mesh::add_face() for comparison.
 #include "submap_benchmark.h"
 
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+
 #include <string>
 #include <vector>
 
@@ -14,14 +17,14 @@ enum class Through { classify_vertices, parameterize_sides, discretize_boundary 
 
 // Runs the stages up to `last` (the templates with the classification) outside the timed loop. A stage that throws (it should not on
 // these shapes) marks the benchmark as failed instead of aborting the program.
-bool prepare(benchmark::State& state, const Polygon& polygon, const S2::Submap_parameters& parameters, Through last,
+bool prepare(benchmark::State& state, const Polygon& polygon, const Sized& parameters, Through last,
              Boundary& boundary, Boundary_nodes* nodes = nullptr)
 {
   try {
     std::vector<std::string> warnings;
     boundary = S2::validate_polygon(polygon, warnings);
     S2::classify_vertices(boundary, parameters);
-    S2::match_features(boundary, parameters, warnings);
+    S2::match_features(boundary, warnings, parameters);
     if(last == Through::classify_vertices) return true;
     S2::assign_corners<MIP>(boundary, parameters);
     S2::parameterize_sides(boundary);
@@ -39,7 +42,7 @@ bool prepare(benchmark::State& state, const Polygon& polygon, const S2::Submap_p
 bool prepare_grid(benchmark::State& state, Boundary& boundary, Boundary_nodes& nodes)
 {
   const double n = double(state.range(0));
-  S2::Submap_parameters parameters;
+  const Sized parameters = S2::parameters::element_size(1.0);
   return prepare(state, rectangle(n, n), parameters, Through::discretize_boundary, boundary, &nodes);
 }
 
@@ -47,7 +50,7 @@ bool prepare_grid(benchmark::State& state, Boundary& boundary, Boundary_nodes& n
 // it runs again on the same classified boundary.
 void BM_assign_corners_ngon(benchmark::State& state)
 {
-  S2::Submap_parameters parameters;
+  const Sized parameters = S2::parameters::element_size(1.0);
   Boundary b;
   if(!prepare(state, jittered_ngon(std::size_t(state.range(0))), parameters, Through::classify_vertices, b)) return;
   S2::Corner_assignment_report report;
@@ -62,8 +65,7 @@ void BM_assign_corners_ngon(benchmark::State& state)
 // every interval count is rounded and opposite sides compete.
 void BM_assign_intervals_comb(benchmark::State& state)
 {
-  S2::Submap_parameters parameters;
-  parameters.size = 0.3;
+  const Sized parameters = S2::parameters::element_size(0.3);
   Boundary b;
   if(!prepare(state, comb(std::size_t(state.range(0))), parameters, Through::parameterize_sides, b)) return;
   S2::Interval_assignment_report report;
@@ -157,18 +159,50 @@ void BM_add_face_grid(benchmark::State& state)
   set_throughput(state, mesh.number_of_nodes(), mesh.number_of_quads(), faults);
 }
 
+// build_face_graph()'s generic path, Euler::add_face() per quad: into a Surface_mesh (against
+// the direct build above), and into a Polyhedron_3.
+void BM_face_graph_by_Euler_grid(benchmark::State& state)
+{
+  Boundary b;
+  Boundary_nodes nodes;
+  if(!prepare_grid(state, b, nodes)) return;
+  const Mesh mesh = S2::fill_interior(nodes);
+  const long faults = minor_page_faults();
+  for(auto _ : state) {
+    Surface_mesh sm;
+    S2::internal::connect_by_Euler(mesh, sm, get(CGAL::vertex_point, sm));
+    benchmark::DoNotOptimize(sm.number_of_faces());
+  }
+  set_throughput(state, mesh.number_of_nodes(), mesh.number_of_quads(), faults);
+}
+
+void BM_face_graph_Polyhedron_3_grid(benchmark::State& state)
+{
+  Boundary b;
+  Boundary_nodes nodes;
+  if(!prepare_grid(state, b, nodes)) return;
+  const Mesh mesh = S2::fill_interior(nodes);
+  const long faults = minor_page_faults();
+  for(auto _ : state) {
+    CGAL::Polyhedron_3<K> polyhedron;
+    S2::build_face_graph(mesh, b, polyhedron);
+    benchmark::DoNotOptimize(polyhedron.size_of_facets());
+  }
+  set_throughput(state, mesh.number_of_nodes(), mesh.number_of_quads(), faults);
+}
+
 // Smoothing with the default parameters, each iteration on a fresh copy of the fill.
-void smooth(benchmark::State& state, const Mesh& filled, const S2::Submap_parameters& parameters)
+void smooth(benchmark::State& state, const Mesh& filled, double size)
 {
   S2::Smoothing_report report;
   for(auto _ : state) {
     state.PauseTiming();
     Mesh mesh = filled;
     state.ResumeTiming();
-    report = S2::smooth_mesh(mesh, parameters);
+    report = S2::smooth_mesh(mesh, S2::parameters::element_size(size));
   }
   state.counters["quads"] = double(filled.number_of_quads());
-  count_smoothing(state, report, parameters.size);
+  count_smoothing(state, report, size);
 }
 
 // The grid map as filled is already a fixed point of Winslow's equations: this is the price
@@ -178,18 +212,17 @@ void BM_smooth_mesh_grid(benchmark::State& state)
   Boundary b;
   Boundary_nodes nodes;
   if(!prepare_grid(state, b, nodes)) return;
-  smooth(state, S2::fill_interior(nodes), S2::Submap_parameters());
+  smooth(state, S2::fill_interior(nodes), 1.0);
 }
 
 // The letter E at ~10^6 quads: its fill is not uniform, so the nodes do move.
 void BM_smooth_mesh_E_1M(benchmark::State& state)
 {
-  S2::Submap_parameters parameters;
-  parameters.size = 0.0075;
+  const double size = 0.0075;
   Boundary b;
   Boundary_nodes nodes;
-  if(!prepare(state, letter_E(), parameters, Through::discretize_boundary, b, &nodes)) return;
-  smooth(state, S2::fill_interior(nodes), parameters);
+  if(!prepare(state, letter_E(), S2::parameters::element_size(size), Through::discretize_boundary, b, &nodes)) return;
+  smooth(state, S2::fill_interior(nodes), size);
 }
 
 // A regular n-gon of radius r about (cx, cy), counter-clockwise or (a hole) clockwise.
@@ -211,14 +244,13 @@ void BM_assign_corners_plate_with_holes(benchmark::State& state)
   const std::size_t holes = std::size_t(state.range(0));
   CGAL::Polygon_with_holes_2<K> plate(rectangle(3.0 * holes + 1, 3));
   for(std::size_t j = 0; j < holes; ++j) plate.add_hole(ngon(12, 3.0 * j + 2, 1.5, 1, true));
-  S2::Submap_parameters parameters;
-  parameters.size = 0.25;
+  const Sized parameters = S2::parameters::element_size(0.25);
   Boundary b;
   try {
     std::vector<std::string> warnings;
     b = S2::validate_polygon(plate, warnings);
     S2::classify_vertices(b, parameters);
-    S2::match_features(b, parameters, warnings);
+    S2::match_features(b, warnings, parameters);
   } catch(const S2::Submap_error& error) {
     state.SkipWithError(error.what());
     return;
@@ -237,8 +269,7 @@ void BM_submap_2_annulus(benchmark::State& state)
   const std::size_t n = std::size_t(std::lround(2 * CGAL_PI * 2 / size));
   CGAL::Polygon_with_holes_2<K> annulus(ngon(n, 0, 0, 2, false));
   annulus.add_hole(ngon(n, 0, 0, 1, true));
-  S2::Submap_parameters parameters;
-  parameters.size = size;
+  const Sized parameters = S2::parameters::element_size(size);
   S2::Submap_result_2<K> r;
   time_or_skip(state, [&] { return r = S2::submap_2<MIP>(annulus, parameters); });
   state.counters["quads"] = double(r.mesh.number_of_quads());
@@ -255,8 +286,7 @@ void BM_submap_2_perforated_plate(benchmark::State& state)
   CGAL::Polygon_with_holes_2<K> plate(rectangle(double(nx), double(ny)));
   for(std::size_t i = 0; i < nx; ++i)
     for(std::size_t j = 0; j < ny; ++j) plate.add_hole(ngon(16, i + 0.5, j + 0.5, 0.3, true));
-  S2::Submap_parameters parameters;
-  parameters.size = 0.12;
+  const Sized parameters = S2::parameters::element_size(0.12);
   S2::Submap_result_2<K> r;
   time_or_skip(state, [&] { return r = S2::submap_2<MIP>(plate, parameters); });
   state.counters["holes"] = double(nx * ny);
@@ -279,5 +309,7 @@ BENCHMARK(BM_fill_and_surface_mesh)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchma
 BENCHMARK(BM_fill_interior_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_build_surface_mesh_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_add_face_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
+BENCHMARK(BM_face_graph_by_Euler_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
+BENCHMARK(BM_face_graph_Polyhedron_3_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_smooth_mesh_grid)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_smooth_mesh_E_1M)->Unit(benchmark::kMillisecond);

@@ -16,19 +16,19 @@ using namespace Submap_2_benchmark;
 struct E_pipeline
 {
   Polygon polygon = letter_E();
-  S2::Submap_parameters parameters;
+  static constexpr double size = 0.045;
+  Sized parameters = S2::parameters::element_size(size);
   Boundary validated, classified, with_corners, with_sides, with_intervals;
   Boundary_nodes nodes;
   Mesh filled, smoothed;
 
   E_pipeline()
   {
-    parameters.size = 0.045;
     std::vector<std::string> warnings;
     validated = S2::validate_polygon(polygon, warnings);
     classified = validated;
     S2::classify_vertices(classified, parameters);
-    S2::match_features(classified, parameters, warnings);
+    S2::match_features(classified, warnings, parameters);
     with_corners = classified;
     S2::assign_corners<MIP>(with_corners, parameters);
     with_sides = with_corners;
@@ -151,7 +151,7 @@ void BM_smooth_mesh(benchmark::State& state)
     report = S2::smooth_mesh(m, p->parameters);
   }
   count_quads(state, *p);
-  count_smoothing(state, report, p->parameters.size);
+  count_smoothing(state, report, E_pipeline::size);
 }
 
 void BM_measure_quality(benchmark::State& state)

@@ -26,6 +26,8 @@ using Boundary = S2::Submap_boundary_2<K>;
 using Boundary_nodes = std::vector<std::vector<S2::Boundary_node_2<K>>>;
 using Mesh = S2::Quad_mesh_2<K>;
 using Surface_mesh = CGAL::Surface_mesh<K::Point_3>;
+// The named parameters the benchmarks pass: an element size, the rest at their defaults.
+using Sized = decltype(S2::parameters::element_size(1.0));
 
 /// The letter E of examples/data/letter_E.wkt: 12 vertices, 8 x 12.
 inline Polygon letter_E()

@@ -17,11 +17,8 @@ int main(int argc, char** argv)
   S2::IO::read_polygon_WKT_file(argc > 1 ? argv[1] : "data/hexagon.wkt", polygon);
   int meshed = 0;
   for(auto classifier : {S2::Corner_classifier::ANGLE, S2::Corner_classifier::RESTRICTED, S2::Corner_classifier::OPTIMAL}) {
-    S2::Submap_parameters parameters;
-    parameters.size = 0.5;
-    parameters.classifier = classifier;
     try {
-      const auto r = S2::submap_2(polygon, parameters);
+      const auto r = S2::submap_2(polygon, S2::parameters::element_size(0.5).classifier(classifier));
       std::cout << r.corners.classifier << ": types";
       for(const auto& v : r.boundary.vertices) std::cout << ' ' << S2::vertex_type_name(v.vertex_type());
       std::cout << ", max angle deviation " << r.corners.max_deviation_deg << " deg, " << r.mesh.number_of_quads()

@@ -33,8 +33,7 @@ Traits::Polygon_2 polygon(const std::list<Traits::Curve_2>& curves)
 
 int main(int argc, char** argv)
 {
-  S2::Submap_parameters parameters;
-  parameters.size = argc > 1 ? std::stod(argv[1]) : 0.2;
+  const double size = argc > 1 ? std::stod(argv[1]) : 0.2;
   const std::string output = argc > 2 ? argv[2] : "lug.off";
   const auto segment = [](double x0, double y0, double x1, double y1) {
     return Traits::Curve_2(EK::Segment_2(EK::Point_2(x0, y0), EK::Point_2(x1, y1)));
@@ -49,7 +48,7 @@ int main(int argc, char** argv)
   CGAL::difference(joined, disk(6, 0, 1), std::back_inserter(lug));
   try {
     CGAL::Surface_mesh<CGAL::Epick::Point_3> mesh;
-    const auto result = S2::submap_2(lug.front(), mesh, parameters);
+    const auto result = S2::submap_2(lug.front(), mesh, S2::parameters::element_size(size));
     std::cout << "lug: " << result.features.size() << " arcs, " << result.corners.embedding << ", " << mesh.number_of_faces()
               << " quads, scaled Jacobian min " << result.quality.min << "\n";
     return result.check.valid() && CGAL::IO::write_OFF(output, mesh) ? 0 : 1;

@@ -16,14 +16,13 @@ namespace S2 = CGAL::Submap_2;
 int main(int argc, char** argv)
 {
   const std::string input = argc > 1 ? argv[1] : "data/flange.wkt";
-  S2::Submap_parameters parameters;
-  parameters.size = argc > 2 ? std::stod(argv[2]) : 0.25;
+  const double size = argc > 2 ? std::stod(argv[2]) : 0.25;
   const std::string output = argc > 3 ? argv[3] : "flange.off";
   try {
     CGAL::Polygon_with_holes_2<K> flange;
     S2::IO::read_polygon_WKT_file(input, flange);
     CGAL::Surface_mesh<K::Point_3> mesh;
-    const auto result = S2::submap_2(flange, mesh, parameters);
+    const auto result = S2::submap_2(flange, mesh, S2::parameters::element_size(size));
     std::cout << input << ": " << result.corners.embedding << " (" << result.boundary.period << " intervals around hole "
               << result.boundary.o_grid_hole << "), " << mesh.number_of_faces() << " quads, scaled Jacobian min "
               << result.quality.min << "\n  runner-up: " << result.corners.alternative << "\n";

@@ -18,10 +18,8 @@ int main(int argc, char** argv)
 {
   CGAL::Polygon_with_holes_2<K> polygon;
   S2::IO::read_polygon_WKT_file(argc > 1 ? argv[1] : "data/v_notch_20.wkt", polygon);
-  S2::Submap_parameters parameters;
-  parameters.size = 0.4;
   Mesh mesh;
-  S2::submap_2(polygon, mesh, parameters);
+  S2::submap_2(polygon, mesh, S2::parameters::element_size(0.4));
 
   const auto [type, has_type] = mesh.property_map<Mesh::Vertex_index, S2::Vertex_type>("v:vertex_type");
   const auto [logical, has_logical] = mesh.property_map<Mesh::Vertex_index, std::array<int, 2>>("v:logical");

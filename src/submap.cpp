@@ -47,8 +47,18 @@ struct Options
 {
   std::string input, output, report, svg;
   bool quiet = false;
-  S2::Submap_parameters parameters;
+  // What the flags set, over the defaults of the named parameters' table; handed to the
+  // library as named parameters by as_named_parameters().
+  S2::internal::Options parameters;
 };
+
+// Every named parameter of the table, with the value the flags gave it.
+auto as_named_parameters(const S2::internal::Options& o)
+{
+#define SUBMAP_CLI_CHAIN(owner, name, type, value, doc) .name(o.name)
+  return S2::parameters::default_values() CGAL_SUBMAP_2_NAMED_PARAMETERS(SUBMAP_CLI_CHAIN);
+#undef SUBMAP_CLI_CHAIN
+}
 
 double parse_number(const std::string& flag, const std::string& text)
 {
@@ -112,14 +122,14 @@ Options parse(int argc, char** argv)
       return argv[++i];
     };
     if(a == "--help" || a == "-h") { std::cout << usage; std::exit(0); }
-    else if(a == "--size") { o.parameters.size = parse_number(a, value()); size_given = true; }
+    else if(a == "--size") { o.parameters.element_size = parse_number(a, value()); size_given = true; }
     else if(a == "--output" || a == "-o") o.output = value();
     else if(a == "--report") o.report = value();
     else if(a == "--svg") o.svg = value();
-    else if(a == "--eps") o.parameters.eps_deg = parse_number(a, value());
-    else if(a == "--no-smooth") o.parameters.smooth = false;
-    else if(a == "--no-templates") o.parameters.use_templates = false;
-    else if(a == "--smoothing-iterations") o.parameters.smoothing_iterations = parse_count(a, value(), 0);
+    else if(a == "--eps") o.parameters.epsilon = parse_number(a, value());
+    else if(a == "--no-smooth") o.parameters.do_smooth = false;
+    else if(a == "--no-templates") o.parameters.use_feature_templates = false;
+    else if(a == "--smoothing-iterations") o.parameters.number_of_iterations = parse_count(a, value(), 0);
     else if(a == "--corner-attempts") o.parameters.corner_attempts = parse_count(a, value(), 1);
     else if(a == "--memory-limit") o.parameters.memory_limit = parse_bytes(a, value());
     else if(a == "--composite-tolerance") {
@@ -153,7 +163,7 @@ Options parse(int argc, char** argv)
       if(a == "--vertex-type") {
         const auto t = S2::parse_vertex_type(v.substr(eq + 1));
         if(!t) throw Usage_error("--vertex-type: '" + v.substr(eq + 1) + "' is not END, SIDE, CORNER or REVERSAL");
-        o.parameters.fixed_types[where] = *t;
+        o.parameters.fixed_vertex_types[where] = *t;
       } else {
         o.parameters.fixed_intervals[where] = parse_count(a, v.substr(eq + 1), 1);
       }
@@ -277,7 +287,8 @@ int main(int argc, char** argv)
     S2::IO::read_curve_polygon_WKT_file(o.input, face);
     io_seconds.emplace_back("read", since(start));
 
-    const auto r = face.has_arcs() ? S2::submap_2(face, o.parameters) : S2::submap_2(S2::polygon_with_holes(face), o.parameters);
+    const auto np = as_named_parameters(o.parameters);
+    const auto r = face.has_arcs() ? S2::submap_2(face, np) : S2::submap_2(S2::polygon_with_holes(face), np);
     for(const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
 
     start = std::chrono::steady_clock::now();
@@ -299,7 +310,7 @@ int main(int argc, char** argv)
         throw S2::Invalid_input("cannot write '" + o.svg + "'");
     }
     io_seconds.emplace_back("write", since(start));
-    if(report_out) S2::IO::write_report_JSON(*report_out, r, o.parameters, io_seconds);
+    if(report_out) S2::IO::write_report_JSON(*report_out, r, io_seconds, np);
     files.commit();
     if(!o.quiet) print_summary(o, r);
     return 0;

@@ -36,6 +36,9 @@ add_test(NAME public_corpus
 # Real outlines (glyphs of FreeFont, faces of Gmsh's examples), judged the same way.
 add_test(NAME real_outlines
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/check_corpus.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/real)
+# The named parameters' table in doc/pipeline.md is the one their header generates.
+add_test(NAME named_parameters_doc
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/doc/Submap_2/expand_named_parameters.py --check ${PROJECT_SOURCE_DIR}/doc/pipeline.md)
 
 # cmake --install, then a separate project that does find_package(Submap_2).
 add_test(NAME install_and_find_package

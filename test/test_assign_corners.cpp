@@ -12,9 +12,7 @@ constexpr int E = 1, S = 0, C = -1, R = -2;
 
 S2::Corner_assignment_report corners(Boundary& b, S2::Corner_classifier c = S2::Corner_classifier::OPTIMAL)
 {
-  S2::Submap_parameters params;
-  params.classifier = c;
-  return S2::assign_corners<MIP>(b, params);
+  return S2::assign_corners<MIP>(b, SP::classifier(c));
 }
 
 // Exhaustive optimum: (min beta, then min sum of deviations) over all admissible assignments.
@@ -208,14 +206,12 @@ TEST(AssignCorners, ReversalAtAThinNotch)
 
 TEST(AssignCorners, UserFixedTypeIsHonoured)
 {
-  S2::Submap_parameters params;
-  params.fixed_types[{0, 0}] = S2::Vertex_type::SIDE;
-  Boundary b = classified(read_corpus("hexagon"), params);
-  S2::assign_corners<MIP>(b, params);
+  Boundary b = classified(read_corpus("hexagon"), SP::fixed_vertex_types(S2::Fixed_vertex_types{{{0, 0}, S2::Vertex_type::SIDE}}));
+  S2::assign_corners<MIP>(b);
   EXPECT_EQ(types_by_input_index(b).at(0), S);
-  params.fixed_types[{0, 0}] = S2::Vertex_type::CORNER; // then 5 ENDs can reach only 4
-  Boundary c = classified(read_corpus("hexagon"), params);
-  const auto report = S2::assign_corners<MIP>(c, params);
+  // Then 5 ENDs can reach only 4.
+  Boundary c = classified(read_corpus("hexagon"), SP::fixed_vertex_types(S2::Fixed_vertex_types{{{0, 0}, S2::Vertex_type::CORNER}}));
+  const auto report = S2::assign_corners<MIP>(c);
   EXPECT_EQ(types_by_input_index(c).at(0), C);
   EXPECT_NEAR(report.max_deviation_deg, 150.0, 1e-9); // the CORNER at 120 deg: |120 - 270|
 }

@@ -8,10 +8,11 @@ namespace {
 
 using D = S2::Logical_direction;
 
-Boundary parameterized(const Polygon_with_holes& p, const S2::Submap_parameters& params = {})
+template <class NamedParameters = SP::Default_named_parameters>
+Boundary parameterized(const Polygon_with_holes& p, const NamedParameters& np = SP::default_values())
 {
-  Boundary b = classified(p, params);
-  S2::assign_corners<MIP>(b, params);
+  Boundary b = classified(p, np);
+  S2::assign_corners<MIP>(b, np);
   S2::parameterize_sides(b);
   return b;
 }
@@ -65,8 +66,7 @@ TEST(ParameterizeSides, SideVerticesJoinEdgesIntoOneSide)
 
 TEST(AssignIntervals, GoalsAreMetWhenCompatible)
 {
-  S2::Submap_parameters params;
-  params.size = 0.5;
+  const auto params = SP::element_size(0.5);
   Boundary b = parameterized(read_corpus("letter_E"), params);
   const auto report = S2::assign_intervals<MIP>(b, params);
   expect_closed(b);
@@ -77,8 +77,7 @@ TEST(AssignIntervals, GoalsAreMetWhenCompatible)
 
 TEST(AssignIntervals, OppositeSidesMatchOnATrapezoid)
 {
-  S2::Submap_parameters params;
-  params.size = 0.4;
+  const auto params = SP::element_size(0.4);
   Boundary b = parameterized(read_corpus("trapezoid"), params);
   S2::assign_intervals<MIP>(b, params);
   expect_closed(b);
@@ -90,35 +89,31 @@ TEST(AssignIntervals, OppositeSidesMatchOnATrapezoid)
 
 TEST(AssignIntervals, FixedIntervalsAreHonoured)
 {
-  S2::Submap_parameters params;
-  params.size = 0.5;
-  params.fixed_intervals[{0, 0}] = 7;
+  const auto params = SP::element_size(0.5).fixed_intervals(S2::Fixed_intervals{{{0, 0}, 7}});
   Boundary b = parameterized(read_corpus("rect"), params);
   S2::assign_intervals<MIP>(b, params);
   EXPECT_EQ(b.edges[0].intervals, 7);
   EXPECT_EQ(b.edges[2].intervals, 7);
   EXPECT_TRUE(b.edges[0].user_fixed);
 
-  params.fixed_intervals[{0, 2}] = 5; // opposite to 7: cannot close
-  Boundary c = parameterized(read_corpus("rect"), params);
+  const auto opposite = SP::element_size(0.5).fixed_intervals(S2::Fixed_intervals{{{0, 0}, 7}, {{0, 2}, 5}}); // cannot close
+  Boundary c = parameterized(read_corpus("rect"), opposite);
   try {
-    S2::assign_intervals<MIP>(c, params);
+    S2::assign_intervals<MIP>(c, opposite);
     FAIL();
   } catch(const S2::Not_submappable& e) {
     EXPECT_EQ(std::string(e.what()).rfind("interval assignment is infeasible: no positive interval counts make opposite sides match with the fixed intervals", 0), 0u) << e.what();
   }
-  params.fixed_intervals.clear();
-  params.fixed_intervals[{0, 1}] = 0;
-  Boundary d = parameterized(read_corpus("rect"), params);
-  EXPECT_THROW(S2::assign_intervals<MIP>(d, params), S2::Invalid_input);
+  const auto zero = SP::element_size(0.5).fixed_intervals(S2::Fixed_intervals{{{0, 1}, 0}});
+  Boundary d = parameterized(read_corpus("rect"), zero);
+  EXPECT_THROW(S2::assign_intervals<MIP>(d, zero), S2::Invalid_input);
 }
 
 TEST(AssignIntervals, CombTeethDoNotGoThroughTheBack)
 {
   // Teeth 4.8 long on a back 0.2 thick, size 1: by goals alone, each tooth gets 5 intervals up
   // and 5 down, which puts the gaps on the back's bottom edge (logical overlap).
-  S2::Submap_parameters params;
-  params.size = 1.0;
+  const auto params = SP::element_size(1.0);
   const Polygon p = comb(4, 0.2, 4.8);
   ASSERT_TRUE(p.is_simple());
   Boundary b = parameterized(Polygon_with_holes(p), params);
@@ -134,8 +129,7 @@ TEST(AssignIntervals, CombTeethDoNotGoThroughTheBack)
 
 TEST(DiscretizeBoundary, NodesByArcLengthWithEveryVertex)
 {
-  S2::Submap_parameters params;
-  params.size = 0.5;
+  const auto params = SP::element_size(0.5);
   Boundary b = parameterized(read_corpus("letter_L"), params);
   S2::assign_intervals<MIP>(b, params);
   const auto loops = S2::discretize_boundary(b);
@@ -198,8 +192,7 @@ TEST(AssignIntervals, ConstraintsFoundAtAFinerSizeWhereTheGivenOneFindsNone)
   // FreeSerif's "L" at em/50: its serifs and the sampled curves into them are one interval
   // thick, and parting what overlaps "across" at that size leaves no solution; at half the size
   // the overlaps are the drawing's own, and an embedding there guides the choices back here.
-  S2::Submap_parameters params;
-  params.size = 20;
+  const auto params = SP::element_size(20);
   Boundary b = parameterized(read_corpus("../real/free_serif_L"), params);
   const auto report = S2::assign_intervals<MIP>(b, params);
   EXPECT_EQ(report.status, "optimal, embedding constraints found at 1/2 of the size");

@@ -90,24 +90,21 @@ TEST(ClassifyVertices, DegenerateAnglesAreDecidedExactly)
 TEST(ClassifyVertices, EpsilonBoundsAdmissibleTypes)
 {
   const Polygon_with_holes p(polygon({{0, 0}, {10, 0}, {10, 1}, {5, 1.5}, {0, 1}})); // vertex 3 at ~168.6 deg
-  S2::Submap_parameters params;
-  EXPECT_EQ(vertex(classified(p, params), 3).max_type, E);
-  params.eps_deg = 20;
-  EXPECT_EQ(vertex(classified(p, params), 3).max_type, S);
-  EXPECT_EQ(vertex(classified(p, params), 3).min_type, R);
+  EXPECT_EQ(vertex(classified(p), 3).max_type, E);
+  EXPECT_EQ(vertex(classified(p, SP::epsilon(20)), 3).max_type, S);
+  EXPECT_EQ(vertex(classified(p, SP::epsilon(20)), 3).min_type, R);
 }
 
 TEST(ClassifyVertices, UserFixedTypes)
 {
-  S2::Submap_parameters params;
-  params.fixed_types[{0, 2}] = S2::Vertex_type::CORNER;
-  const Boundary b = classified(read_corpus("rect"), params);
+  S2::Fixed_vertex_types fixed{{{0, 2}, S2::Vertex_type::CORNER}};
+  const Boundary b = classified(read_corpus("rect"), SP::fixed_vertex_types(fixed));
   EXPECT_TRUE(vertex(b, 2).user_fixed);
   EXPECT_EQ(vertex(b, 2).min_type, C);
   EXPECT_EQ(vertex(b, 2).max_type, C);
-  params.fixed_types[{0, 9}] = S2::Vertex_type::SIDE;
+  fixed[{0, 9}] = S2::Vertex_type::SIDE;
   try {
-    classified(read_corpus("rect"), params);
+    classified(read_corpus("rect"), SP::fixed_vertex_types(fixed));
     FAIL();
   } catch(const S2::Invalid_input& e) {
     EXPECT_EQ(std::string(e.what()), "fixed vertex type: ring 0 has no vertex 9");
@@ -121,7 +118,7 @@ TEST(ClassifyVertices, GenericOverTheKernel)
   for(const auto& [x, y] : std::vector<std::pair<int, int>>{{0, 0}, {4, 0}, {4, 4}, {2, 2}, {2, 4}, {0, 4}}) p.push_back(EK::Point_2(x, y));
   std::vector<std::string> warnings;
   auto b = S2::validate_polygon(p, warnings);
-  S2::classify_vertices(b, S2::Submap_parameters());
+  S2::classify_vertices(b);
   std::vector<int> t;
   for(const auto& v : b.vertices) t.push_back(v.angle_type);
   EXPECT_EQ(t, (std::vector<int>{E, E, E, C, E, E}));

@@ -48,9 +48,7 @@ TEST(Curves, ArcsMeshWithTheirNodesOnTheCircles)
   for(const auto& c : cases) {
     SCOPED_TRACE(c.wkt);
     const auto face = curve(c.wkt);
-    S2::Submap_parameters params;
-    params.size = c.size;
-    const auto r = S2::submap_2(face, params);
+    const auto r = S2::submap_2(face, SP::element_size(c.size));
     expect_valid_structured_mesh(r);
     EXPECT_EQ(r.features.size(), c.features);
     EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
@@ -89,8 +87,7 @@ TEST(Curves, SameShapesAsPolylines)
 {
   // The corpus's half-circle end as a true arc and as its polyline: both meshes are valid, with
   // the same number of END corners.
-  S2::Submap_parameters params;
-  params.size = 0.4;
+  const auto params = SP::element_size(0.4);
   const auto arc = S2::submap_2(curve("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 8 0), CIRCULARSTRING (8 0, 10 2, 8 4), (8 4, 0 4, 0 0)))"), params);
   const auto poly = S2::submap_2(read_corpus("half_circle_end"), params);
   expect_valid_structured_mesh(arc);
@@ -153,8 +150,7 @@ TEST(Curves, BooleanSetOperationFacesMeshLikeTheirCurveWKT)
     for(const auto& ring : converted.rings)
       arcs += std::count_if(ring.begin(), ring.end(), [](const auto& s) { return s.is_arc; });
     EXPECT_EQ(arcs, 1u);
-    S2::Submap_parameters params;
-    params.size = 0.4;
+    const auto params = SP::element_size(0.4);
     const auto gps = S2::submap_2(*face, params);
     const auto text = S2::submap_2(curve(wkt), params);
     expect_valid_structured_mesh(gps);
@@ -202,8 +198,7 @@ TEST(Curves, HoleBetweenAnArcAndItsChordsIsRefusedAtThatSize)
   wkt << "CURVEPOLYGON (CIRCULARSTRING (10 0, -10 0, 10 0), (" << x - h << ' ' << y - h << ", " << x - h << ' ' << y + h
       << ", " << x + h << ' ' << y + h << ", " << x + h << ' ' << y - h << ", " << x - h << ' ' << y - h << "))";
   EXPECT_EQ(validation_error(wkt.str()), "");
-  S2::Submap_parameters params;
-  params.size = 4;
+  const auto params = SP::element_size(4);
   try {
     S2::submap_2(curve(wkt.str()), params);
     FAIL() << "meshed a hole that crosses the chords";
@@ -219,14 +214,9 @@ TEST(Curves, TreatmentChosenPerArc)
   // not; better than both treatments for all arcs. A stadium: both half-circle ends widened.
   const auto quality = [](const S2::Curve_polygon_2<K>& face, double size, const std::vector<double>& spans) {
     const auto s = S2::sample_arcs(face, size, spans);
-    S2::Submap_parameters p;
-    p.size = size;
-    p.marked_features.insert(p.marked_features.end(), s.arcs.begin(), s.arcs.end());
-    p.fixed_intervals.insert(s.chord_intervals.begin(), s.chord_intervals.end());
-    return S2::submap_2(s.polygon, p).quality.min;
+    return S2::submap_2(s.polygon, SP::element_size(size).marked_features(s.arcs).fixed_intervals(s.chord_intervals)).quality.min;
   };
-  S2::Submap_parameters params;
-  params.size = 0.4;
+  const auto params = SP::element_size(0.4);
   const auto plate = curve("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 8 0), CIRCULARSTRING (8 0, 9.414213562373096 0.5857864376269049, 10 2), "
                            "(10 2, 10 6, 0 6, 0 0)), CIRCULARSTRING (6 3, 3 3, 6 3))");
   const auto r = S2::submap_2(plate, params);
@@ -243,8 +233,7 @@ TEST(Curves, TreatmentChosenPerArc)
 
 TEST(Curves, ConcentricRingAndThreeQuarterKnobAsTrueArcs)
 {
-  S2::Submap_parameters params;
-  params.size = 0.4;
+  const auto params = SP::element_size(0.4);
   const auto ring = S2::submap_2(curve("CURVEPOLYGON (COMPOUNDCURVE (CIRCULARSTRING (4 0, 2.8284271247461903 2.8284271247461903, 0 4), "
                                        "(0 4, 0 2), CIRCULARSTRING (0 2, 1.4142135623730951 1.4142135623730951, 2 0), (2 0, 4 0)))"),
                                  params);
@@ -257,9 +246,9 @@ TEST(Curves, ConcentricRingAndThreeQuarterKnobAsTrueArcs)
   EXPECT_GT(ring.quality.min, 0.95);
   // The Fig. 10 knob (three quarters of a circle of radius 2): three virtual vertices, at 1/6,
   // 1/2 and 5/6 of the arc.
-  params.size = 0.3;
   const auto knob = S2::submap_2(curve("CURVEPOLYGON (COMPOUNDCURVE ((0 0, 6 0, 6 4), "
-                                       "CIRCULARSTRING (6 4, 7.414213562373095 7.414213562373095, 4 6), (4 6, 0 6, 0 0)))"), params);
+                                       "CIRCULARSTRING (6 4, 7.414213562373095 7.414213562373095, 4 6), (4 6, 0 6, 0 0)))"),
+                                 SP::element_size(0.3));
   expect_valid_structured_mesh(knob);
   ASSERT_EQ(knob.features.size(), 1u);
   EXPECT_EQ(knob.features[0].virtual_vertices.size(), 3u);

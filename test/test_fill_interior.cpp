@@ -11,10 +11,7 @@ namespace {
 
 S2::Submap_result_2<K> mesh(const Polygon_with_holes& p, double size, bool smooth = true)
 {
-  S2::Submap_parameters params;
-  params.size = size;
-  params.smooth = smooth;
-  return S2::submap_2(p, params);
+  return S2::submap_2(p, SP::element_size(size).do_smooth(smooth));
 }
 
 Polygon_with_holes scaled(const Polygon_with_holes& p, double s)
@@ -85,10 +82,8 @@ TEST(FillInterior, SmoothingNeverInvertsAndUntanglingRepairsFolds)
     const auto u = S2::untangle_mesh(r.mesh);
     EXPECT_EQ(u.inverted_before, folded.inverted);
     EXPECT_EQ(u.inverted_after, 0u) << name;
-    S2::Submap_parameters params;
-    params.size = 0.4;
     const double before = S2::measure_quality(r.mesh).min;
-    S2::smooth_mesh(r.mesh, params);
+    S2::smooth_mesh(r.mesh, SP::element_size(0.4));
     EXPECT_TRUE(S2::check_mesh(r.mesh, r.boundary).valid()) << name;
     EXPECT_GE(S2::measure_quality(r.mesh).min, std::min(before, S2::poor_quality)) << name;
   }
@@ -124,19 +119,15 @@ TEST(FillInterior, CornerAssignmentThatDoesNotMeshGivesWayToTheNextBest)
   Polygon_with_holes star;
   S2::IO::read_polygon_WKT_text("POLYGON ((0 10, 3 10, 3 9.5, 2.2 9.5, 5 2.5, 7.8 9.5, 7 9.5, 7 10, 10 10, 10 9.5, 9.3 9.5, "
                                 "5.6 0, 4.6 0, 0.8 9.5, 0 9.5, 0 10))", star);
-  S2::Submap_parameters params;
-  params.size = 0.5;
-  params.corner_attempts = 1;
   try {
-    S2::submap_2(star, params);
+    S2::submap_2(star, SP::element_size(0.5).corner_attempts(1));
     FAIL() << "the best assignment meshed: the test shape no longer tests the retry";
   } catch(const S2::Not_submappable& e) {
     // The interval stage refuses it, with the overlap or as infeasible: the fill never sees it.
     EXPECT_EQ(std::string(e.what()).rfind("interval assignment", 0), 0u) << e.what();
     EXPECT_NE(std::string(e.what()).find("overlap"), std::string::npos) << e.what();
   }
-  params.corner_attempts = 6;
-  const auto r = S2::submap_2(star, params);
+  const auto r = S2::submap_2(star, SP::element_size(0.5).corner_attempts(6));
   expect_valid_structured_mesh(r);
   ASSERT_FALSE(r.warnings.empty());
   EXPECT_EQ(r.warnings.back().rfind("the best corner assignment did not mesh (interval assignment", 0), 0u)
@@ -151,8 +142,7 @@ TEST(FillInterior, CornerAssignmentThatDoesNotMeshGivesWayToTheNextBest)
   EXPECT_GT(failed->second, 0);
   EXPECT_LT(failed, stage("fill"));
   EXPECT_GE(r.meshing_seconds(), failed->second);
-  params.corner_attempts = 0;
-  EXPECT_THROW(S2::submap_2(star, params), S2::Invalid_input);
+  EXPECT_THROW(S2::submap_2(star, SP::element_size(0.5).corner_attempts(0)), S2::Invalid_input);
 }
 
 TEST(FillInterior, OverlappingLogicalPolygonIsRefused)

@@ -30,18 +30,12 @@ S2::Submap_result_2<K> mesh(const Polygon& outer, const std::vector<Polygon>& ho
 {
   Polygon_with_holes p(outer);
   for(const auto& h : holes) p.add_hole(h);
-  S2::Submap_parameters params;
-  params.size = size;
-  params.embedding = embedding;
-  return S2::submap_2(p, params);
+  return S2::submap_2(p, SP::element_size(size).embedding(embedding));
 }
 
 S2::Submap_result_2<K> mesh(const Polygon_with_holes& p, double size, S2::Embedding_choice embedding)
 {
-  S2::Submap_parameters params;
-  params.size = size;
-  params.embedding = embedding;
-  return S2::submap_2(p, params);
+  return S2::submap_2(p, SP::element_size(size).embedding(embedding));
 }
 
 // An O-grid has no seam: P columns of nodes around the hole, no two nodes at one place.
@@ -76,11 +70,11 @@ TEST(Holes, PublicCorpusCases)
   for(const auto& [name, size] : std::vector<std::pair<const char*, double>>{
         {"plate_square_hole", 0.5}, {"plate_round_hole", 0.5}, {"lug", 0.4}, {"ring_100", 0.4}}) {
     SCOPED_TRACE(name);
-    const auto r = S2::submap_2(read_corpus(name), [&] { S2::Submap_parameters p; p.size = size; return p; }());
+    const auto r = S2::submap_2(read_corpus(name), SP::element_size(size));
     expect_valid_structured_mesh(r);
     expect_loops(r);
   }
-  const auto square = S2::submap_2(read_corpus("plate_square_hole"), [] { S2::Submap_parameters p; p.size = 0.5; return p; }());
+  const auto square = S2::submap_2(read_corpus("plate_square_hole"), SP::element_size(0.5));
   EXPECT_EQ(square.mesh.number_of_quads(), 20u * 12u - 8u * 4u);
   EXPECT_EQ(square.quality.min, 1.0);
   EXPECT_EQ(square.boundary.loop_origin[1], (std::array<int, 2>{{6, 8}})); // (3, 4) at size 0.5
@@ -183,9 +177,7 @@ TEST(Holes, AnnulusIsASeamlessOGrid)
   }
   S2::Curve_polygon_2<K> curved;
   S2::IO::read_curve_polygon_WKT_text("CURVEPOLYGON (CIRCULARSTRING (4 0, -4 0, 4 0), CIRCULARSTRING (2 0, -2 0, 2 0))", curved);
-  S2::Submap_parameters params;
-  params.size = 0.4;
-  const auto r = S2::submap_2(curved, params);
+  const auto r = S2::submap_2(curved, SP::element_size(0.4));
   expect_valid_structured_mesh(r);
   expect_seamless_o_grid(r);
   EXPECT_GT(r.quality.min, 0.95);

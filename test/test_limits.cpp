@@ -49,11 +49,8 @@ TEST(GLPKTraits, OptimalProgramsAreSolved)
 
 TEST(TimeLimit, ReachedBeforeAnyMeshIsARefusalNamingTheStage)
 {
-  S2::Submap_parameters p;
-  p.size = 0.5;
-  p.time_limit = 1e-9;
   try {
-    S2::submap_2(read_corpus("letter_E"), p);
+    S2::submap_2(read_corpus("letter_E"), SP::element_size(0.5).time_limit(1e-9));
     FAIL();
   } catch(const S2::Time_limit_reached& e) {
     EXPECT_EQ(std::string(e.what()),
@@ -69,10 +66,8 @@ TEST(LocalFrame, AFaceFarFromTheOriginMeshesAsAtTheOrigin)
   const Polygon_with_holes at_origin = read_corpus("letter_E");
   Polygon moved;
   for(const Point& p : at_origin.outer_boundary()) moved.push_back(Point(p.x() + offset, p.y() + 0.5 * offset));
-  S2::Submap_parameters p;
-  p.size = 0.5;
-  const auto a = S2::submap_2(at_origin, p);
-  const auto b = S2::submap_2(moved, p);
+  const auto a = S2::submap_2(at_origin, SP::element_size(0.5));
+  const auto b = S2::submap_2(moved, SP::element_size(0.5));
   expect_valid_structured_mesh(b);
   ASSERT_EQ(a.mesh.quads, b.mesh.quads);
   EXPECT_EQ(types(a.boundary), types(b.boundary));

@@ -13,11 +13,7 @@ using Kind = S2::Feature_kind;
 S2::Submap_result_2<K> mesh(const Polygon_with_holes& p, double size, bool templates = true,
                             S2::Corner_classifier classifier = S2::Corner_classifier::OPTIMAL)
 {
-  S2::Submap_parameters params;
-  params.size = size;
-  params.use_templates = templates;
-  params.classifier = classifier;
-  return S2::submap_2(p, params);
+  return S2::submap_2(p, SP::element_size(size).use_feature_templates(templates).classifier(classifier));
 }
 
 std::vector<Kind> kinds(const S2::Submap_result_2<K>& r)
@@ -145,10 +141,9 @@ TEST(MatchFeatures, NearMissesAreNotFeatures)
     const double s = inside_arc ? 1 + off(rng) : 1;
     moved.push_back(Point(3 + (p.x() - 3) * s, 3 + (p.y() - 3) * s));
   }
-  S2::Submap_parameters params;
   std::vector<std::string> warnings;
-  Boundary b = classified(Polygon_with_holes(moved), params);
-  EXPECT_TRUE(S2::match_features(b, params, warnings).empty());
+  Boundary b = classified(Polygon_with_holes(moved));
+  EXPECT_TRUE(S2::match_features(b, warnings).empty());
 }
 
 TEST(MatchFeatures, TemplatesBeatAngleOnlyOnTheFigure10Knob)
@@ -229,26 +224,29 @@ TEST(MatchFeatures, ChamferAcrossAReflexCornerMayBeCornerOrSide)
 TEST(MatchFeatures, MarkedByHandAndUserTemplates)
 {
   // Templates off: a hand mark on the fillet's chain still gets its treatment.
-  S2::Submap_parameters params;
-  params.size = 0.25;
-  params.use_templates = false;
-  params.marked_features.push_back({0, 3, 11});
-  const auto r = S2::submap_2(Polygon_with_holes(filleted_L(8)), params);
+  const auto r = S2::submap_2(Polygon_with_holes(filleted_L(8)),
+                              SP::element_size(0.25).use_feature_templates(false).marked_features(S2::Feature_marks{{0, 3, 11}}));
   ASSERT_EQ(r.features.size(), 1u);
   EXPECT_EQ(r.features[0].source, "user");
   EXPECT_EQ(r.features[0].kind, Kind::FILLET);
   EXPECT_EQ(r.boundary.vertices[r.features[0].virtual_vertices.at(0)].input_index, 7u);
   expect_valid_structured_mesh(r);
 
-  // A user's model of SubmapFeatureTemplate_2 (Marker, above).
-  S2::Submap_parameters with_templates;
+  // A user's model of SubmapFeatureTemplate_2 (Marker, above), in place of the built-in ones:
+  // in stage 2 alone, and from the entry point.
   std::vector<std::string> warnings;
-  Boundary b = classified(Polygon_with_holes(filleted_L(8)), with_templates);
-  const auto features = S2::match_features(b, with_templates, warnings, Marker());
+  Boundary b = classified(Polygon_with_holes(filleted_L(8)));
+  const auto features = S2::match_features(b, warnings, SP::feature_templates(std::make_tuple(Marker())));
   ASSERT_EQ(features.size(), 1u);
   EXPECT_EQ(features[0].source, "marker");
   EXPECT_TRUE(b.vertices[7].template_corner);
+  const auto marked = S2::submap_2(Polygon_with_holes(filleted_L(8)), SP::feature_templates(std::make_tuple(Marker())).element_size(0.25));
+  ASSERT_EQ(marked.features.size(), 1u);
+  EXPECT_EQ(marked.features[0].source, "marker");
+  EXPECT_TRUE(marked.templates_used);
+  EXPECT_EQ(marked.boundary.vertices[marked.features[0].virtual_vertices.at(0)].input_index, 7u);
+  expect_valid_structured_mesh(marked);
 
-  params.marked_features = {{0, 3, 99}};
-  EXPECT_THROW(S2::submap_2(Polygon_with_holes(filleted_L(8)), params), S2::Invalid_input);
+  EXPECT_THROW(S2::submap_2(Polygon_with_holes(filleted_L(8)), SP::element_size(0.25).marked_features(S2::Feature_marks{{0, 3, 99}})),
+               S2::Invalid_input);
 }

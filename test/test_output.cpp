@@ -6,6 +6,10 @@
 #include <CGAL/Submap_2/IO/write_VTK.h>
 #include <CGAL/Submap_2/IO/write_report.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/Polyhedron_3.h>
+#include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
+
+#include <boost/property_map/property_map.hpp>
 
 #include <cstdio>
 #include <sstream>
@@ -18,9 +22,7 @@ using Mesh = CGAL::Surface_mesh<K::Point_3>;
 
 S2::Submap_result_2<K> e_mesh(Mesh& sm)
 {
-  S2::Submap_parameters params;
-  params.size = 0.5;
-  return S2::submap_2(read_corpus("letter_E"), sm, params);
+  return S2::submap_2(read_corpus("letter_E"), sm, SP::element_size(0.5));
 }
 
 // The same connectivity through CGAL's generic add_face(), to compare with the direct build.
@@ -83,6 +85,62 @@ TEST(BuildSurfaceMesh, SameConnectivityAsAddFace)
   for(auto v : sm.vertices()) EXPECT_EQ(CGAL::degree(v, sm), CGAL::degree(v, reference));
 }
 
+TEST(BuildFaceGraph, AnyMutableFaceGraphWithTheMapsGiven)
+{
+  // A Polyhedron_3, built by the generic path, with the three maps as associative maps.
+  using Polyhedron = CGAL::Polyhedron_3<K>;
+  using vertex_descriptor = boost::graph_traits<Polyhedron>::vertex_descriptor;
+  using face_descriptor = boost::graph_traits<Polyhedron>::face_descriptor;
+  std::map<vertex_descriptor, S2::Vertex_type> types;
+  std::map<vertex_descriptor, std::array<int, 2>> logical;
+  std::map<face_descriptor, double> quality;
+  Polyhedron polyhedron;
+  const auto r = S2::submap_2(read_corpus("letter_E"), polyhedron,
+                              SP::element_size(0.5)
+                                .vertex_type_map(boost::make_assoc_property_map(types))
+                                .logical_coordinates_map(boost::make_assoc_property_map(logical))
+                                .face_quality_map(boost::make_assoc_property_map(quality)));
+  ASSERT_TRUE(CGAL::is_valid_polygon_mesh(polyhedron));
+  ASSERT_TRUE(CGAL::is_quad_mesh(polyhedron));
+  EXPECT_EQ(num_vertices(polyhedron), r.mesh.number_of_nodes());
+  EXPECT_EQ(num_faces(polyhedron), r.mesh.number_of_quads());
+  // The same types and logical coordinates as the Surface_mesh's, node by node.
+  Mesh sm;
+  e_mesh(sm);
+  const auto sm_type = sm.property_map<Mesh::Vertex_index, S2::Vertex_type>("v:vertex_type").first;
+  const auto sm_logical = sm.property_map<Mesh::Vertex_index, std::array<int, 2>>("v:logical").first;
+  ASSERT_EQ(types.size(), sm.number_of_vertices());
+  std::map<std::pair<double, double>, Mesh::Vertex_index> at;
+  for(auto v : sm.vertices()) at[{sm.point(v).x(), sm.point(v).y()}] = v;
+  for(auto v : vertices(polyhedron)) {
+    const auto w = at.at({v->point().x(), v->point().y()});
+    EXPECT_EQ(types.at(v), sm_type[w]);
+    EXPECT_EQ(logical.at(v), sm_logical[w]);
+    EXPECT_EQ(CGAL::degree(v, polyhedron), CGAL::degree(w, sm));
+  }
+  ASSERT_EQ(quality.size(), r.mesh.number_of_quads());
+  double worst = 1;
+  for(const auto& [f, sj] : quality) worst = std::min(worst, sj);
+  EXPECT_EQ(worst, r.quality.min);
+
+  // A Surface_mesh given its maps by name gets them filled, through the fast path.
+  Mesh named;
+  auto t = named.add_property_map<Mesh::Vertex_index, S2::Vertex_type>("v:my_type", S2::Vertex_type::SIDE).first;
+  S2::submap_2(read_corpus("letter_E"), named, SP::element_size(0.5).vertex_type_map(t));
+  ASSERT_TRUE(named.is_valid(false));
+  const bool has_logical = named.property_map<Mesh::Vertex_index, std::array<int, 2>>("v:logical").second;
+  EXPECT_FALSE(has_logical); // not asked for
+  for(auto v : named.vertices()) EXPECT_EQ(t[v], sm_type[v]);
+
+  // A graph that is not empty is refused before any meshing: its maps may be the ones given.
+  try {
+    S2::submap_2(read_corpus("letter_E"), polyhedron, SP::element_size(0.5));
+    FAIL();
+  } catch(const S2::Invalid_input& e) {
+    EXPECT_EQ(std::string(e.what()), "the output graph must be empty; it has " + std::to_string(r.mesh.number_of_nodes()) + " vertices");
+  }
+}
+
 TEST(Writers, OffObjPlyRoundTrip)
 {
   Mesh sm;
@@ -135,10 +193,8 @@ TEST(Writers, ReportHasTheContractKeys)
 {
   Mesh sm;
   const auto r = e_mesh(sm);
-  S2::Submap_parameters params;
-  params.size = 0.5;
   std::ostringstream out;
-  S2::IO::write_report_JSON(out, r, params);
+  S2::IO::write_report_JSON(out, r, {}, SP::element_size(0.5));
   const std::string s = out.str();
   for(const char* key : {"\"status\": \"ok\"", "\"eps_deg\": 10", "\"holes\": 0", "\"vertices\"", "\"loop\"", "\"index\"", "\"x\"",
                          "\"y\"", "\"angle_deg\"", "\"type\": \"CORNER\"", "\"alpha\"", "\"virtual\": false", "\"type_sum\": 4",

@@ -16,10 +16,8 @@ S2::Submap_result_2<K> mesh_wkt(const std::string& name, double size)
 {
   S2::Curve_polygon_2<K> face;
   S2::IO::read_curve_polygon_WKT_file(std::string(SUBMAP_TEST_CORPUS) + "/" + name + ".wkt", face);
-  S2::Submap_parameters p;
-  p.size = size;
-  p.corner_attempts = 1; // the best assignment must mesh
-  return face.has_arcs() ? S2::submap_2(face, p) : S2::submap_2(S2::polygon_with_holes(face), p);
+  const auto np = SP::element_size(size).corner_attempts(1); // the best assignment must mesh
+  return face.has_arcs() ? S2::submap_2(face, np) : S2::submap_2(S2::polygon_with_holes(face), np);
 }
 
 int loop_sum(const Boundary& b, std::size_t l)
@@ -38,12 +36,13 @@ void ellipse_arc(Polygon& p, double a, double b, double t0, double t1, int n)
   }
 }
 
-// Stages 0 to 2 of a polygon: validated, classified, its features matched (and placed).
-S2::Submap_result_2<K> with_features(const Polygon_with_holes& p, const S2::Submap_parameters& params)
+// Stages 0 to 2 of a polygon: validated, classified, its features matched (and placed) by the
+// built-in templates.
+S2::Submap_result_2<K> with_features(const Polygon_with_holes& p, const S2::internal::Options& options)
 {
   S2::Submap_result_2<K> r;
   r.boundary = S2::validate_polygon(p, r.warnings);
-  S2::internal::classify_and_match(r, params);
+  S2::internal::classify_and_match(r, options, options);
   return r;
 }
 
@@ -72,9 +71,7 @@ TEST(Realize, ParallelSmoothRunsAreTheTwoSidesOfARing)
   ellipse_arc(c, 5, 4, 45, 315, 30);
   ellipse_arc(c, 4, 3, 315, 45, 30);
   ASSERT_TRUE(c.is_simple());
-  S2::Submap_parameters p;
-  p.size = 0.4;
-  const auto r = S2::submap_2(c, p);
+  const auto r = S2::submap_2(c, SP::element_size(0.4));
   expect_valid_structured_mesh(r);
   ASSERT_EQ(r.features.size(), 2u);
   for(const auto& f : r.features) EXPECT_EQ(f.kind, S2::Feature_kind::RING);
@@ -121,7 +118,7 @@ TEST(Realize, EveryCornerAssignmentCloses)
     if(!star.is_simple()) continue;
     Boundary b = classified(Polygon_with_holes(star));
     try {
-      S2::assign_corners<MIP>(b, S2::Submap_parameters());
+      S2::assign_corners<MIP>(b);
     } catch(const S2::Not_submappable&) {
       continue;
     }
@@ -189,12 +186,11 @@ TEST(Realize, AFaceWhoseTemplateCornersDoNotMeshMeshesWithItsOwnCorners)
   Polygon_with_holes segment;
   S2::IO::read_polygon_WKT_text("POLYGON ((-1 0, 1 0, 0.732050808 0.464101615, 0.267949192 0.732050808, "
                                 "-0.267949192 0.732050808, -0.732050808 0.464101615, -1 0))", segment);
-  S2::Submap_parameters params;
-  params.size = 0.2;
-  const auto templated = with_features(segment, params);
+  const auto params = SP::element_size(0.2);
+  const auto templated = with_features(segment, S2::internal::options(params));
   ASSERT_EQ(templated.features.size(), 1u);
   EXPECT_EQ(templated.features[0].source, "smooth run template");
-  EXPECT_THROW(S2::internal::submap_with_retries<MIP>(templated, params), S2::Not_submappable);
+  EXPECT_THROW(S2::internal::submap_with_retries<MIP>(templated, S2::internal::options(params)), S2::Not_submappable);
 
   const auto r = S2::submap_2(segment, params);
   expect_valid_structured_mesh(r);
@@ -203,8 +199,7 @@ TEST(Realize, AFaceWhoseTemplateCornersDoNotMeshMeshesWithItsOwnCorners)
   EXPECT_EQ(r.warnings.back().rfind("meshed without the feature templates, whose corners did not mesh (corner assignment (optimal): "
                                     "the admissible types (Eqs. 6-8, eps = 10.000000 deg) can sum to at most 3", 0), 0u)
     << r.warnings.back();
-  params.use_templates = false;
-  const auto own = S2::submap_2(segment, params);
+  const auto own = S2::submap_2(segment, params.use_feature_templates(false));
   const auto t = types(r.boundary);
   EXPECT_EQ(t, types(own.boundary));
   EXPECT_EQ(std::count(t.begin(), t.end(), 1), 4);
@@ -222,12 +217,11 @@ TEST(Realize, TheFaceOwnCornersWinWhereTheTemplatesCornersAreFlatter)
     const double t = (45 + 10 * j) * CGAL_PI / 180;
     p.push_back(Point(2 + r * std::cos(t), 2 + r * std::sin(t)));
   }
-  S2::Submap_parameters params;
-  params.size = 0.3;
-  const auto templated = with_features(Polygon_with_holes(p), params);
+  const auto params = SP::element_size(0.3);
+  const auto templated = with_features(Polygon_with_holes(p), S2::internal::options(params));
   ASSERT_EQ(templated.features.size(), 1u);
   EXPECT_EQ(templated.features[0].kind, S2::Feature_kind::ROUND);
-  const auto with = S2::internal::best_corners<MIP>(templated.boundary, params);
+  const auto with = S2::internal::best_corners<MIP>(templated.boundary, S2::internal::options(params));
   ASSERT_TRUE(with.has_value());
   EXPECT_NEAR(S2::internal::realized_deviation_deg(*with), 80, 1e-6);
 
@@ -315,15 +309,13 @@ TEST(Realize, CompositeSmoothRunsLetTheCornersLeaveTheArcsNearly180DegreeVertice
   // As given, two ENDs sit on 170-degree chord vertices of the arc (min SJ sin 170 = 0.17). With
   // a tolerance of 0.1 (5 % of the radius), the arc's vertices need not be nodes: the face is
   // meshed with fewer, sharper ones too, and that mesh is kept.
-  S2::Submap_parameters params;
-  params.size = 0.25;
+  const auto params = SP::element_size(0.25);
   const Polygon p = tangent_tomb();
   const auto given = S2::submap_2(p, params);
   expect_valid_structured_mesh(given);
   EXPECT_LT(given.quality.min, 0.18);
   EXPECT_TRUE(given.composite_dropped.empty());
-  params.composite_tolerance = 0.1;
-  const auto r = S2::submap_2(p, params);
+  const auto r = S2::submap_2(p, params.composite_tolerance(0.1));
   expect_valid_structured_mesh(r);
   EXPECT_GT(r.quality.min, given.quality.min + 0.2);
   ASSERT_FALSE(r.composite_dropped.empty());
@@ -342,28 +334,23 @@ TEST(Realize, CompositeSmoothRunsLetTheCornersLeaveTheArcsNearly180DegreeVertice
     EXPECT_LE(d, 0.1 * (1 + 1e-9)) << v;
   }
   // The user's types are read on input indices: a fixed vertex stays a node with its type.
-  params.fixed_types[{0, 9}] = S2::Vertex_type::SIDE;
-  const auto fixed = S2::submap_2(p, params);
+  const auto fixed = S2::submap_2(p, params.composite_tolerance(0.1).fixed_vertex_types(S2::Fixed_vertex_types{{{0, 9}, S2::Vertex_type::SIDE}}));
   EXPECT_TRUE(std::none_of(fixed.composite_dropped.begin(), fixed.composite_dropped.end(),
                            [](const S2::Loop_index& i) { return i == S2::Loop_index{0, 9}; }));
 }
 
 TEST(Realize, TheCompositeToleranceIsForPolygons)
 {
-  S2::Submap_parameters params;
-  params.size = 0.25;
-  params.composite_tolerance = -1;
   try {
-    S2::submap_2(tangent_tomb(), params);
+    S2::submap_2(tangent_tomb(), SP::element_size(0.25).composite_tolerance(-1));
     FAIL();
   } catch(const S2::Invalid_input& e) {
     EXPECT_EQ(std::string(e.what()), "the composite tolerance must be a finite distance, at least 0 (0: off), got -1");
   }
   S2::Curve_polygon_2<K> face;
   S2::IO::read_curve_polygon_WKT_file(std::string(SUBMAP_TEST_CORPUS) + "/tomb_arc.wkt", face);
-  params.composite_tolerance = 0.1;
   try {
-    S2::submap_2(face, params);
+    S2::submap_2(face, SP::element_size(0.25).composite_tolerance(0.1));
     FAIL();
   } catch(const S2::Invalid_input& e) {
     EXPECT_EQ(std::string(e.what()), "the composite tolerance applies to polygons; a face with arcs is meshed on its arcs");

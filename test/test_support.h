@@ -27,6 +27,7 @@ using Polygon_with_holes = CGAL::Polygon_with_holes_2<K>;
 using MIP = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>;
 using Boundary = CGAL::Submap_2::Submap_boundary_2<K>;
 namespace S2 = CGAL::Submap_2;
+namespace SP = CGAL::Submap_2::parameters;
 
 inline Polygon polygon(const std::vector<std::pair<double, double>>& xy)
 {
@@ -42,11 +43,12 @@ inline Polygon_with_holes read_corpus(const std::string& name)
   return p;
 }
 
-inline Boundary classified(const Polygon_with_holes& p, const S2::Submap_parameters& params = {})
+template <class NamedParameters = SP::Default_named_parameters>
+Boundary classified(const Polygon_with_holes& p, const NamedParameters& np = SP::default_values())
 {
   std::vector<std::string> warnings;
   Boundary b = S2::validate_polygon(p, warnings);
-  S2::classify_vertices(b, params);
+  S2::classify_vertices(b, np);
   return b;
 }
 

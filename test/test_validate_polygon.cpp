@@ -145,31 +145,62 @@ TEST(ReadWKT, MultiLineAndLowerCaseAreRead)
 
 TEST(Parameters, BadValuesAreRefused)
 {
-  S2::Submap_parameters p;
-  for(double size : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
-    p.size = size;
-    EXPECT_THROW(S2::submap_2(read_corpus("rect"), p), S2::Invalid_input);
-  }
-  p.size = 1e-8; // 6e8 intervals along an edge: more than an int-based program should take
-  try {
-    S2::submap_2(read_corpus("rect"), p);
+  for(double size : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()})
+    EXPECT_THROW(S2::submap_2(read_corpus("rect"), SP::element_size(size)), S2::Invalid_input);
+  try { // 6e8 intervals along an edge: more than an int-based program should take
+    S2::submap_2(read_corpus("rect"), SP::element_size(1e-8));
     FAIL();
   } catch(const S2::Invalid_input& e) {
     EXPECT_EQ(std::string(e.what()), "at element size 1e-08 an edge would need 6e+08 intervals and the boundary 2e+09, "
                                      "more than the interval assignment counts (1e8 and 1e9); use a larger size");
   }
-  p.size = 1e-3; // 2.4e7 quads, 5.3 GB: refused under a 1 GB limit before any work
-  p.memory_limit = 1e9;
-  try {
-    S2::submap_2(read_corpus("rect"), p);
+  try { // 2.4e7 quads, 5.3 GB: refused under a 1 GB limit before any work
+    S2::submap_2(read_corpus("rect"), SP::element_size(1e-3).memory_limit(1e9));
     FAIL();
   } catch(const S2::Invalid_input& e) {
     EXPECT_EQ(std::string(e.what()), "at element size 0.001 the mesh would have about 2.4e+07 quads and 20000 boundary nodes, "
                                      "needing about 5.28 GB of memory; the memory limit is 1 GB: use a larger size");
   }
-  p = S2::Submap_parameters();
-  for(double limit : {0.0, -1.0}) {
-    p.time_limit = limit;
-    EXPECT_THROW(S2::submap_2(read_corpus("rect"), p), S2::Invalid_input);
-  }
+  for(double limit : {0.0, -1.0}) EXPECT_THROW(S2::submap_2(read_corpus("rect"), SP::time_limit(limit)), S2::Invalid_input);
+}
+
+namespace {
+
+// The default traits, counting the exact angle ties it is asked to decide.
+struct Counting_traits : S2::Submap_traits_2<K>
+{
+  int* ties;
+  explicit Counting_traits(int* t) : ties(t) {}
+  To_exact to_exact_object() const { ++*ties; return To_exact(); }
+};
+
+} // namespace
+
+TEST(Parameters, NamedParametersOfThisPackageAndOfCGAL)
+{
+  const Polygon_with_holes rect = read_corpus("rect"); // 6 x 4
+  EXPECT_EQ(S2::submap_2(rect).mesh.number_of_quads(), 24u); // element_size defaults to 1
+  // The last of a name given wins, as in CGAL's packs.
+  EXPECT_EQ(S2::submap_2(rect, SP::element_size(2).element_size(0.5)).mesh.number_of_quads(), 96u);
+  // CGAL's own pack and CGAL's own name, read by this package; and a chain that starts with it.
+  const Polygon_with_holes e = read_corpus("letter_E");
+  EXPECT_EQ(S2::submap_2(e, CGAL::parameters::number_of_iterations(0)).smoothing.sweeps, 0);
+  const auto three = S2::submap_2(e, SP::number_of_iterations(3).element_size(0.4));
+  EXPECT_LE(three.smoothing.sweeps, 3);
+  EXPECT_GT(three.smoothing.sweeps, 0);
+  // geom_traits reaches the classification: an L has no tie, a 135-degree corner has one.
+  int ties = 0;
+  std::vector<std::string> warnings;
+  Boundary b = S2::validate_polygon(read_corpus("letter_L"), warnings);
+  S2::classify_vertices(b, SP::geom_traits(Counting_traits(&ties)));
+  EXPECT_EQ(ties, 0);
+  Boundary t = S2::validate_polygon(Polygon_with_holes(polygon({{0, 0}, {4, 0}, {4, 2}, {2, 4}, {0, 4}})), warnings);
+  S2::classify_vertices(t, SP::geom_traits(Counting_traits(&ties)));
+  EXPECT_EQ(ties, 2);
+  EXPECT_EQ(t.vertices[2].angle_type, 0); // 135 degrees exactly: SIDE
+  // And from the entry point, to every classification it makes.
+  ties = 0;
+  const auto r = S2::submap_2(polygon({{0, 0}, {4, 0}, {4, 2}, {2, 4}, {0, 4}}), SP::element_size(0.5).geom_traits(Counting_traits(&ties)));
+  expect_valid_structured_mesh(r);
+  EXPECT_GE(ties, 2);
 }

@@ -9,7 +9,7 @@
 #include <CGAL/Submap_2/Quad_mesh_2.h>
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
-#include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/Named_function_parameters.h>
 #include <CGAL/Submap_2/Submap_traits_2.h>
 #include <CGAL/Submap_2/Vertex_type.h>
 
@@ -30,7 +30,7 @@
 #include <CGAL/Submap_2/smooth_mesh.h>
 #include <CGAL/Submap_2/measure_quality.h>
 #include <CGAL/Submap_2/check_mesh.h>
-#include <CGAL/Submap_2/build_surface_mesh.h>
+#include <CGAL/Submap_2/build_face_graph.h>
 #include <CGAL/Submap_2/internal/deadline.h>
 #include <CGAL/Submap_2/internal/limits.h>
 #include <CGAL/Submap_2/internal/local_frame.h>
@@ -75,7 +75,7 @@ struct Submap_result_2
   /// Curved input, per arc (in ring order): the angle spanned by the chords at its template
   /// corners, 0 for uniform sampling.
   std::vector<double> arc_corner_spans_deg;
-  /// With `Submap_parameters::composite_tolerance`, when the composite face's mesh was kept: the
+  /// With the `composite_tolerance` named parameter, when the composite face's mesh was kept: the
   /// input vertices that are no mesh nodes, sorted, and the largest distance of one from the
   /// mesh's boundary.
   std::vector<Loop_index> composite_dropped;
@@ -112,13 +112,13 @@ private:
   std::vector<std::pair<std::string, double>>& m_out;
 };
 
-inline void check_parameters(const Submap_parameters& p)
+inline void check_parameters(const Options& p)
 {
-  if(!std::isfinite(p.size) || p.size <= 0)
-    throw Invalid_input("the element size must be a finite positive number, got " + std::to_string(p.size));
-  if(!std::isfinite(p.eps_deg) || p.eps_deg < 0 || p.eps_deg >= 90)
-    throw Invalid_input("eps must be in [0, 90) degrees, got " + std::to_string(p.eps_deg));
-  if(p.smoothing_iterations < 0)
+  if(!std::isfinite(p.element_size) || p.element_size <= 0)
+    throw Invalid_input("the element size must be a finite positive number, got " + std::to_string(p.element_size));
+  if(!std::isfinite(p.epsilon) || p.epsilon < 0 || p.epsilon >= 90)
+    throw Invalid_input("epsilon must be in [0, 90) degrees, got " + std::to_string(p.epsilon));
+  if(p.number_of_iterations < 0)
     throw Invalid_input("the number of smoothing iterations must not be negative");
   if(p.corner_attempts < 1)
     throw Invalid_input("the number of corner attempts must be at least 1, got " + std::to_string(p.corner_attempts));
@@ -133,23 +133,23 @@ inline void check_parameters(const Submap_parameters& p)
 // Refuses, before any stage allocates by the size, a mesh that cannot fit: at least area / h^2
 // quads, and a boundary node per goal interval; and goals beyond the ints of the interval stage.
 // `lengths`: the length of every boundary edge.
-inline void check_size_before_meshing(double area, const std::vector<double>& lengths, const Submap_parameters& p)
+inline void check_size_before_meshing(double area, const std::vector<double>& lengths, const Options& p)
 {
   double boundary = 0, largest = 0;
   for(double length : lengths) {
-    const double goal = std::max(1.0, length / p.size);
+    const double goal = std::max(1.0, length / p.element_size);
     boundary += goal;
     largest = std::max(largest, goal);
   }
-  const std::string at = "at element size " + shortest_text(p.size);
+  const std::string at = "at element size " + shortest_text(p.element_size);
   if(largest > max_edge_intervals || boundary > max_boundary_intervals)
     throw Invalid_input(at + " an edge would need " + count_text(largest) + " intervals and the boundary " +
                         count_text(boundary) + ", more than the interval assignment counts (1e8 and 1e9); use a larger size");
-  check_memory(area / (p.size * p.size), 0, boundary, p.memory_limit, at);
+  check_memory(area / (p.element_size * p.element_size), 0, boundary, p.memory_limit, at);
 }
 
 template <class K>
-void check_size_before_meshing(const Submap_boundary_2<K>& b, const Submap_parameters& p)
+void check_size_before_meshing(const Submap_boundary_2<K>& b, const Options& p)
 {
   std::vector<double> lengths;
   for(std::size_t v = 0; v < b.vertices.size(); ++v)
@@ -160,7 +160,7 @@ void check_size_before_meshing(const Submap_boundary_2<K>& b, const Submap_param
 // The same for a curved face, before its arcs are sampled: arcs by their length, and the area
 // of the chords' polygon with each arc's circular segment.
 template <class K>
-void check_size_before_meshing(const Curve_polygon_2<K>& face, const Submap_parameters& p)
+void check_size_before_meshing(const Curve_polygon_2<K>& face, const Options& p)
 {
   std::vector<double> lengths;
   double area = 0;
@@ -185,7 +185,7 @@ void check_size_before_meshing(const Curve_polygon_2<K>& face, const Submap_para
 // the logical region, integer shoelace; for an O-grid the same sum taken on the cylinder) and
 // the lattice the fill rasterizes.
 template <class K>
-void check_size_before_fill(const Submap_boundary_2<K>& b, const Submap_parameters& p)
+void check_size_before_fill(const Submap_boundary_2<K>& b, const Options& p)
 {
   long long area = 0, boundary = 0;
   long long lo[2] = {LLONG_MAX, LLONG_MAX}, hi[2] = {LLONG_MIN, LLONG_MIN};
@@ -208,9 +208,9 @@ void check_size_before_fill(const Submap_boundary_2<K>& b, const Submap_paramete
 // A mesh far finer than the size asks for: every boundary vertex is a node, so a finely sampled
 // curve forces its spacing on the mesh.
 template <class K>
-std::string oversize_warning(const Submap_result_2<K>& r, const Submap_parameters& p)
+std::string oversize_warning(const Submap_result_2<K>& r, const Options& p)
 {
-  const double asked = r.boundary.signed_area() / (p.size * p.size);
+  const double asked = r.boundary.signed_area() / (p.element_size * p.element_size);
   const double quads = double(r.mesh.number_of_quads());
   if(!(quads > 10 * asked + 100)) return std::string();
   return "the mesh has " + count_text(quads) + " quads where the size asks for about " + count_text(asked) +
@@ -250,7 +250,7 @@ inline const char* ordinal_suffix(int n) { return n % 100 / 10 == 1 ? "th" : n %
 // `assigned` receives the corner assignment tried (over the boundary with every virtual vertex
 // offered), for excluding it if it does not mesh.
 template <class MIPTraits, class K>
-void submap_from_corners(Submap_result_2<K>& r, const Submap_parameters& parameters,
+void submap_from_corners(Submap_result_2<K>& r, const Options& parameters,
                          const std::vector<Corner_assignment>& excluded, Corner_assignment& assigned)
 {
   Stage_timer time(r.seconds);
@@ -265,7 +265,7 @@ void submap_from_corners(Submap_result_2<K>& r, const Submap_parameters& paramet
   const auto nodes = time("discretize", [&] { return discretize_boundary(r.boundary); });
   r.mesh = time("fill", [&] { return fill_interior(nodes, r.boundary.period); });
   r.untangling = time("untangle", [&] { return untangle_mesh(r.mesh); });
-  if(parameters.smooth) {
+  if(parameters.do_smooth) {
     r.smoothing = time("smooth", [&] { return smooth_mesh(r.mesh, parameters); });
     if(r.smoothing.stopped_by_time_limit)
       r.warnings.push_back("smoothing stopped at the time limit after " + std::to_string(r.smoothing.sweeps) +
@@ -282,18 +282,20 @@ void submap_from_corners(Submap_result_2<K>& r, const Submap_parameters& paramet
 }
 
 // Stages 1 and 2 on the validated boundary in `r`: classification, features, virtual vertices.
-template <class K>
-void classify_and_match(Submap_result_2<K>& r, const Submap_parameters& parameters)
+// `np` is the caller's pack, for the names whose types the caller chooses (the traits, the
+// templates); `parameters` the options resolved from it.
+template <class K, class NamedParameters>
+void classify_and_match(Submap_result_2<K>& r, const Options& parameters, const NamedParameters& np)
 {
   Stage_timer time(r.seconds);
-  time("classify", [&] { classify_vertices(r.boundary, parameters); });
-  r.features = time("match_features", [&] { return match_features(r.boundary, parameters, r.warnings); });
-  place_virtual_vertices(r.boundary, r.features, parameters.size);
+  time("classify", [&] { classify_vertices(r.boundary, np); });
+  r.features = time("match_features", [&] { return match_features(r.boundary, parameters, r.warnings, feature_templates(np)); });
+  place_virtual_vertices(r.boundary, r.features, parameters.element_size);
 }
 
 // Stages 3 to 7 from the classified boundary in `r`, with the retries of the corner assignment.
 template <class MIPTraits, class K>
-Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Submap_parameters& parameters)
+Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Options& parameters)
 {
   // The corner objective does not see the later stages: when the best assignment does not mesh
   // (no embedding of the intervals, a fold the untangler cannot undo, an O-grid whose loops
@@ -352,7 +354,7 @@ double realized_deviation_deg(const Submap_boundary_2<K>& b)
 
 // The best corner assignment of a classified boundary (the types set), or none.
 template <class MIPTraits, class K>
-std::optional<Submap_boundary_2<K>> best_corners(Submap_boundary_2<K> b, const Submap_parameters& parameters)
+std::optional<Submap_boundary_2<K>> best_corners(Submap_boundary_2<K> b, const Options& parameters)
 {
   try {
     assign_corners<MIPTraits>(b, parameters, {});
@@ -406,12 +408,12 @@ bool better_without_templates(const Submap_result_2<K>& own, const Submap_result
 // own corners may be sharp ones. Then both are meshed and measured (doc/pipeline.md, stage 3).
 // Curved faces are meshed without the templates only when theirs fail: there a widened chord
 // changes the angle at a template corner.
-template <class MIPTraits, class K>
-Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameters& parameters)
+template <class MIPTraits, class K, class NamedParameters>
+Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Options& parameters, const NamedParameters& np)
 {
   check_size_before_meshing(r.boundary, parameters);
   Submap_result_2<K> plain = r;
-  classify_and_match(r, parameters);
+  classify_and_match(r, parameters, np);
   const bool templates_found = std::any_of(r.features.begin(), r.features.end(), [](const Feature_2& f) { return f.source != "user"; });
   if(!templates_found) return submap_with_retries<MIPTraits>(r, parameters);
   r.templates_used = true;
@@ -428,9 +430,9 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
   }
   if(with && !with->boundary.circles.empty()) return *with;
 
-  Submap_parameters without = parameters;
-  without.use_templates = false;
-  classify_and_match(plain, without);
+  Options without = parameters;
+  without.use_feature_templates = false;
+  classify_and_match(plain, without, np);
   if(with) { // the face's own corners may only win where they deviate less and crowd no feature
     const auto own_corners = best_corners<MIPTraits>(plain.boundary, without);
     if(!own_corners || within_beta(realized_deviation_deg(with->boundary), realized_deviation_deg(*own_corners)) ||
@@ -459,10 +461,10 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Submap_parameter
 // The input vertices the user's parameters name, which must stay nodes: fixed types, both ends
 // of an edge with fixed intervals (its end is the next vertex in input order), a mark's ends.
 template <class K>
-std::set<Loop_index> named_vertices(const Submap_boundary_2<K>& b, const Submap_parameters& p)
+std::set<Loop_index> named_vertices(const Submap_boundary_2<K>& b, const Options& p)
 {
   std::set<Loop_index> named;
-  for(const auto& t : p.fixed_types) named.insert(t.first);
+  for(const auto& t : p.fixed_vertex_types) named.insert(t.first);
   for(const auto& m : p.marked_features) { named.insert({m.loop, m.first}); named.insert({m.loop, m.last}); }
   for(std::size_t v = 0; v < b.vertices.size(); ++v) {
     const Loop_index at{b.vertices[v].loop, b.vertices[v].input_index};
@@ -478,14 +480,14 @@ std::set<Loop_index> named_vertices(const Submap_boundary_2<K>& b, const Submap_
 // runs dropped (composite_smooth_runs()); the better worst quad wins, as between the samplings
 // of arcs, and either way may mesh where the other fails. Each way's time is recorded under its
 // name in the mesh that is kept.
-template <class MIPTraits, class K>
-Submap_result_2<K> submap_composite(Submap_result_2<K> r, const Submap_parameters& parameters)
+template <class MIPTraits, class K, class NamedParameters>
+Submap_result_2<K> submap_composite(Submap_result_2<K> r, const Options& parameters, const NamedParameters& np)
 {
   Submap_result_2<K> coarse;
   const Composite_polygon_2<K> composite = Stage_timer(r.seconds)("composite", [&] {
     return composite_smooth_runs(r.boundary, parameters.composite_tolerance, named_vertices(r.boundary, parameters));
   });
-  if(composite.dropped.empty()) return submap_validated<MIPTraits>(std::move(r), parameters);
+  if(composite.dropped.empty()) return submap_validated<MIPTraits>(std::move(r), parameters, np);
   coarse.seconds = r.seconds;
   coarse.boundary = validate_polygon(composite.polygon, coarse.warnings);
   for(auto& v : coarse.boundary.vertices) v.input_index = composite.input_index[v.loop][v.input_index];
@@ -496,14 +498,14 @@ Submap_result_2<K> submap_composite(Submap_result_2<K> r, const Submap_parameter
   std::optional<Submap_result_2<K>> given, merged;
   std::string given_error, composite_error;
   try {
-    given = Stage_timer(given_time)("mesh_as_given", [&] { return submap_validated<MIPTraits>(std::move(r), parameters); });
+    given = Stage_timer(given_time)("mesh_as_given", [&] { return submap_validated<MIPTraits>(std::move(r), parameters, np); });
   } catch(const Time_limit_reached&) {
     throw;
   } catch(const Not_submappable& e) {
     given_error = e.what();
   }
   try {
-    merged = Stage_timer(composite_time)("mesh_composite", [&] { return submap_validated<MIPTraits>(std::move(coarse), parameters); });
+    merged = Stage_timer(composite_time)("mesh_composite", [&] { return submap_validated<MIPTraits>(std::move(coarse), parameters, np); });
   } catch(const Time_limit_reached&) {
     if(!given) throw;
     given->warnings.push_back("the time limit ended the meshing of the composite smooth runs; the mesh as given is kept");
@@ -579,19 +581,21 @@ Local_frame_2<K> local_frame(const Submap_boundary_2<K>& b)
 /// (MIP), parameterize the sides, assign intervals (MIP), discretize the boundary, fill,
 /// smooth, measure and check. The returned mesh has passed `check_mesh()`. If the best corner
 /// assignment does not mesh (a later stage refuses it), the next best is tried, up to
-/// `parameters.corner_attempts` in all, with a warning; an O-grid that cannot be built thus
+/// `corner_attempts` in all, with a warning; an O-grid that cannot be built thus
 /// gives way to a logical hole. Where feature templates matched, the face is also meshed with
 /// its own corners if the templates' fail, or if its own deviate less from the vertices' angles;
 /// then the better mesh is kept (`Submap_result_2::templates_used` says which).
 ///
 /// \tparam MIPTraits a model of `MixedIntegerProgramTraits`; GLPK by default.
+/// \submap_named_parameters{element_size epsilon classifier embedding use_feature_templates feature_templates marked_features fixed_vertex_types fixed_intervals do_smooth number_of_iterations smoothing_tolerance max_embedding_rounds corner_attempts time_limit memory_limit composite_tolerance geom_traits}
 /// \throws Invalid_input for a bad polygon or bad parameters, Not_submappable for a valid
 ///         polygon that cannot be submapped (the message says why). Never returns a mesh that
 ///         failed the self-check.
-template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class K, class Container>
+template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class K, class Container, class NamedParameters = parameters::Default_named_parameters>
 Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& polygon,
-                            const Submap_parameters& parameters = Submap_parameters())
+                            const NamedParameters& np = parameters::default_values())
 {
+  const internal::Options parameters = internal::options(np);
   internal::check_parameters(parameters);
   const internal::Deadline_scope deadline(parameters.time_limit);
   Submap_result_2<K> r;
@@ -602,19 +606,18 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& poly
   // Meshed in local coordinates, so that the face meshes the same wherever it lies.
   const internal::Local_frame_2<K> frame = internal::local_frame(r.boundary);
   for(auto& v : r.boundary.vertices) v.point = frame.to_local(v.point);
-  r = parameters.composite_tolerance > 0 ? internal::submap_composite<MIPTraits>(std::move(r), parameters)
-                                         : internal::submap_validated<MIPTraits>(std::move(r), parameters);
+  r = parameters.composite_tolerance > 0 ? internal::submap_composite<MIPTraits>(std::move(r), parameters, np)
+                                         : internal::submap_validated<MIPTraits>(std::move(r), parameters, np);
   internal::to_input_frame(r, frame);
   return r;
 }
 
 /// \ingroup PkgSubmap2Ref
 /// Same for a polygon without holes.
-template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class K, class Container>
-Submap_result_2<K> submap_2(const CGAL::Polygon_2<K, Container>& polygon,
-                            const Submap_parameters& parameters = Submap_parameters())
+template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class K, class Container, class NamedParameters = parameters::Default_named_parameters>
+Submap_result_2<K> submap_2(const CGAL::Polygon_2<K, Container>& polygon, const NamedParameters& np = parameters::default_values())
 {
-  return submap_2<MIPTraits>(CGAL::Polygon_with_holes_2<K, Container>(polygon), parameters);
+  return submap_2<MIPTraits>(CGAL::Polygon_with_holes_2<K, Container>(polygon), np);
 }
 
 /// \ingroup PkgSubmap2Ref
@@ -624,9 +627,10 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_2<K, Container>& polygon,
 /// (to rounding).
 /// \throws Invalid_input for a bad face (named on its curves), Not_submappable also when the
 ///         chords of the sampled arcs would cross at this size although the arcs do not.
-template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class K>
-Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_parameters& parameters = Submap_parameters())
+template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class K, class NamedParameters = parameters::Default_named_parameters>
+Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const NamedParameters& np = parameters::default_values())
 {
+  const internal::Options parameters = internal::options(np);
   internal::check_parameters(parameters);
   if(parameters.composite_tolerance > 0)
     throw Invalid_input("the composite tolerance applies to polygons; a face with arcs is meshed on its arcs");
@@ -659,15 +663,15 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
       internal::put_chords_on_circles(sampled, validated.boundary);
     } catch(const Invalid_input& e) {
       if(!uniform) return std::nullopt; // widened chords that cross: that treatment is out
-      throw Not_submappable("at element size " + std::to_string(parameters.size) +
+      throw Not_submappable("at element size " + std::to_string(parameters.element_size) +
                             " the chords that sample the arcs do not bound a valid polygon (" + e.what() +
                             "); a smaller size follows the arcs more closely");
     }
-    Submap_parameters p = parameters;
+    internal::Options p = parameters;
     p.marked_features.insert(p.marked_features.end(), sampled.arcs.begin(), sampled.arcs.end());
     p.fixed_intervals.insert(sampled.chord_intervals.begin(), sampled.chord_intervals.end());
     try {
-      auto r = internal::submap_validated<MIPTraits>(std::move(validated), p);
+      auto r = internal::submap_validated<MIPTraits>(std::move(validated), p, np);
       r.arc_corner_spans_deg = spans;
       return r;
     } catch(const Invalid_input&) {
@@ -680,11 +684,11 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
       return std::nullopt;
     }
   };
-  const Sampled_curve_polygon_2<K> plain = sample_arcs(local, parameters.size);
+  const Sampled_curve_polygon_2<K> plain = sample_arcs(local, parameters.element_size);
   const std::size_t arcs = plain.arcs.size();
   auto best = attempt(plain, std::vector<double>(arcs, 0.0));
   const std::vector<double> all(arcs, internal::widened_corner_span_deg);
-  const Sampled_curve_polygon_2<K> wide = sample_arcs(local, parameters.size, all);
+  const Sampled_curve_polygon_2<K> wide = sample_arcs(local, parameters.element_size, all);
   if(std::any_of(wide.widened.begin(), wide.widened.end(), [](bool w) { return w; })) {
     auto widened = attempt(wide, all);
     if(best && widened) {
@@ -693,7 +697,7 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
         if(wide.widened[a] && internal::worst_quad_along(*widened, wide.arcs[a]) > internal::worst_quad_along(*best, plain.arcs[a]))
           mixed[a] = internal::widened_corner_span_deg;
       if(mixed != all && std::any_of(mixed.begin(), mixed.end(), [](double d) { return d > 0; })) {
-        auto r = attempt(sample_arcs(local, parameters.size, mixed), mixed);
+        auto r = attempt(sample_arcs(local, parameters.element_size, mixed), mixed);
         if(r && r->quality.min > best->quality.min && r->quality.min >= widened->quality.min) best = std::move(r);
       }
     }
@@ -712,22 +716,37 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const Submap_paramet
 /// `curve_polygon_from_circle_segments()`. The mesh is built in `K`, whose points hold the
 /// one-root coordinates of the arcs' end points rounded to `double`.
 template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>,
-          class K = CGAL::Exact_predicates_inexact_constructions_kernel, class ArrTraits>
+          class K = CGAL::Exact_predicates_inexact_constructions_kernel, class ArrTraits, class NamedParameters = parameters::Default_named_parameters>
 Submap_result_2<K> submap_2(const CGAL::General_polygon_with_holes_2<CGAL::General_polygon_2<ArrTraits>>& face,
-                            const Submap_parameters& parameters = Submap_parameters())
+                            const NamedParameters& np = parameters::default_values())
 {
-  return submap_2<MIPTraits>(curve_polygon_from_circle_segments<K>(face), parameters);
+  return submap_2<MIPTraits>(curve_polygon_from_circle_segments<K>(face), np);
 }
 
 /// \ingroup PkgSubmap2Ref
-/// Convenience: meshes `polygon` straight into a `Surface_mesh` (see `build_surface_mesh()`
-/// for its property maps) and returns the rest of the result.
-template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class Polygon, class Point_3>
-auto submap_2(const Polygon& polygon, CGAL::Surface_mesh<Point_3>& sm,
-              const Submap_parameters& parameters = Submap_parameters())
+/// Convenience: meshes `polygon` (any face the overloads above take) straight into the empty
+/// graph `g` with `build_face_graph()`, and returns the rest of the result. A `Surface_mesh`
+/// given neither `vertex_type_map` nor `logical_coordinates_map` is cleared and gets the property
+/// maps of `build_surface_mesh()` instead.
+///
+/// \tparam FaceGraph a model of `MutableFaceGraph`.
+/// \submap_named_parameters{vertex_point_map vertex_type_map logical_coordinates_map face_quality_map}
+/// and those of the overloads above.
+/// \throws Invalid_input, before any meshing, if `g` has a vertex (a `Surface_mesh` that gets the
+///         maps of `build_surface_mesh()` aside).
+template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class Polygon, class FaceGraph,
+          class NamedParameters = parameters::Default_named_parameters,
+          std::enable_if_t<!internal::is_named_parameters<std::remove_cv_t<FaceGraph>>::value, int> = 0>
+auto submap_2(const Polygon& polygon, FaceGraph& g, const NamedParameters& np = parameters::default_values())
 {
-  auto r = submap_2<MIPTraits>(polygon, parameters);
-  build_surface_mesh(r.mesh, r.boundary, sm);
+  constexpr bool own_maps = internal::is_surface_mesh<FaceGraph>::value &&
+                            !internal::is_given_v<NamedParameters, internal_np::vertex_type_map_t> &&
+                            !internal::is_given_v<NamedParameters, internal_np::logical_coordinates_map_t>;
+  if(!own_maps && !CGAL::is_empty(g))
+    throw Invalid_input("the output graph must be empty; it has " + std::to_string(num_vertices(g)) + " vertices");
+  auto r = submap_2<MIPTraits>(polygon, np);
+  if constexpr(own_maps) build_surface_mesh(r.mesh, r.boundary, g);
+  else build_face_graph(r.mesh, r.boundary, g, np);
   return r;
 }
 

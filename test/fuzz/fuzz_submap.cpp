@@ -61,12 +61,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       if(s.is_arc) grow(s.through);
     }
   if(segments > 64) return -1;
-  S2::Submap_parameters parameters;
-  parameters.size = std::max(x1 - x0, y1 - y0) / 8;
-  if(!(parameters.size > 0) || !std::isfinite(parameters.size)) return 0;
-  parameters.time_limit = 2;
-  parameters.memory_limit = 64e6;
-  parameters.smoothing_iterations = 20;
+  const double element_size = std::max(x1 - x0, y1 - y0) / 8;
+  if(!(element_size > 0) || !std::isfinite(element_size)) return 0;
+  const auto parameters = S2::parameters::element_size(element_size).time_limit(2).memory_limit(64e6).number_of_iterations(20);
   try {
     check_result(face.has_arcs() ? S2::submap_2(face, parameters) : S2::submap_2(S2::polygon_with_holes(face), parameters));
   } catch(const S2::Submap_error&) {

@@ -6,9 +6,10 @@ A feature template recognises features (fillets, rounds, rings, chamfers, smooth
 kind a user defines in its terms) on a classified boundary, stage 2 of the pipeline. It only
 identifies: what a feature does to the corner program is decided by its kind alone, in
 `CGAL::Submap_2::apply_feature()`, so a template cannot break the guarantees of the later stages.
-`CGAL::Submap_2::match_features()` runs the user's marks first, then the templates it is given
-(or the built-in ones), and drops a feature that overlaps an earlier one other than at a shared
-end vertex.
+`CGAL::Submap_2::match_features()` runs the user's marks first, then the templates of the
+`feature_templates` named parameter, a `std::tuple` of models (or the built-in ones), and drops
+a feature that overlaps an earlier one other than at a shared end vertex. `submap_2()` takes the
+same named parameter and hands it to stage 2.
 
 \cgalHasModel `CGAL::Submap_2::Arc_template`
 \cgalHasModel `CGAL::Submap_2::Chamfer_template`

@@ -53,7 +53,7 @@ public:
 };
 
 /// \ingroup PkgSubmap2Ref
-/// The run reached its time limit (`Submap_parameters::time_limit`) before any mesh it could
+/// The run reached its time limit (the `time_limit` named parameter) before any mesh it could
 /// return. The message names the stage that was running.
 class Time_limit_reached : public Not_submappable
 {

@@ -5,7 +5,7 @@
 
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
-#include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/Named_function_parameters.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 #include <CGAL/Submap_2/internal/solve_program.h>
 
@@ -535,7 +535,7 @@ std::string embedding_label(const Submap_boundary_2<K>& b)
 // The corner assignment for the embedding already set in `boundary`, into `report`. False, with
 // the least beta reached in `report.max_deviation_deg`, when it cannot stay within `beta_limit`.
 template <class MIPTraits, class K>
-bool assign_corners_in(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters,
+bool assign_corners_in(Submap_boundary_2<K>& boundary, const Options& parameters,
                        const std::vector<Corner_assignment>& excluded, Corner_assignment_report& report,
                        double beta_limit = std::numeric_limits<double>::infinity())
 {
@@ -582,7 +582,7 @@ bool assign_corners_in(Submap_boundary_2<K>& boundary, const Submap_parameters& 
     if(sum_hi < loop_target || sum_lo > loop_target) {
       const std::string what = parameters.classifier == Corner_classifier::RESTRICTED
                                  ? "types within one of the angle-based type"
-                                 : "admissible types (Eqs. 6-8, eps = " + std::to_string(parameters.eps_deg) + " deg)";
+                                 : "admissible types (Eqs. 6-8, eps = " + std::to_string(parameters.epsilon) + " deg)";
       throw Not_submappable("corner assignment (" + report.classifier + "): " + where + "the " + what + " can sum to " +
                             (sum_hi < loop_target ? "at most " + std::to_string(sum_hi) : "no less than " + std::to_string(sum_lo)) +
                             " over " + std::to_string(count) + " vertices, but " + need +
@@ -664,36 +664,11 @@ inline std::string describe(const Corner_assignment_report& r)
          " deg, " + std::to_string(r.corners) + " corners";
 }
 
-} // namespace internal
-
-/// \ingroup PkgSubmap2Stages
-/// Decides the type of every vertex (`Boundary_vertex_2::type`) with the classifier of
-/// `parameters`:
-/// - `OPTIMAL`: minimise beta, the largest angle deviation, over the admissible types of
-///   `classify_vertices()`, subject to sum of types = 4 - 4g split over the loops by the
-///   embedding; among the optimal assignments, the one with the smallest sum of deviations
-///   (solved by `MIPTraits`).
-/// - `RESTRICTED`: the same program with every type within one of its angle-based type.
-/// - `ANGLE`: the angle-based types as they are.
-///
-/// With `parameters.embedding` automatic, a face with holes is solved in each embedding
-/// (`Map_embedding`): logical holes (outer 4, each hole -4), and an O-grid around each of its
-/// `max_o_grid_holes` largest holes (that hole and the outer loop 0, whole-loop arcs on them
-/// all SIDE, other holes -4). The smaller beta wins, then the smaller sum of deviations, then
-/// fewer non-SIDE vertices (fewer singular points in the mesh), then an O-grid (it has no
-/// corners to place), around the largest hole. `boundary.embedding` and
-/// `boundary.o_grid_hole` say which; the report's `alternative` how the runner-up scored.
-///
-/// The assignments in `excluded` (those that did not mesh, in `submap_2()`) are not returned:
-/// the best of the others is, at the least beta that admits one.
-///
-/// \tparam MIPTraits a model of `MixedIntegerProgramTraits`, e.g.
-///         `CGAL::GLPK_mixed_integer_program_traits<double>`.
-/// \throws Not_submappable when no admissible assignment sums to 4 - 4g in any embedding, with
-///         the reason of the logical-holes embedding (and of the first O-grid's).
+// The stage, without the assignments in `excluded` (those that did not mesh, in submap_2()):
+// the best of the others, at the least beta that admits one.
 template <class MIPTraits, class K>
-Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters,
-                                        const std::vector<Corner_assignment>& excluded = {})
+Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Options& parameters,
+                                        const std::vector<Corner_assignment>& excluded)
 {
   boundary.embedding = Map_embedding::LOGICAL_HOLES;
   boundary.o_grid_hole = 0;
@@ -753,6 +728,36 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Su
   best.alternative = scores[order.size() > 1 ? order[1] : order[0] == 0 ? 1 : 0];
   boundary = std::move(candidates[order[0]]);
   return best;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSubmap2Stages
+/// Decides the type of every vertex (`Boundary_vertex_2::type`) with the `classifier`:
+/// - `OPTIMAL`: minimise beta, the largest angle deviation, over the admissible types of
+///   `classify_vertices()`, subject to sum of types = 4 - 4g split over the loops by the
+///   embedding; among the optimal assignments, the one with the smallest sum of deviations
+///   (solved by `MIPTraits`).
+/// - `RESTRICTED`: the same program with every type within one of its angle-based type.
+/// - `ANGLE`: the angle-based types as they are.
+///
+/// With `embedding` automatic, a face with holes is solved in each embedding
+/// (`Map_embedding`): logical holes (outer 4, each hole -4), and an O-grid around each of its
+/// `max_o_grid_holes` largest holes (that hole and the outer loop 0, whole-loop arcs on them
+/// all SIDE, other holes -4). The smaller beta wins, then the smaller sum of deviations, then
+/// fewer non-SIDE vertices (fewer singular points in the mesh), then an O-grid (it has no
+/// corners to place), around the largest hole. `boundary.embedding` and
+/// `boundary.o_grid_hole` say which; the report's `alternative` how the runner-up scored.
+///
+/// \tparam MIPTraits a model of `MixedIntegerProgramTraits`, e.g.
+///         `CGAL::GLPK_mixed_integer_program_traits<double>`.
+/// \submap_named_parameters{classifier embedding}
+/// \throws Not_submappable when no admissible assignment sums to 4 - 4g in any embedding, with
+///         the reason of the logical-holes embedding (and of the first O-grid's).
+template <class MIPTraits, class K, class NamedParameters = parameters::Default_named_parameters>
+Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const NamedParameters& np = parameters::default_values())
+{
+  return internal::assign_corners<MIPTraits>(boundary, internal::options(np), {});
 }
 
 } // namespace Submap_2

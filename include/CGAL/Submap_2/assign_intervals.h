@@ -6,7 +6,7 @@
 
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
-#include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/Named_function_parameters.h>
 #include <CGAL/Submap_2/internal/logical_lattice.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 #include <CGAL/Submap_2/internal/solve_program.h>
@@ -569,16 +569,18 @@ double smallest_feasible_deviation(Submap_boundary_2<K>& boundary, const std::ve
 /// Gives every edge its number of intervals `n_e >= 1` (`Boundary_edge_2::intervals`): per loop,
 /// the +i intervals equal the -i ones and the +k the -k ones. The objective follows Mitchell's
 /// interval assignment: minimise the largest relative deviation `|n_e - g_e| / g_e` from the goal
-/// `g_e = max(1, length / size)` (user-fixed edges aside), then the sum of relative deviations. Intervals fixed in
-/// `parameters.fixed_intervals` are kept. Where the resulting logical polygon overlaps itself
-/// (the prongs of a comb pushed through its back), a separation constraint is added and the
-/// program solved again, at most `parameters.max_embedding_rounds` times.
+/// `g_e = max(1, length / element_size)` (user-fixed edges aside), then the sum of relative
+/// deviations. Intervals fixed by `fixed_intervals` are kept. Where the resulting logical polygon
+/// overlaps itself (the prongs of a comb pushed through its back), a separation constraint is
+/// added and the program solved again, at most `max_embedding_rounds` times.
 ///
+/// \submap_named_parameters{element_size fixed_intervals max_embedding_rounds}
 /// \throws Not_submappable if the constraints cannot be met, Invalid_input if a fixed interval
 ///         names an edge that does not exist or is not positive.
-template <class MIPTraits, class K>
-Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters)
+template <class MIPTraits, class K, class NamedParameters = parameters::Default_named_parameters>
+Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, const NamedParameters& np = parameters::default_values())
 {
+  const internal::Options& parameters = internal::options(np);
   Interval_assignment_report report;
   const std::size_t n = boundary.edges.size();
 
@@ -615,7 +617,7 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
     for(auto& edge : boundary.edges) edge.goal = std::max(1.0, internal::quantize(edge.length / size, internal::goal_quantum));
     estimate = internal::estimate_origins(boundary, size);
   };
-  at_size(parameters.size);
+  at_size(parameters.element_size);
   std::vector<internal::Embedding_constraint> constraints;
   std::optional<std::vector<std::array<int, 2>>> guide; // an embedding found at a finer size
   const auto add = [&](const std::vector<internal::Embedding_constraint>& found) { // the new ones, counted
@@ -696,10 +698,10 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
     const std::vector<internal::Embedding_constraint> coarse = constraints;
     for(double factor : internal::finer_sizes) {
       constraints.clear();
-      at_size(parameters.size / factor);
+      at_size(parameters.element_size / factor);
       const bool found = embeds();
       if(found) guide = internal::logical_coordinates(boundary);
-      at_size(parameters.size);
+      at_size(parameters.element_size);
       const bool meshed = found && embeds();
       guide.reset();
       if(meshed) {

@@ -5,7 +5,7 @@
 
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
-#include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/Named_function_parameters.h>
 #include <CGAL/Submap_2/Submap_traits_2.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 
@@ -91,13 +91,15 @@ int angle_based_type(const typename Traits::Point_2& a, const typename Traits::P
 /// \ingroup PkgSubmap2Stages
 /// Computes, for every vertex, its interior angle, its angle-based type (Eq. 1) and its admissible
 /// types: `{-2..1}`, at most SIDE from `180 - eps` degrees, at most CORNER from `360 - eps`
-/// (Eqs. 6-8). A type fixed in `parameters.fixed_types` replaces the admissible range.
+/// (Eqs. 6-8). A type fixed by `fixed_vertex_types` replaces the admissible range.
 ///
+/// \submap_named_parameters{epsilon fixed_vertex_types geom_traits}
 /// \throws Invalid_input when a fixed type names a vertex that does not exist.
-template <class K, class Traits = Submap_traits_2<K>>
-void classify_vertices(Submap_boundary_2<K>& boundary, const Submap_parameters& parameters,
-                       const Traits& traits = Traits())
+template <class K, class NamedParameters = parameters::Default_named_parameters>
+void classify_vertices(Submap_boundary_2<K>& boundary, const NamedParameters& np = parameters::default_values())
 {
+  const internal::Options& parameters = internal::options(np);
+  const auto traits = internal::geom_traits<Submap_traits_2<K>>(np);
   for(std::size_t v = 0; v < boundary.vertices.size(); ++v) {
     auto& vertex = boundary.vertices[v];
     const auto& a = boundary.vertices[boundary.prev(v)].point;
@@ -107,11 +109,11 @@ void classify_vertices(Submap_boundary_2<K>& boundary, const Submap_parameters& 
     vertex.angle_type = angle_based_type(a, vertex.point, b, vertex.angle_deg, traits);
     vertex.min_type = -2;
     vertex.max_type = 1;
-    if(vertex.angle_deg >= 180.0 - parameters.eps_deg) vertex.max_type = 0;
-    if(vertex.angle_deg >= 360.0 - parameters.eps_deg) vertex.max_type = -1;
+    if(vertex.angle_deg >= 180.0 - parameters.epsilon) vertex.max_type = 0;
+    if(vertex.angle_deg >= 360.0 - parameters.epsilon) vertex.max_type = -1;
     vertex.user_fixed = false;
   }
-  for(const auto& [where, type] : parameters.fixed_types) {
+  for(const auto& [where, type] : parameters.fixed_vertex_types) {
     bool found = false;
     for(auto& vertex : boundary.vertices)
       if(vertex.loop == where.first && vertex.input_index == where.second && !vertex.is_virtual) {

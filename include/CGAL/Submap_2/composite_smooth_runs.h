@@ -5,7 +5,7 @@
 #define CGAL_SUBMAP_2_COMPOSITE_SMOOTH_RUNS_H
 
 #include <CGAL/Submap_2/Submap_boundary_2.h>
-#include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/Named_function_parameters.h>
 #include <CGAL/Submap_2/classify_vertices.h>
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>

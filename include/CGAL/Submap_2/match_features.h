@@ -8,7 +8,7 @@
 #include <CGAL/Submap_2/Feature_2.h>
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
-#include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/Named_function_parameters.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 
 #include <CGAL/Kernel/global_functions_2.h>
@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -422,17 +423,22 @@ bool apply_feature(Submap_boundary_2<K>& b, Feature_2& f, std::size_t index)
   return true;
 }
 
-/// \ingroup PkgSubmap2Stages
-/// Stage 2: finds the features (the marks of `parameters.marked_features` first, then, if
-/// `parameters.use_templates`, those of `templates...`, `Arc_template` and `Chamfer_template`
-/// when none is given), drops any that overlaps an earlier one, and applies each. Returns the
-/// applied features; `warnings` says which were dropped and why.
-///
-/// \tparam Templates models of `SubmapFeatureTemplate_2`.
-/// \throws Invalid_input if a mark names a vertex that does not exist.
+namespace internal {
+
+using Built_in_templates = std::tuple<Arc_template, Chamfer_template, Smooth_run_template>;
+
+// `feature_templates`, or the built-in ones; the resolved options carry none.
+template <class NamedParameters>
+auto feature_templates(const NamedParameters& np)
+{
+  return CGAL::parameters::choose_parameter<Built_in_templates>(lookup(np, internal_np::feature_templates));
+}
+
+inline Built_in_templates feature_templates(const Options&) { return Built_in_templates(); }
+
 template <class K, class... Templates>
-std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Submap_parameters& parameters,
-                                      std::vector<std::string>& warnings, const Templates&... templates)
+std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Options& parameters, std::vector<std::string>& warnings,
+                                      const std::tuple<Templates...>& templates)
 {
   std::vector<Feature_2> found;
   for(const auto& mark : parameters.marked_features) {
@@ -458,15 +464,7 @@ std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Submap_para
     found.push_back(f);
   }
   internal::pair_concentric_arcs(found, 0, Arc_template().circle_tolerance); // marked rings too
-  if(parameters.use_templates) {
-    if constexpr(sizeof...(Templates) == 0) {
-      Arc_template().detect(b, found);
-      Chamfer_template().detect(b, found);
-      Smooth_run_template().detect(b, found);
-    } else {
-      (templates.detect(b, found), ...);
-    }
-  }
+  if(parameters.use_feature_templates) std::apply([&](const auto&... t) { (t.detect(b, found), ...); }, templates);
   std::vector<Feature_2> applied;
   // Which kind of feature took a vertex (1: a template's, 2: a mark's), and whether as one of
   // its inner vertices.
@@ -493,6 +491,23 @@ std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Submap_para
     applied.push_back(f);
   }
   return applied;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSubmap2Stages
+/// Stage 2: finds the features (the marks of `marked_features` first, then, if
+/// `use_feature_templates`, those of the `feature_templates`), drops any that overlaps an
+/// earlier one, and applies each. Returns the applied features; `warnings` says which were
+/// dropped and why.
+///
+/// \submap_named_parameters{marked_features use_feature_templates feature_templates}
+/// \throws Invalid_input if a mark names a vertex that does not exist.
+template <class K, class NamedParameters = parameters::Default_named_parameters>
+std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, std::vector<std::string>& warnings,
+                                      const NamedParameters& np = parameters::default_values())
+{
+  return internal::match_features(b, internal::options(np), warnings, internal::feature_templates(np));
 }
 
 } // namespace Submap_2

@@ -6,7 +6,7 @@
 
 #include <CGAL/Submap_2/Feature_2.h>
 #include <CGAL/Submap_2/Curve_polygon_2.h>
-#include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/Named_function_parameters.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 
 #include <CGAL/Polygon_with_holes_2.h>

@@ -4,7 +4,7 @@
 #define CGAL_SUBMAP_2_SMOOTH_MESH_H
 
 #include <CGAL/Submap_2/Quad_mesh_2.h>
-#include <CGAL/Submap_2/Submap_parameters.h>
+#include <CGAL/Submap_2/Named_function_parameters.h>
 #include <CGAL/Submap_2/internal/deadline.h>
 #include <CGAL/Submap_2/internal/grid_stencil.h>
 
@@ -41,18 +41,21 @@ inline int max_smoothing_sweeps(std::size_t nodes)
 /// non-convex regions where plain Laplace smoothing pulls nodes across a reflex corner. A move
 /// is kept only if the worst scaled Jacobian of the node's four quads stays positive and not
 /// below the smaller of its old value and `poor_quality`, so smoothing never inverts a quad. Sweeps stop
-/// after `parameters.smoothing_iterations` (and `max_smoothing_sweeps()`), or once no node
-/// moves more than `parameters.smoothing_tolerance * size`.
+/// after `number_of_iterations` (and `max_smoothing_sweeps()`), or once no node moves more
+/// than `smoothing_tolerance * element_size`.
 /// Then the nodes of quads still below `poor_quality` are moved, one at a time, to maximise the
 /// worst scaled Jacobian around them (a pattern search that only accepts improvements).
 /// Inside `submap_2()`, sweeps and passes stop when the run's time limit is reached.
-template <class K>
-Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const Submap_parameters& parameters)
+///
+/// \submap_named_parameters{element_size number_of_iterations smoothing_tolerance}
+template <class K, class NamedParameters = parameters::Default_named_parameters>
+Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const NamedParameters& np = parameters::default_values())
 {
+  const internal::Options& parameters = internal::options(np);
   Smoothing_report report;
   internal::Grid_stencil<K> g(mesh);
-  const double tolerance = parameters.smoothing_tolerance * parameters.size;
-  const int sweeps = std::min(parameters.smoothing_iterations, max_smoothing_sweeps(mesh.number_of_nodes()));
+  const double tolerance = parameters.smoothing_tolerance * parameters.element_size;
+  const int sweeps = std::min(parameters.number_of_iterations, max_smoothing_sweeps(mesh.number_of_nodes()));
   while(report.sweeps < sweeps) {
     if(internal::out_of_time()) { report.stopped_by_time_limit = true; break; }
     ++report.sweeps;

@@ -10,8 +10,6 @@ int main()
   CGAL::Polygon_2<K> l;
   for(auto [x, y] : {std::pair{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}}) l.push_back(K::Point_2(x, y));
   CGAL::Surface_mesh<K::Point_3> mesh;
-  CGAL::Submap_2::Submap_parameters parameters;
-  parameters.size = 0.25;
-  const auto result = CGAL::Submap_2::submap_2(l, mesh, parameters);
+  const auto result = CGAL::Submap_2::submap_2(l, mesh, CGAL::Submap_2::parameters::element_size(0.25));
   return mesh.number_of_faces() == 48 && result.check.valid() ? 0 : 1;
 }

@@ -65,14 +65,19 @@ inline std::string json_numbers(const std::vector<double>& xs)
 
 /// \ingroup PkgSubmap2IO
 /// Writes the report of a successful run. `extra_seconds` (file reading and writing) are
-/// reported beside the stages; `meshing_total` counts the stages only.
-template <class K>
-void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Submap_parameters& p,
-                       const std::vector<std::pair<std::string, double>>& extra_seconds = {})
+/// reported beside the stages; `meshing_total` counts the stages only. The named parameters
+/// are those the run was given, for the report's record of them.
+///
+/// \submap_named_parameters{element_size epsilon do_smooth time_limit composite_tolerance}
+template <class K, class NamedParameters = parameters::Default_named_parameters>
+void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r,
+                       const std::vector<std::pair<std::string, double>>& extra_seconds = {},
+                       const NamedParameters& np = parameters::default_values())
 {
+  const Submap_2::internal::Options p = Submap_2::internal::options(np);
   const auto& b = r.boundary;
   int type_sum = 0;
-  out << "{\n  \"status\": \"ok\",\n  \"size\": " << json_number(p.size) << ",\n  \"eps_deg\": " << json_number(p.eps_deg)
+  out << "{\n  \"status\": \"ok\",\n  \"size\": " << json_number(p.element_size) << ",\n  \"eps_deg\": " << json_number(p.epsilon)
       << ",\n  \"time_limit_s\": " << json_number(p.time_limit) << ",\n  \"classifier\": " << json_string(r.corners.classifier) << ",\n  \"arc_corner_spans_deg\": " << internal::json_numbers(r.arc_corner_spans_deg)
       << ",\n  \"composite_tolerance\": " << json_number(p.composite_tolerance) << ",\n  \"composite_dropped\": [";
   for(std::size_t i = 0; i < r.composite_dropped.size(); ++i)
@@ -129,7 +134,7 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const Sub
         << "}" << (e + 1 < b.edges.size() ? "," : "") << "\n";
   }
   out << "    ]\n  },\n  \"nodes\": " << r.mesh.number_of_nodes() << ",\n  \"quads\": " << r.mesh.number_of_quads()
-      << ",\n  \"smoothing\": {\"enabled\": " << (p.smooth ? "true" : "false") << ", \"sweeps\": " << r.smoothing.sweeps
+      << ",\n  \"smoothing\": {\"enabled\": " << (p.do_smooth ? "true" : "false") << ", \"sweeps\": " << r.smoothing.sweeps
       << ", \"moves_rejected\": " << r.smoothing.moves_rejected
       << ", \"stopped_by_time_limit\": " << (r.smoothing.stopped_by_time_limit ? "true" : "false")
       << "},\n  \"untangling\": {\"inverted_before\": " << r.untangling.inverted_before << ", \"inverted_after\": "
