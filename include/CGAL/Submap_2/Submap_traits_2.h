@@ -15,6 +15,8 @@ namespace Submap_2 {
 /// exact kernel and a converter into it, used to decide the angle ties of Eq. 1 (135, 225 and
 /// 315 degrees) exactly on the input points.
 ///
+/// \cgalModels `SubmapTraits_2`
+///
 /// \tparam K a CGAL kernel whose `FT` converts exactly to `CGAL::Exact_rational`
 ///         (`Epick`, `Epeck`, `Simple_cartesian<double>`, ...).
 template <class K>
