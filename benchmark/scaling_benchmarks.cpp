@@ -118,19 +118,27 @@ void BM_fill_interior_grid(benchmark::State& state)
   set_throughput(state, n_nodes, n_quads, faults);
 }
 
-void BM_build_surface_mesh_grid(benchmark::State& state)
+// The output graph built from the n x n grid's fill by `build(mesh, boundary)`, which returns
+// its number of faces.
+template <class Build>
+void output_graph(benchmark::State& state, Build build)
 {
   Boundary b;
   Boundary_nodes nodes;
   if(!prepare_grid(state, b, nodes)) return;
   const Mesh mesh = S2::fill_interior(nodes);
   const long faults = minor_page_faults();
-  for(auto _ : state) {
+  for(auto _ : state) benchmark::DoNotOptimize(build(mesh, b));
+  set_throughput(state, mesh.number_of_nodes(), mesh.number_of_quads(), faults);
+}
+
+void BM_build_surface_mesh_grid(benchmark::State& state)
+{
+  output_graph(state, [](const Mesh& mesh, const Boundary& b) {
     Surface_mesh sm;
     S2::build_surface_mesh(mesh, b, sm);
-    benchmark::DoNotOptimize(sm.number_of_faces());
-  }
-  set_throughput(state, mesh.number_of_nodes(), mesh.number_of_quads(), faults);
+    return sm.number_of_faces();
+  });
 }
 
 // The same Surface_mesh (points and quads, without the two property maps) built the generic
@@ -163,32 +171,20 @@ void BM_add_face_grid(benchmark::State& state)
 // the direct build above), and into a Polyhedron_3.
 void BM_face_graph_by_Euler_grid(benchmark::State& state)
 {
-  Boundary b;
-  Boundary_nodes nodes;
-  if(!prepare_grid(state, b, nodes)) return;
-  const Mesh mesh = S2::fill_interior(nodes);
-  const long faults = minor_page_faults();
-  for(auto _ : state) {
+  output_graph(state, [](const Mesh& mesh, const Boundary&) {
     Surface_mesh sm;
     S2::internal::connect_by_Euler(mesh, sm, get(CGAL::vertex_point, sm));
-    benchmark::DoNotOptimize(sm.number_of_faces());
-  }
-  set_throughput(state, mesh.number_of_nodes(), mesh.number_of_quads(), faults);
+    return sm.number_of_faces();
+  });
 }
 
 void BM_face_graph_Polyhedron_3_grid(benchmark::State& state)
 {
-  Boundary b;
-  Boundary_nodes nodes;
-  if(!prepare_grid(state, b, nodes)) return;
-  const Mesh mesh = S2::fill_interior(nodes);
-  const long faults = minor_page_faults();
-  for(auto _ : state) {
+  output_graph(state, [](const Mesh& mesh, const Boundary& b) {
     CGAL::Polyhedron_3<K> polyhedron;
     S2::build_face_graph(mesh, b, polyhedron);
-    benchmark::DoNotOptimize(polyhedron.size_of_facets());
-  }
-  set_throughput(state, mesh.number_of_nodes(), mesh.number_of_quads(), faults);
+    return polyhedron.size_of_facets();
+  });
 }
 
 // Smoothing with the default parameters, each iteration on a fresh copy of the fill.
