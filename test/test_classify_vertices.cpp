@@ -111,6 +111,36 @@ TEST(ClassifyVertices, UserFixedTypes)
   }
 }
 
+TEST(ClassifyVertices, ThresholdsAreACustomizationPoint)
+{
+  // The hexagon's 120-degree vertices are END by Eq. 1; with END below 100 degrees, SIDE.
+  const Boundary paper = classified(read_corpus("hexagon"));
+  const Boundary moved = classified(read_corpus("hexagon"), SP::vertex_classifier(S2::Threshold_classifier(100, 225, 315)));
+  for(std::size_t v = 0; v < 6; ++v) {
+    EXPECT_EQ(vertex(paper, v).angle_type, E);
+    EXPECT_EQ(vertex(moved, v).angle_type, S);
+    EXPECT_EQ(vertex(moved, v).max_type, E); // the admissible types stay the paper's
+  }
+  try {
+    S2::Threshold_classifier(135, 100, 315);
+    FAIL();
+  } catch(const S2::Invalid_input& e) {
+    EXPECT_EQ(std::string(e.what()), "the vertex type thresholds must increase within (0, 360) degrees, got 135, 100 and 315");
+  }
+  // A user's classifier whose range is empty is refused, naming the vertex.
+  struct Empty_range : S2::Angle_rule_classifier
+  {
+    std::pair<int, int> admissible_types(double, int, double) const { return {1, 0}; }
+  };
+  try {
+    classified(read_corpus("rect"), SP::vertex_classifier(Empty_range()));
+    FAIL();
+  } catch(const S2::Invalid_input& e) {
+    EXPECT_EQ(std::string(e.what()), "the vertex classifier gave vertex 0 of ring 0 the type 1 and the admissible types 1 to 0; "
+                                     "types run from -2 (REVERSAL) to 1 (END)");
+  }
+}
+
 TEST(ClassifyVertices, GenericOverTheKernel)
 {
   using EK = CGAL::Exact_predicates_exact_constructions_kernel;

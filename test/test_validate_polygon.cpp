@@ -174,7 +174,46 @@ struct Counting_traits : S2::Submap_traits_2<K>
   To_exact to_exact_object() const { ++*ties; return To_exact(); }
 };
 
+// The paper's classifier, counting the vertices it classifies.
+struct Counting_classifier : S2::Angle_rule_classifier
+{
+  int* calls;
+  explicit Counting_classifier(int* c) : calls(c) {}
+  template <class Traits>
+  int angle_type(const typename Traits::Point_2& a, const typename Traits::Point_2& p, const typename Traits::Point_2& b,
+                 double theta, const Traits& traits) const
+  {
+    ++*calls;
+    return S2::Angle_rule_classifier::angle_type(a, p, b, theta, traits);
+  }
+};
+
+// A feature template that finds nothing and counts the boundaries it is shown.
+struct Counting_template
+{
+  int* calls;
+  template <class Kernel>
+  void detect(const S2::Submap_boundary_2<Kernel>&, std::vector<S2::Feature_2>&) const { ++*calls; }
+};
+
 } // namespace
+
+TEST(Parameters, UserTraitsClassifierAndTemplateAllReachTheEntryPoint)
+{
+  // A face with two exact 135-degree ties, meshed with the three user models at once.
+  int ties = 0, classified = 0, detected = 0;
+  const auto r = S2::submap_2(polygon({{0, 0}, {4, 0}, {4, 2}, {2, 4}, {0, 4}}),
+                              SP::element_size(0.5)
+                                .geom_traits(Counting_traits(&ties))
+                                .vertex_classifier(Counting_classifier(&classified))
+                                .feature_templates(std::make_tuple(Counting_template{&detected})));
+  expect_valid_structured_mesh(r);
+  EXPECT_GE(ties, 2);
+  EXPECT_GE(classified, 5);
+  EXPECT_GE(detected, 1);
+  for(const auto& v : r.boundary.vertices)
+    if(!v.is_virtual && v.input_index == 2) { EXPECT_EQ(v.angle_type, 0); } // the tie, decided by the user's traits: SIDE
+}
 
 TEST(Parameters, NamedParametersOfThisPackageAndOfCGAL)
 {

@@ -71,6 +71,7 @@ using Fixed_intervals = std::map<Loop_index, int>;
 // are read where they are used, not resolved into the options. CGAL's are read with CGAL's tags.
 #define CGAL_SUBMAP_2_TYPED_NAMED_PARAMETERS(X) \
   X(cgal, geom_traits, "a model of `SubmapTraits_2`", "`Submap_traits_2<K>`", "the traits whose predicates decide the exact angle ties of Eq. 1") \
+  X(own, vertex_classifier, "a model of `SubmapVertexClassifier_2`", "`Angle_rule_classifier` (Eq. 1, Eqs. 6-8)", "decides each vertex's angle-based type and admissible types in stage 1 (`Threshold_classifier`: the thresholds a user sets)") \
   X(own, feature_templates, "a `std::tuple` of models of `SubmapFeatureTemplate_2`", "`std::tuple<Arc_template, Chamfer_template, Smooth_run_template>`", "the feature templates run in stage 2, in order, in place of the built-in ones") \
   X(cgal, vertex_point_map, "a `ReadWritePropertyMap` from the graph's vertex descriptor to its `Point_3`", "`get(CGAL::vertex_point, g)`", "where the nodes' points are written, at z = 0") \
   X(own, vertex_type_map, "a `WritablePropertyMap` from the graph's vertex descriptor to `Vertex_type`", "none: not written (`build_surface_mesh()`: the property `v:vertex_type`)", "receives END, SIDE, CORNER or REVERSAL on border vertices, `INTERIOR` elsewhere") \
@@ -194,6 +195,16 @@ auto geom_traits(const NamedParameters& np)
 
 template <class Default>
 Default geom_traits(const Options&) { return Default(); }
+
+// `vertex_classifier`, or `Default`; the resolved options carry none.
+template <class Default, class NamedParameters>
+auto vertex_classifier(const NamedParameters& np)
+{
+  return CGAL::parameters::choose_parameter<Default>(lookup(np, internal_np::vertex_classifier));
+}
+
+template <class Default>
+Default vertex_classifier(const Options&) { return Default(); }
 
 // Whether a pack of type NamedParameters gives a value for the tag of type Tag.
 template <class NamedParameters, class Tag>

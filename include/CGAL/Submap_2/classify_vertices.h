@@ -7,6 +7,7 @@
 #include <CGAL/Submap_2/Submap_error.h>
 #include <CGAL/Submap_2/Named_function_parameters.h>
 #include <CGAL/Submap_2/Submap_traits_2.h>
+#include <CGAL/Submap_2/internal/point_text.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 
 #include <CGAL/number_utils.h>
@@ -14,6 +15,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <tuple>
+#include <utility>
 
 namespace CGAL {
 namespace Submap_2 {
@@ -89,28 +92,90 @@ int angle_based_type(const typename Traits::Point_2& a, const typename Traits::P
 }
 
 /// \ingroup PkgSubmap2Stages
-/// Computes, for every vertex, its interior angle, its angle-based type (Eq. 1) and its admissible
-/// types: `{-2..1}`, at most SIDE from `180 - eps` degrees, at most CORNER from `360 - eps`
-/// (Eqs. 6-8). A type fixed by `fixed_vertex_types` replaces the admissible range.
+/// The paper's vertex classifier: the angle-based type of Eq. 1, its ties decided exactly by
+/// `angle_based_type()`, and the admissible types of Eqs. 6-8: `{-2..1}`, at most SIDE from
+/// `180 - epsilon` degrees, at most CORNER from `360 - epsilon`.
 ///
-/// \submap_named_parameters{epsilon fixed_vertex_types geom_traits}
-/// \throws Invalid_input when a fixed type names a vertex that does not exist.
+/// \cgalModels `SubmapVertexClassifier_2`
+struct Angle_rule_classifier
+{
+  /// Eq. 1 at the vertex `p` between `a` and `b`, of interior angle `theta` degrees.
+  template <class Traits>
+  int angle_type(const typename Traits::Point_2& a, const typename Traits::Point_2& p, const typename Traits::Point_2& b,
+                 double theta, const Traits& traits) const
+  {
+    return angle_based_type(a, p, b, theta, traits);
+  }
+  /// Eqs. 6-8: the least and the largest admissible type.
+  std::pair<int, int> admissible_types(double theta, int /* angle_type */, double epsilon) const
+  {
+    return {-2, theta >= 360.0 - epsilon ? -1 : theta >= 180.0 - epsilon ? 0 : 1};
+  }
+};
+
+/// \ingroup PkgSubmap2Stages
+/// A vertex classifier with the angle thresholds a user sets, as ANSYS and Cubit let one set
+/// them: END below `end_below` degrees, SIDE below `side_below`, CORNER below `corner_below`,
+/// REVERSAL from there; the admissible types are the paper's (`Angle_rule_classifier`). Decided
+/// on the computed angle, so a vertex exactly at a threshold takes the larger angle's type. At
+/// 135, 225 and 315 degrees it is Eq. 1 but for exact ties.
+///
+/// \cgalModels `SubmapVertexClassifier_2`
+class Threshold_classifier
+{
+public:
+  /// \throws Invalid_input unless `0 < end_below < side_below < corner_below < 360`.
+  Threshold_classifier(double end_below = 135, double side_below = 225, double corner_below = 315)
+    : m_end(end_below), m_side(side_below), m_corner(corner_below)
+  {
+    if(!(0 < m_end && m_end < m_side && m_side < m_corner && m_corner < 360))
+      throw Invalid_input("the vertex type thresholds must increase within (0, 360) degrees, got " + internal::shortest_text(m_end) +
+                          ", " + internal::shortest_text(m_side) + " and " + internal::shortest_text(m_corner));
+  }
+  /// The type whose range holds `theta`.
+  template <class Traits>
+  int angle_type(const typename Traits::Point_2&, const typename Traits::Point_2&, const typename Traits::Point_2&, double theta,
+                 const Traits&) const
+  {
+    return theta < m_end ? 1 : theta < m_side ? 0 : theta < m_corner ? -1 : -2;
+  }
+  /// As `Angle_rule_classifier::admissible_types()`.
+  std::pair<int, int> admissible_types(double theta, int type, double epsilon) const
+  {
+    return Angle_rule_classifier().admissible_types(theta, type, epsilon);
+  }
+
+private:
+  double m_end, m_side, m_corner;
+};
+
+/// \ingroup PkgSubmap2Stages
+/// Computes, for every vertex, its interior angle, and with the `vertex_classifier` its
+/// angle-based type and its admissible types (by default Eq. 1 and Eqs. 6-8,
+/// `Angle_rule_classifier`). A type fixed by `fixed_vertex_types` replaces the admissible range.
+///
+/// \submap_named_parameters{epsilon fixed_vertex_types vertex_classifier geom_traits}
+/// \throws Invalid_input when a fixed type names a vertex that does not exist, or when the
+///         classifier gives a type outside REVERSAL..END or an empty admissible range.
 template <class K, class NamedParameters = parameters::Default_named_parameters>
 void classify_vertices(Submap_boundary_2<K>& boundary, const NamedParameters& np = parameters::default_values())
 {
   const internal::Options& parameters = internal::options(np);
   const auto traits = internal::geom_traits<Submap_traits_2<K>>(np);
+  const auto classifier = internal::vertex_classifier<Angle_rule_classifier>(np);
   for(std::size_t v = 0; v < boundary.vertices.size(); ++v) {
     auto& vertex = boundary.vertices[v];
     const auto& a = boundary.vertices[boundary.prev(v)].point;
     const auto& b = boundary.vertices[boundary.next(v)].point;
     vertex.angle_deg = internal::interior_angle_deg<K>(a, vertex.point, b);
     vertex.effective_angle_deg = vertex.angle_deg;
-    vertex.angle_type = angle_based_type(a, vertex.point, b, vertex.angle_deg, traits);
-    vertex.min_type = -2;
-    vertex.max_type = 1;
-    if(vertex.angle_deg >= 180.0 - parameters.epsilon) vertex.max_type = 0;
-    if(vertex.angle_deg >= 360.0 - parameters.epsilon) vertex.max_type = -1;
+    vertex.angle_type = classifier.angle_type(a, vertex.point, b, vertex.angle_deg, traits);
+    std::tie(vertex.min_type, vertex.max_type) = classifier.admissible_types(vertex.angle_deg, vertex.angle_type, parameters.epsilon);
+    if(vertex.angle_type < -2 || vertex.angle_type > 1 || vertex.min_type < -2 || vertex.max_type > 1 || vertex.min_type > vertex.max_type)
+      throw Invalid_input("the vertex classifier gave vertex " + std::to_string(vertex.input_index) + " of ring " +
+                          std::to_string(vertex.loop) + " the type " + std::to_string(vertex.angle_type) + " and the admissible types " +
+                          std::to_string(vertex.min_type) + " to " + std::to_string(vertex.max_type) +
+                          "; types run from -2 (REVERSAL) to 1 (END)");
     vertex.user_fixed = false;
   }
   for(const auto& [where, type] : parameters.fixed_vertex_types) {
