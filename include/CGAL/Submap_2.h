@@ -742,8 +742,7 @@ auto submap_2(const Polygon& polygon, FaceGraph& g, const NamedParameters& np = 
   constexpr bool own_maps = internal::is_surface_mesh<FaceGraph>::value &&
                             !internal::is_given_v<NamedParameters, internal_np::vertex_type_map_t> &&
                             !internal::is_given_v<NamedParameters, internal_np::logical_coordinates_map_t>;
-  if(!own_maps && !CGAL::is_empty(g))
-    throw Invalid_input("the output graph must be empty; it has " + std::to_string(num_vertices(g)) + " vertices");
+  if(!own_maps) internal::require_empty(g);
   auto r = submap_2<MIPTraits>(polygon, np);
   if constexpr(own_maps) build_surface_mesh(r.mesh, r.boundary, g);
   else build_face_graph(r.mesh, r.boundary, g, np);

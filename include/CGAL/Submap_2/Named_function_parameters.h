@@ -186,25 +186,16 @@ Options options(const NamedParameters& np)
 
 inline const Options& options(const Options& o) { return o; }
 
-// `geom_traits`, or `Default`; the resolved options carry none.
-template <class Default, class NamedParameters>
-auto geom_traits(const NamedParameters& np)
+// A name whose type the caller chooses (the typed table above), or `Default`; the resolved
+// options carry none of them.
+template <class Default, class NamedParameters, class Tag>
+auto typed_parameter(const NamedParameters& np, Tag tag)
 {
-  return CGAL::parameters::choose_parameter<Default>(lookup(np, CGAL::internal_np::geom_traits));
+  return CGAL::parameters::choose_parameter<Default>(lookup(np, tag));
 }
 
-template <class Default>
-Default geom_traits(const Options&) { return Default(); }
-
-// `vertex_classifier`, or `Default`; the resolved options carry none.
-template <class Default, class NamedParameters>
-auto vertex_classifier(const NamedParameters& np)
-{
-  return CGAL::parameters::choose_parameter<Default>(lookup(np, internal_np::vertex_classifier));
-}
-
-template <class Default>
-Default vertex_classifier(const Options&) { return Default(); }
+template <class Default, class Tag>
+Default typed_parameter(const Options&, Tag) { return Default(); }
 
 // Whether a pack of type NamedParameters gives a value for the tag of type Tag.
 template <class NamedParameters, class Tag>

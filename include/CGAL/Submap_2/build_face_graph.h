@@ -31,6 +31,14 @@ namespace internal {
 template <class FaceGraph> struct is_surface_mesh : std::false_type {};
 template <class Point_3> struct is_surface_mesh<CGAL::Surface_mesh<Point_3>> : std::true_type {};
 
+// The empty graph the output needs: the maps given may be its own, so it is never cleared.
+template <class FaceGraph>
+void require_empty(const FaceGraph& g)
+{
+  if(!CGAL::is_empty(g))
+    throw Invalid_input("the output graph must be empty; it has " + std::to_string(num_vertices(g)) + " vertices");
+}
+
 // The graph's descriptor of every node and quad, by index.
 template <class FaceGraph>
 struct Graph_descriptors
@@ -148,8 +156,7 @@ template <class K, class FaceGraph, class NamedParameters = parameters::Default_
 void build_face_graph(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary, FaceGraph& g,
                       const NamedParameters& np = parameters::default_values())
 {
-  if(!CGAL::is_empty(g))
-    throw Invalid_input("the output graph must be empty; it has " + std::to_string(num_vertices(g)) + " vertices");
+  internal::require_empty(g);
   const auto vpm = CGAL::parameters::choose_parameter(internal::lookup(np, CGAL::internal_np::vertex_point),
                                                       get_property_map(CGAL::vertex_point, g));
   const auto d = [&] {
@@ -169,11 +176,8 @@ void build_face_graph(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
   }
   if constexpr(internal::is_given_v<NamedParameters, internal_np::face_quality_map_t>) {
     auto quality = internal::lookup(np, internal_np::face_quality_map);
-    std::array<double, 4> x, y;
-    for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
-      internal::quad_coordinates(mesh, q, x, y);
-      put(quality, d.face(q), internal::scaled_jacobian(x, y));
-    }
+    const std::vector<double> sj = measure_quality(mesh).scaled_jacobian;
+    for(std::size_t q = 0; q < sj.size(); ++q) put(quality, d.face(q), sj[q]);
   }
 }
 

@@ -161,8 +161,8 @@ template <class K, class NamedParameters = parameters::Default_named_parameters>
 void classify_vertices(Submap_boundary_2<K>& boundary, const NamedParameters& np = parameters::default_values())
 {
   const internal::Options& parameters = internal::options(np);
-  const auto traits = internal::geom_traits<Submap_traits_2<K>>(np);
-  const auto classifier = internal::vertex_classifier<Angle_rule_classifier>(np);
+  const auto traits = internal::typed_parameter<Submap_traits_2<K>>(np, CGAL::internal_np::geom_traits);
+  const auto classifier = internal::typed_parameter<Angle_rule_classifier>(np, internal_np::vertex_classifier);
   for(std::size_t v = 0; v < boundary.vertices.size(); ++v) {
     auto& vertex = boundary.vertices[v];
     const auto& a = boundary.vertices[boundary.prev(v)].point;

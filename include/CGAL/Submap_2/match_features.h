@@ -427,14 +427,12 @@ namespace internal {
 
 using Built_in_templates = std::tuple<Arc_template, Chamfer_template, Smooth_run_template>;
 
-// `feature_templates`, or the built-in ones; the resolved options carry none.
+// `feature_templates`, or the built-in ones.
 template <class NamedParameters>
 auto feature_templates(const NamedParameters& np)
 {
-  return CGAL::parameters::choose_parameter<Built_in_templates>(lookup(np, internal_np::feature_templates));
+  return typed_parameter<Built_in_templates>(np, internal_np::feature_templates);
 }
-
-inline Built_in_templates feature_templates(const Options&) { return Built_in_templates(); }
 
 template <class K, class... Templates>
 std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Options& parameters, std::vector<std::string>& warnings,
