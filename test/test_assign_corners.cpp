@@ -134,7 +134,9 @@ TEST(AssignCorners, AngleOnlyFailsWhenTheSumIsWrong)
                                      "needs 4; the optimal classifier (--classifier optimal) can repair this");
   }
   Boundary l = classified(read_corpus("letter_L"));
-  EXPECT_EQ(corners(l, S2::Corner_classifier::ANGLE).status, "angle-based types are valid");
+  const auto angle = corners(l, S2::Corner_classifier::ANGLE);
+  EXPECT_EQ(angle.status, S2::Corner_status::ANGLE_BASED_TYPES);
+  EXPECT_EQ(S2::status_text(angle), "angle-based types are valid");
 }
 
 TEST(AssignCorners, TriangleIsInfeasibleWithAnExplanation)

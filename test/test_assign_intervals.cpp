@@ -175,16 +175,16 @@ TEST(AssignIntervals, WhatFacesAcrossTheExteriorStaysOutside)
     }
     return std::optional<S2::internal::Separation>();
   };
-  EXPECT_FALSE(separation(S2::internal::find_overlaps(b, ik, 0, S2::internal::Edge_side::EXTERIOR)));
+  EXPECT_FALSE(separation(S2::internal::find_overlaps(b, ik, 0, S2::Submap_traits_2<K>(), S2::internal::Edge_side::EXTERIOR)));
   const auto drawn = ik;
   for(std::size_t v : {at(2, 2), middle, at(2, 1)}) ik[v][across] = ik[wall][across]; // the slot closed
-  const auto found = separation(S2::internal::find_overlaps(b, ik, 0, S2::internal::Edge_side::EXTERIOR));
+  const auto found = separation(S2::internal::find_overlaps(b, ik, 0, S2::Submap_traits_2<K>(), S2::internal::Edge_side::EXTERIOR));
   ASSERT_TRUE(found);
   EXPECT_FALSE(holds(*found));
   ik = drawn;
   EXPECT_TRUE(holds(*found)); // the drawing meets it
   ik[middle][across] = ik[wall][across];
-  EXPECT_FALSE(separation(S2::internal::find_overlaps(b, ik, 0)));
+  EXPECT_FALSE(separation(S2::internal::find_overlaps(b, ik, 0, S2::Submap_traits_2<K>())));
 }
 
 TEST(AssignIntervals, ConstraintsFoundAtAFinerSizeWhereTheGivenOneFindsNone)
@@ -195,7 +195,9 @@ TEST(AssignIntervals, ConstraintsFoundAtAFinerSizeWhereTheGivenOneFindsNone)
   const auto params = SP::element_size(20);
   Boundary b = parameterized(read_corpus("../real/free_serif_L"), params);
   const auto report = S2::assign_intervals<MIP>(b, params);
-  EXPECT_EQ(report.status, "optimal, embedding constraints found at 1/2 of the size");
+  EXPECT_EQ(report.status, S2::Interval_status::OPTIMAL_FROM_FINER_SIZE);
+  EXPECT_EQ(report.finer_size_factor, 2);
+  EXPECT_EQ(S2::status_text(report), "optimal, embedding constraints found at 1/2 of the size");
   expect_closed(b);
   EXPECT_FALSE(S2::internal::embedding_overlap(b, S2::internal::logical_coordinates(b), 0));
   for(const auto& e : b.edges) EXPECT_EQ(e.goal, std::max(1.0, S2::internal::quantize(e.length / 20, S2::internal::goal_quantum)));

@@ -45,8 +45,8 @@ Polygon filleted_L(int m)
 // A user's model of SubmapFeatureTemplate_2: vertices 3 to 11 of ring 0, a concave quarter.
 struct Marker
 {
-  template <class Kernel>
-  void detect(const S2::Submap_boundary_2<Kernel>&, std::vector<S2::Feature_2>& out) const
+  template <class Kernel, class Traits>
+  void detect(const S2::Submap_boundary_2<Kernel>&, std::vector<S2::Feature_2>& out, const Traits&) const
   {
     S2::Feature_2 f;
     f.source = "marker";

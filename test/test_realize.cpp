@@ -190,7 +190,7 @@ TEST(Realize, AFaceWhoseTemplateCornersDoNotMeshMeshesWithItsOwnCorners)
   const auto templated = with_features(segment, S2::internal::options(params));
   ASSERT_EQ(templated.features.size(), 1u);
   EXPECT_EQ(templated.features[0].source, "smooth run template");
-  EXPECT_THROW(S2::internal::submap_with_retries<MIP>(templated, S2::internal::options(params)), S2::Not_submappable);
+  EXPECT_THROW(S2::internal::submap_with_retries<MIP>(templated, S2::internal::options(params), S2::Submap_traits_2<K>()), S2::Not_submappable);
 
   const auto r = S2::submap_2(segment, params);
   expect_valid_structured_mesh(r);
@@ -221,7 +221,7 @@ TEST(Realize, TheFaceOwnCornersWinWhereTheTemplatesCornersAreFlatter)
   const auto templated = with_features(Polygon_with_holes(p), S2::internal::options(params));
   ASSERT_EQ(templated.features.size(), 1u);
   EXPECT_EQ(templated.features[0].kind, S2::Feature_kind::ROUND);
-  const auto with = S2::internal::best_corners<MIP>(templated.boundary, S2::internal::options(params));
+  const auto with = S2::internal::best_corners<MIP>(templated.boundary, S2::internal::options(params), S2::Submap_traits_2<K>());
   ASSERT_TRUE(with.has_value());
   EXPECT_NEAR(S2::internal::realized_deviation_deg(*with), 80, 1e-6);
 

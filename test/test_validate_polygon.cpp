@@ -174,6 +174,25 @@ struct Counting_traits : S2::Submap_traits_2<K>
   To_exact to_exact_object() const { ++*ties; return To_exact(); }
 };
 
+// The default traits, counting every predicate and construction of SubmapTraits_2 the stages
+// ask it for, by name.
+struct Counting_kernel_traits : S2::Submap_traits_2<K>
+{
+  std::map<std::string, int>* calls;
+  explicit Counting_kernel_traits(std::map<std::string, int>* c) : calls(c) {}
+  auto orientation_2_object() const { ++(*calls)["orientation"]; return K::orientation_2_object(); }
+  auto collinear_2_object() const { ++(*calls)["collinear"]; return K::collinear_2_object(); }
+  auto collinear_are_strictly_ordered_along_line_2_object() const
+  {
+    ++(*calls)["strictly ordered"];
+    return K::collinear_are_strictly_ordered_along_line_2_object();
+  }
+  auto compute_squared_distance_2_object() const { ++(*calls)["squared distance"]; return K::compute_squared_distance_2_object(); }
+  auto do_intersect_2_object() const { ++(*calls)["do intersect"]; return K::do_intersect_2_object(); }
+  auto construct_segment_2_object() const { ++(*calls)["segment"]; return K::construct_segment_2_object(); }
+  auto construct_midpoint_2_object() const { ++(*calls)["midpoint"]; return K::construct_midpoint_2_object(); }
+};
+
 // The paper's classifier, counting the vertices it classifies.
 struct Counting_classifier : S2::Angle_rule_classifier
 {
@@ -192,8 +211,8 @@ struct Counting_classifier : S2::Angle_rule_classifier
 struct Counting_template
 {
   int* calls;
-  template <class Kernel>
-  void detect(const S2::Submap_boundary_2<Kernel>&, std::vector<S2::Feature_2>&) const { ++*calls; }
+  template <class Kernel, class Traits>
+  void detect(const S2::Submap_boundary_2<Kernel>&, std::vector<S2::Feature_2>&, const Traits&) const { ++*calls; }
 };
 
 } // namespace
@@ -242,4 +261,48 @@ TEST(Parameters, NamedParametersOfThisPackageAndOfCGAL)
   const auto r = S2::submap_2(polygon({{0, 0}, {4, 0}, {4, 2}, {2, 4}, {0, 4}}), SP::element_size(0.5).geom_traits(Counting_traits(&ties)));
   expect_valid_structured_mesh(r);
   EXPECT_GE(ties, 2);
+}
+
+TEST(Parameters, EveryStageOnTheInputPointsDecidesThroughTheTraits)
+{
+  // Two faces staged by hand with counting traits: a plate with a round hole (an arc template's
+  // feature, embedding constraints) and long straight edges (virtual vertices), and a regular
+  // hexagon (ties of the corner program, broken by edge lengths). Every stage that applies a
+  // predicate or construction to the boundary's points asks the traits for it.
+  std::map<std::string, int> calls, asked; // functor -> calls; stage -> calls
+  const auto np = SP::element_size(0.4).geom_traits(Counting_kernel_traits(&calls));
+  const auto total = [&] {
+    int n = 0;
+    for(const auto& c : calls) n += c.second;
+    return n;
+  };
+  const auto count = [&](const char* stage, const auto& run) {
+    const int before = total();
+    run();
+    asked[stage] += total() - before;
+  };
+  for(const char* face : {"plate_round_hole", "hexagon"}) {
+    std::vector<std::string> warnings;
+    Boundary b;
+    count("validate_polygon", [&] { b = S2::validate_polygon(read_corpus(face), warnings, np); });
+    count("composite_smooth_runs", [&] { S2::composite_smooth_runs(b, 0.01, {}, np); });
+    count("classify_vertices", [&] { S2::classify_vertices(b, np); });
+    std::vector<S2::Feature_2> features;
+    count("match_features", [&] { features = S2::match_features(b, warnings, np); });
+    count("place_virtual_vertices", [&] { S2::place_virtual_vertices(b, features, 0.4, np); });
+    count("assign_corners", [&] { S2::assign_corners<MIP>(b, np); });
+    S2::remove_unused_virtual_vertices(b, features);
+    count("parameterize_sides", [&] { S2::parameterize_sides(b, np); });
+    count("assign_intervals", [&] { S2::assign_intervals<MIP>(b, np); });
+  }
+  EXPECT_EQ(asked.size(), 8u);
+  for(const auto& [stage, n] : asked) EXPECT_GT(n, 0) << stage;
+  for(const char* name : {"orientation", "collinear", "squared distance", "segment", "midpoint"}) EXPECT_GT(calls[name], 0) << name;
+  // The entry point hands the traits to all of them, and they decide as the default ones do.
+  calls.clear();
+  const auto r = S2::submap_2(read_corpus("plate_round_hole"), np);
+  EXPECT_GT(total(), 0);
+  const auto d = S2::submap_2(read_corpus("plate_round_hole"), SP::element_size(0.4));
+  EXPECT_EQ(r.mesh.points, d.mesh.points);
+  EXPECT_EQ(r.mesh.quads, d.mesh.quads);
 }

@@ -148,12 +148,13 @@ inline void check_size_before_meshing(double area, const std::vector<double>& le
   check_memory(area / (p.element_size * p.element_size), 0, boundary, p.memory_limit, at);
 }
 
-template <class K>
-void check_size_before_meshing(const Submap_boundary_2<K>& b, const Options& p)
+template <class K, class Traits>
+void check_size_before_meshing(const Submap_boundary_2<K>& b, const Options& p, const Traits& traits)
 {
   std::vector<double> lengths;
+  const auto squared_distance = traits.compute_squared_distance_2_object();
   for(std::size_t v = 0; v < b.vertices.size(); ++v)
-    lengths.push_back(std::sqrt(CGAL::to_double(CGAL::squared_distance(b.vertices[v].point, b.vertices[b.next(v)].point))));
+    lengths.push_back(std::sqrt(CGAL::to_double(squared_distance(b.vertices[v].point, b.vertices[b.next(v)].point))));
   check_size_before_meshing(b.signed_area(), lengths, p);
 }
 
@@ -249,18 +250,18 @@ inline const char* ordinal_suffix(int n) { return n % 100 / 10 == 1 ? "th" : n %
 // if any stage fails or the mesh fails the self-check.
 // `assigned` receives the corner assignment tried (over the boundary with every virtual vertex
 // offered), for excluding it if it does not mesh.
-template <class MIPTraits, class K>
-void submap_from_corners(Submap_result_2<K>& r, const Options& parameters,
+template <class MIPTraits, class K, class Traits>
+void submap_from_corners(Submap_result_2<K>& r, const Options& parameters, const Traits& traits,
                          const std::vector<Corner_assignment>& excluded, Corner_assignment& assigned)
 {
   Stage_timer time(r.seconds);
-  r.corners = time("assign_corners", [&] { return assign_corners<MIPTraits>(r.boundary, parameters, excluded); });
+  r.corners = time("assign_corners", [&] { return assign_corners<MIPTraits>(r.boundary, parameters, excluded, traits); });
   assigned = corner_assignment_of(r.boundary);
   remove_unused_virtual_vertices(r.boundary, r.features);
   for(auto& f : r.features) // round loops run around the O-grid, with no corners
     if(f.whole_loop && r.boundary.is_periodic_loop(f.loop)) f.virtual_vertices.clear();
-  r.number_of_sides = time("parameterize_sides", [&] { return parameterize_sides(r.boundary); });
-  r.intervals = time("assign_intervals", [&] { return assign_intervals<MIPTraits>(r.boundary, parameters); });
+  r.number_of_sides = time("parameterize_sides", [&] { return parameterize_sides(r.boundary, Submap_2::parameters::geom_traits(traits)); });
+  r.intervals = time("assign_intervals", [&] { return assign_intervals<MIPTraits>(r.boundary, parameters, traits); });
   check_size_before_fill(r.boundary, parameters);
   const auto nodes = time("discretize", [&] { return discretize_boundary(r.boundary); });
   r.mesh = time("fill", [&] { return fill_interior(nodes, r.boundary.period); });
@@ -288,14 +289,15 @@ template <class K, class NamedParameters>
 void classify_and_match(Submap_result_2<K>& r, const Options& parameters, const NamedParameters& np)
 {
   Stage_timer time(r.seconds);
+  const auto traits = geom_traits<K>(np);
   time("classify", [&] { classify_vertices(r.boundary, np); });
-  r.features = time("match_features", [&] { return match_features(r.boundary, parameters, r.warnings, feature_templates(np)); });
-  place_virtual_vertices(r.boundary, r.features, parameters.element_size);
+  r.features = time("match_features", [&] { return match_features(r.boundary, parameters, r.warnings, feature_templates(np), traits); });
+  place_virtual_vertices(r.boundary, r.features, parameters.element_size, Submap_2::parameters::geom_traits(traits));
 }
 
 // Stages 3 to 7 from the classified boundary in `r`, with the retries of the corner assignment.
-template <class MIPTraits, class K>
-Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Options& parameters)
+template <class MIPTraits, class K, class Traits>
+Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Options& parameters, const Traits& traits)
 {
   // The corner objective does not see the later stages: when the best assignment does not mesh
   // (no embedding of the intervals, a fold the untangler cannot undo, an O-grid whose loops
@@ -309,7 +311,7 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Option
     Corner_assignment assigned;
     try {
       Stage_timer time(attempts);
-      time("failed_corner_attempts", [&] { submap_from_corners<MIPTraits>(t, parameters, failed, assigned); });
+      time("failed_corner_attempts", [&] { submap_from_corners<MIPTraits>(t, parameters, traits, failed, assigned); });
       attempts.pop_back(); // this one meshed: its stages are in t.seconds
       if(!failed.empty()) {
         double failed_seconds = 0;
@@ -353,11 +355,11 @@ double realized_deviation_deg(const Submap_boundary_2<K>& b)
 }
 
 // The best corner assignment of a classified boundary (the types set), or none.
-template <class MIPTraits, class K>
-std::optional<Submap_boundary_2<K>> best_corners(Submap_boundary_2<K> b, const Options& parameters)
+template <class MIPTraits, class K, class Traits>
+std::optional<Submap_boundary_2<K>> best_corners(Submap_boundary_2<K> b, const Options& parameters, const Traits& traits)
 {
   try {
-    assign_corners<MIPTraits>(b, parameters, {});
+    assign_corners<MIPTraits>(b, parameters, {}, traits);
   } catch(const Time_limit_reached&) {
     throw;
   } catch(const Not_submappable&) {
@@ -411,18 +413,19 @@ bool better_without_templates(const Submap_result_2<K>& own, const Submap_result
 template <class MIPTraits, class K, class NamedParameters>
 Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Options& parameters, const NamedParameters& np)
 {
-  check_size_before_meshing(r.boundary, parameters);
+  const auto traits = geom_traits<K>(np);
+  check_size_before_meshing(r.boundary, parameters, traits);
   Submap_result_2<K> plain = r;
   classify_and_match(r, parameters, np);
   const bool templates_found = std::any_of(r.features.begin(), r.features.end(), [](const Feature_2& f) { return f.source != "user"; });
-  if(!templates_found) return submap_with_retries<MIPTraits>(r, parameters);
+  if(!templates_found) return submap_with_retries<MIPTraits>(r, parameters, traits);
   r.templates_used = true;
   // Each way's time, added to the stage times of the mesh that is kept when the other way is.
   std::vector<std::pair<std::string, double>> with_time, own_time;
   std::optional<Submap_result_2<K>> with;
   std::string with_error;
   try {
-    with = Stage_timer(with_time)("mesh_with_templates", [&] { return submap_with_retries<MIPTraits>(r, parameters); });
+    with = Stage_timer(with_time)("mesh_with_templates", [&] { return submap_with_retries<MIPTraits>(r, parameters, traits); });
   } catch(const Time_limit_reached&) {
     throw;
   } catch(const Not_submappable& e) {
@@ -434,7 +437,7 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Options& paramet
   without.use_feature_templates = false;
   classify_and_match(plain, without, np);
   if(with) { // the face's own corners may only win where they deviate less and crowd no feature
-    const auto own_corners = best_corners<MIPTraits>(plain.boundary, without);
+    const auto own_corners = best_corners<MIPTraits>(plain.boundary, without, traits);
     if(!own_corners || within_beta(realized_deviation_deg(with->boundary), realized_deviation_deg(*own_corners)) ||
        crowds_a_feature(*own_corners, with->boundary, with->features))
       return *with;
@@ -442,7 +445,7 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Options& paramet
   std::optional<Submap_result_2<K>> own;
   std::string own_error;
   try {
-    own = Stage_timer(own_time)("mesh_without_templates", [&] { return submap_with_retries<MIPTraits>(plain, without); });
+    own = Stage_timer(own_time)("mesh_without_templates", [&] { return submap_with_retries<MIPTraits>(plain, without, traits); });
   } catch(const Time_limit_reached&) {
     if(!with) throw;
   } catch(const Not_submappable& e) {
@@ -485,11 +488,11 @@ Submap_result_2<K> submap_composite(Submap_result_2<K> r, const Options& paramet
 {
   Submap_result_2<K> coarse;
   const Composite_polygon_2<K> composite = Stage_timer(r.seconds)("composite", [&] {
-    return composite_smooth_runs(r.boundary, parameters.composite_tolerance, named_vertices(r.boundary, parameters));
+    return composite_smooth_runs(r.boundary, parameters.composite_tolerance, named_vertices(r.boundary, parameters), np);
   });
   if(composite.dropped.empty()) return submap_validated<MIPTraits>(std::move(r), parameters, np);
   coarse.seconds = r.seconds;
-  coarse.boundary = validate_polygon(composite.polygon, coarse.warnings);
+  coarse.boundary = validate_polygon(composite.polygon, coarse.warnings, np);
   for(auto& v : coarse.boundary.vertices) v.input_index = composite.input_index[v.loop][v.input_index];
   coarse.composite_dropped = composite.dropped;
   coarse.composite_deviation = composite.max_deviation;
@@ -601,7 +604,7 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& poly
   Submap_result_2<K> r;
   {
     internal::Stage_timer time(r.seconds);
-    r.boundary = time("validate", [&] { return validate_polygon(polygon, r.warnings); });
+    r.boundary = time("validate", [&] { return validate_polygon(polygon, r.warnings, np); });
   }
   // Meshed in local coordinates, so that the face meshes the same wherever it lies.
   const internal::Local_frame_2<K> frame = internal::local_frame(r.boundary);
@@ -659,7 +662,7 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const NamedParameter
     Submap_result_2<K> validated;
     try {
       internal::Stage_timer time(validated.seconds);
-      validated.boundary = time("validate", [&] { return validate_polygon(sampled.polygon, validated.warnings); });
+      validated.boundary = time("validate", [&] { return validate_polygon(sampled.polygon, validated.warnings, np); });
       internal::put_chords_on_circles(sampled, validated.boundary);
     } catch(const Invalid_input& e) {
       if(!uniform) return std::nullopt; // widened chords that cross: that treatment is out

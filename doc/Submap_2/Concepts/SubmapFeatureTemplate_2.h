@@ -21,7 +21,9 @@ public:
   /// Appends to `out` the features found on `b`, a boundary whose vertices `classify_vertices()`
   /// has classified: for each, its kind, loop, chain of consecutive vertex indices and turning
   /// (and, for arcs, centre and radius). Features already in `out` come from the user's marks
-  /// and earlier templates.
-  template <class K>
-  void detect(const CGAL::Submap_2::Submap_boundary_2<K>& b, std::vector<CGAL::Submap_2::Feature_2>& out) const;
+  /// and earlier templates. `traits` is the run's model of `SubmapTraits_2` (the `geom_traits`
+  /// named parameter), for the predicates a template applies to the points.
+  template <class K, class Traits>
+  void detect(const CGAL::Submap_2::Submap_boundary_2<K>& b, std::vector<CGAL::Submap_2::Feature_2>& out,
+              const Traits& traits) const;
 };

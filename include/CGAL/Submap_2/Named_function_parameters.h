@@ -70,7 +70,7 @@ using Fixed_intervals = std::map<Loop_index, int>;
 // The names whose type the caller chooses, as above with the type and default in words: they
 // are read where they are used, not resolved into the options. CGAL's are read with CGAL's tags.
 #define CGAL_SUBMAP_2_TYPED_NAMED_PARAMETERS(X) \
-  X(cgal, geom_traits, "a model of `SubmapTraits_2`", "`Submap_traits_2<K>`", "the traits whose predicates decide the exact angle ties of Eq. 1") \
+  X(cgal, geom_traits, "a model of `SubmapTraits_2`", "`Submap_traits_2<K>`", "the predicates and constructions every stage applies to the boundary's points, and the exact kernel of the angle ties of Eq. 1") \
   X(own, vertex_classifier, "a model of `SubmapVertexClassifier_2`", "`Angle_rule_classifier` (Eq. 1, Eqs. 6-8)", "decides each vertex's angle-based type and admissible types in stage 1 (`Threshold_classifier`: the thresholds a user sets)") \
   X(own, feature_templates, "a `std::tuple` of models of `SubmapFeatureTemplate_2`", "`std::tuple<Arc_template, Chamfer_template, Smooth_run_template>`", "the feature templates run in stage 2, in order, in place of the built-in ones") \
   X(cgal, vertex_point_map, "a `ReadWritePropertyMap` from the graph's vertex descriptor to its `Point_3`", "`get(CGAL::vertex_point, g)`", "where the nodes' points are written, at z = 0") \

@@ -32,6 +32,13 @@ struct Quad_mesh_2
 
   std::size_t number_of_nodes() const { return points.size(); } ///< the number of nodes
   std::size_t number_of_quads() const { return quads.size(); }  ///< the number of quads
+  /// Whether the per-node arrays have one entry a node and the per-quad ones one a quad: what
+  /// every stage after the fill takes as given.
+  bool has_consistent_arrays() const
+  {
+    const std::size_t n = points.size();
+    return logical.size() == n && on_boundary.size() == n && boundary_vertex.size() == n && neighbors.size() == quads.size();
+  }
 };
 
 } // namespace Submap_2

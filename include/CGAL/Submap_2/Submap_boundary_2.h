@@ -104,6 +104,16 @@ struct Submap_boundary_2
   int period = 0;
 
   std::size_t number_of_loops() const { return loop_begin.size() - 1; } ///< the outer loop and the holes
+  /// Whether the loops partition the vertices, each with at least 3, and every vertex has its
+  /// edge: what every stage after validation takes as given.
+  bool has_consistent_loops() const
+  {
+    if(loop_begin.size() < 2 || loop_begin.front() != 0 || loop_begin.back() != vertices.size() || edges.size() != vertices.size())
+      return false;
+    for(std::size_t l = 0; l + 1 < loop_begin.size(); ++l)
+      if(loop_begin[l + 1] < loop_begin[l] + 3) return false;
+    return true;
+  }
   std::size_t number_of_holes() const { return number_of_loops() - 1; } ///< the loops but the outer one
   std::size_t loop_of(std::size_t v) const { return vertices[v].loop; } ///< the loop of vertex `v`
   /// The vertex after `v` on its loop (the target of edge `v`).

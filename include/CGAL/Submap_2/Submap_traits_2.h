@@ -3,6 +3,8 @@
 #ifndef CGAL_SUBMAP_2_SUBMAP_TRAITS_2_H
 #define CGAL_SUBMAP_2_SUBMAP_TRAITS_2_H
 
+#include <CGAL/Submap_2/Named_function_parameters.h>
+
 #include <CGAL/Cartesian_converter.h>
 #include <CGAL/Exact_rational.h>
 #include <CGAL/Simple_cartesian.h>
@@ -11,9 +13,10 @@ namespace CGAL {
 namespace Submap_2 {
 
 /// \ingroup PkgSubmap2Concepts
-/// Default model of `SubmapTraits_2`. It is the kernel `K` itself, plus what a kernel lacks: an
-/// exact kernel and a converter into it, used to decide the angle ties of Eq. 1 (135, 225 and
-/// 315 degrees) exactly on the input points.
+/// Default model of `SubmapTraits_2`. It is the kernel `K` itself, whose predicates and
+/// constructions the stages use, plus what a kernel lacks: an exact kernel and a converter into
+/// it, used to decide the angle ties of Eq. 1 (135, 225 and 315 degrees) exactly on the input
+/// points.
 ///
 /// \cgalModels `SubmapTraits_2`
 ///
@@ -29,6 +32,17 @@ public:
 
   To_exact to_exact_object() const { return To_exact(); } ///< the converter
 };
+
+namespace internal {
+
+// The traits a pack names (`geom_traits`), or `Submap_traits_2<K>` for the kernel `K` of the input.
+template <class K, class NamedParameters>
+auto geom_traits(const NamedParameters& np)
+{
+  return typed_parameter<Submap_traits_2<K>>(np, CGAL::internal_np::geom_traits);
+}
+
+} // namespace internal
 
 } // namespace Submap_2
 } // namespace CGAL

@@ -5,12 +5,12 @@
 
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
-#include <CGAL/Submap_2/Named_function_parameters.h>
+#include <CGAL/Submap_2/Submap_traits_2.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 #include <CGAL/Submap_2/internal/solve_program.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/number_utils.h>
-#include <CGAL/squared_distance_2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,11 +27,30 @@ namespace CGAL {
 namespace Submap_2 {
 
 /// \ingroup PkgSubmap2Ref
+/// How the corner assignment ended.
+enum class Corner_status {
+  NOT_RUN,                    ///< the stage has not run
+  OPTIMAL,                    ///< the least beta, then the least sum of deviations
+  OPTIMAL_AMONG_NOT_EXCLUDED, ///< the same over the assignments not excluded (those that did not mesh)
+  ANGLE_BASED_TYPES           ///< the `ANGLE` classifier: the angle-based types, which sum as the face needs
+};
+
+/// \ingroup PkgSubmap2Ref
+/// How an optimal corner assignment chose among assignments of equal deviations.
+enum class Corner_tie_breaking {
+  NONE,           ///< there was no tie, or the loop program closed the sides
+  LEFT_TO_SOLVER, ///< a face with holes: the solver's choice
+  EDGE_DIRECTIONS ///< the types whose logical directions follow the edges' physical ones
+};
+
+/// \ingroup PkgSubmap2Ref
 /// What the corner assignment did.
 struct Corner_assignment_report
 {
   std::string classifier;         ///< "optimal", "angle" or "restricted"
-  std::string status = "not run"; ///< "optimal", "angle-based types are valid", ...
+  Corner_status status = Corner_status::NOT_RUN; ///< how it ended
+  bool sides_closed_by_loop_program = false;     ///< the solver's types did not close a loop's sides; the loop program's do
+  Corner_tie_breaking ties = Corner_tie_breaking::NONE; ///< how ties were broken
   double seconds = 0;             ///< time spent in the MIP solver
   int solver_calls = 0;           ///< programs handed to the MIP solver
   double max_deviation_deg = 0;   ///< beta: the largest |theta - (180 - 90 alpha)|
@@ -42,6 +61,23 @@ struct Corner_assignment_report
   std::string alternative;
   int corners = 0;                ///< vertices that are not SIDE
 };
+
+/// The status in words, as the report writes it: "optimal", "optimal (sides closed by the loop
+/// program)", "optimal, ties broken by edge directions", "angle-based types are valid", ...
+inline std::string status_text(const Corner_assignment_report& r)
+{
+  switch(r.status) {
+  case Corner_status::NOT_RUN: return "not run";
+  case Corner_status::ANGLE_BASED_TYPES: return "angle-based types are valid";
+  case Corner_status::OPTIMAL:
+  case Corner_status::OPTIMAL_AMONG_NOT_EXCLUDED: break;
+  }
+  std::string text = r.status == Corner_status::OPTIMAL ? "optimal" : "optimal among those not excluded";
+  if(r.sides_closed_by_loop_program) text += " (sides closed by the loop program)";
+  if(r.ties == Corner_tie_breaking::LEFT_TO_SOLVER) text += " (ties left to the solver)";
+  if(r.ties == Corner_tie_breaking::EDGE_DIRECTIONS) text += ", ties broken by edge directions";
+  return text;
+}
 
 /// \ingroup PkgSubmap2Ref
 /// A corner assignment: the embedding and the type of every boundary vertex, in the order of
@@ -258,14 +294,15 @@ inline std::vector<std::pair<int, int>> tied_types(const std::vector<double>& th
 // median for the solver's assignment and at eighths of a quarter turn around it. (As a MIP the
 // relaxation is weak: GLPK did not finish on the corpus's 32-gon disk.) Two SIDE vertices of a
 // regular hexagon then sit opposite, not side by side. Skipped beyond `max_tie_break_work`.
-template <class K>
-void break_ties(Submap_boundary_2<K>& boundary, const std::vector<std::pair<int, int>>& range, int target)
+template <class K, class Traits>
+void break_ties(Submap_boundary_2<K>& boundary, const std::vector<std::pair<int, int>>& range, int target, const Traits& traits)
 {
   const std::size_t n = boundary.vertices.size();
   std::vector<double> phi(n, 0), length(n);
   for(std::size_t e = 0; e < n; ++e) {
     if(e > 0) phi[e] = phi[e - 1] + 180.0 - boundary.vertices[e].effective_angle_deg;
-    length[e] = std::sqrt(CGAL::to_double(CGAL::squared_distance(boundary.vertices[e].point, boundary.vertices[boundary.next(e)].point)));
+    length[e] = std::sqrt(CGAL::to_double(traits.compute_squared_distance_2_object()(boundary.vertices[e].point,
+                                                                                    boundary.vertices[boundary.next(e)].point)));
   }
   // Costs closer than this are ties, kept in the order found, not decided by rounding noise.
   double tie = 0;
@@ -458,9 +495,10 @@ bool close_loops(const Submap_boundary_2<K>& b, const std::vector<double>& theta
 // Returns false, with `report.max_deviation_deg` the least beta it has reached, once that is
 // above `beta_limit` (the best another embedding reached): the comparison is decided without
 // the choice program.
-template <class MIPTraits, class K>
+template <class MIPTraits, class K, class Traits>
 bool solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>& lo, const std::vector<int>& hi,
-                          const std::vector<std::vector<int>>& excluded, double beta_limit, Corner_assignment_report& report)
+                          const std::vector<std::vector<int>>& excluded, double beta_limit, Corner_assignment_report& report,
+                          const Traits& traits)
 {
   const std::size_t n = boundary.vertices.size();
   std::vector<double> theta(n);
@@ -505,12 +543,12 @@ bool solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
     if(beaten()) return false;
   }
   for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = type[i];
-  report.status = excluded.empty() ? "optimal" : "optimal among those not excluded";
-  if(reclosed) report.status += " (sides closed by the loop program)";
+  report.status = excluded.empty() ? Corner_status::OPTIMAL : Corner_status::OPTIMAL_AMONG_NOT_EXCLUDED;
+  report.sides_closed_by_loop_program = reclosed;
   const auto range = tied_types(theta, type, lo, hi, beta);
   if(range.empty() || reclosed) return true;
-  if(boundary.number_of_loops() > 1) { report.status += " (ties left to the solver)"; return true; }
-  break_ties(boundary, range, boundary.required_type_sum());
+  if(boundary.number_of_loops() > 1) { report.ties = Corner_tie_breaking::LEFT_TO_SOLVER; return true; }
+  break_ties(boundary, range, boundary.required_type_sum(), traits);
   std::vector<int> broken(n);
   for(std::size_t i = 0; i < n; ++i) broken[i] = boundary.vertices[i].type;
   if(std::find(excluded.begin(), excluded.end(), broken) != excluded.end() || // keep the solver's
@@ -518,7 +556,7 @@ bool solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
     for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = type[i];
     return true;
   }
-  report.status += ", ties broken by edge directions";
+  report.ties = Corner_tie_breaking::EDGE_DIRECTIONS;
   return true;
 }
 
@@ -534,9 +572,9 @@ std::string embedding_label(const Submap_boundary_2<K>& b)
 
 // The corner assignment for the embedding already set in `boundary`, into `report`. False, with
 // the least beta reached in `report.max_deviation_deg`, when it cannot stay within `beta_limit`.
-template <class MIPTraits, class K>
+template <class MIPTraits, class K, class Traits>
 bool assign_corners_in(Submap_boundary_2<K>& boundary, const Options& parameters,
-                       const std::vector<Corner_assignment>& excluded, Corner_assignment_report& report,
+                       const std::vector<Corner_assignment>& excluded, const Traits& traits, Corner_assignment_report& report,
                        double beta_limit = std::numeric_limits<double>::infinity())
 {
   std::vector<std::vector<int>> cut;
@@ -595,8 +633,8 @@ bool assign_corners_in(Submap_boundary_2<K>& boundary, const Options& parameters
     if(std::find(cut.begin(), cut.end(), lo) != cut.end())
       throw Not_submappable("corner assignment (angle): the angle-based types are the only assignment, and they did not mesh");
     for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = lo[i];
-    report.status = "angle-based types are valid";
-  } else if(!internal::solve_corner_program<MIPTraits>(boundary, lo, hi, cut, beta_limit, report)) {
+    report.status = Corner_status::ANGLE_BASED_TYPES;
+  } else if(!internal::solve_corner_program<MIPTraits>(boundary, lo, hi, cut, beta_limit, report, traits)) {
     return false;
   }
 
@@ -666,10 +704,11 @@ inline std::string describe(const Corner_assignment_report& r)
 
 // The stage, without the assignments in `excluded` (those that did not mesh, in submap_2()):
 // the best of the others, at the least beta that admits one.
-template <class MIPTraits, class K>
+template <class MIPTraits, class K, class Traits>
 Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Options& parameters,
-                                        const std::vector<Corner_assignment>& excluded)
+                                        const std::vector<Corner_assignment>& excluded, const Traits& traits)
 {
+  CGAL_precondition(boundary.has_consistent_loops());
   boundary.embedding = Map_embedding::LOGICAL_HOLES;
   boundary.o_grid_hole = 0;
   const Embedding_choice choice = parameters.embedding;
@@ -683,7 +722,7 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Op
   if(candidates.size() == 1) {
     boundary = std::move(candidates.front());
     Corner_assignment_report report;
-    internal::assign_corners_in<MIPTraits>(boundary, parameters, excluded, report); // no limit to beat
+    internal::assign_corners_in<MIPTraits>(boundary, parameters, excluded, traits, report); // no limit to beat
     return report;
   }
   // Each candidate is solved only if its least beta does not exceed the best so far. `scores`
@@ -694,7 +733,7 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Op
   for(std::size_t c = 0; c < candidates.size(); ++c) {
     try {
       Corner_assignment_report report;
-      if(!internal::assign_corners_in<MIPTraits>(candidates[c], parameters, excluded, report, best_beta)) {
+      if(!internal::assign_corners_in<MIPTraits>(candidates[c], parameters, excluded, traits, report, best_beta)) {
         scores[c] = internal::embedding_label(candidates[c]) + ": beta " + internal::one_decimal(report.max_deviation_deg) + " deg";
         continue;
       }
@@ -751,13 +790,13 @@ Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const Op
 ///
 /// \tparam MIPTraits a model of `MixedIntegerProgramTraits`, e.g.
 ///         `CGAL::GLPK_mixed_integer_program_traits<double>`.
-/// \submap_named_parameters{classifier embedding}
+/// \submap_named_parameters{classifier embedding geom_traits}
 /// \throws Not_submappable when no admissible assignment sums to 4 - 4g in any embedding, with
 ///         the reason of the logical-holes embedding (and of the first O-grid's).
 template <class MIPTraits, class K, class NamedParameters = parameters::Default_named_parameters>
 Corner_assignment_report assign_corners(Submap_boundary_2<K>& boundary, const NamedParameters& np = parameters::default_values())
 {
-  return internal::assign_corners<MIPTraits>(boundary, internal::options(np), {});
+  return internal::assign_corners<MIPTraits>(boundary, internal::options(np), {}, internal::geom_traits<K>(np));
 }
 
 } // namespace Submap_2

@@ -6,15 +6,13 @@
 
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
-#include <CGAL/Submap_2/Named_function_parameters.h>
+#include <CGAL/Submap_2/Submap_traits_2.h>
 #include <CGAL/Submap_2/internal/logical_lattice.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 #include <CGAL/Submap_2/internal/solve_program.h>
 
-#include <CGAL/Kernel/global_functions_2.h>
-#include <CGAL/intersection_2.h>
+#include <CGAL/assertions.h>
 #include <CGAL/number_utils.h>
-#include <CGAL/squared_distance_2.h>
 
 #include <algorithm>
 #include <chrono>
@@ -28,10 +26,21 @@ namespace CGAL {
 namespace Submap_2 {
 
 /// \ingroup PkgSubmap2Ref
+/// How the interval assignment ended: every status but `NOT_RUN` is an optimal assignment whose
+/// logical polygon embeds; they differ in how its embedding constraints were found.
+enum class Interval_status {
+  NOT_RUN,                   ///< the stage has not run
+  OPTIMAL,                   ///< each constraint with the separation found violated
+  OPTIMAL_CHOSEN_BY_PROGRAM, ///< the program chose among every constraint's alternatives
+  OPTIMAL_FROM_FINER_SIZE    ///< the constraints were found at a finer size (`finer_size_factor`)
+};
+
+/// \ingroup PkgSubmap2Ref
 /// What the interval assignment did.
 struct Interval_assignment_report
 {
-  std::string status = "not run";    ///< "optimal", or how the embedding constraints were found
+  Interval_status status = Interval_status::NOT_RUN; ///< how it ended
+  double finer_size_factor = 1;      ///< `OPTIMAL_FROM_FINER_SIZE`: the constraints were found at the size over this
   double seconds = 0;                ///< time spent in the MIP solver
   int solver_calls = 0;              ///< programs handed to the MIP solver
   int rounds = 0;                    ///< solve / check-embedding rounds
@@ -39,6 +48,20 @@ struct Interval_assignment_report
   double max_relative_deviation = 0; ///< max |n_e - g_e| / g_e
   int total_intervals = 0;           ///< the sum of the intervals over the edges
 };
+
+/// The status in words, as the report writes it: "optimal", "optimal, embedding constraints
+/// found at 1/2 of the size", ...
+inline std::string status_text(const Interval_assignment_report& r)
+{
+  switch(r.status) {
+  case Interval_status::NOT_RUN: return "not run";
+  case Interval_status::OPTIMAL: return "optimal";
+  case Interval_status::OPTIMAL_CHOSEN_BY_PROGRAM: return "optimal, embedding constraints chosen by the program";
+  case Interval_status::OPTIMAL_FROM_FINER_SIZE:
+    return "optimal, embedding constraints found at 1/" + internal::shortest_text(r.finer_size_factor) + " of the size";
+  }
+  return std::string();
+}
 
 namespace internal {
 
@@ -123,20 +146,21 @@ std::vector<std::array<int, 2>> logical_coordinates(const Submap_boundary_2<K>& 
 // Whether vertex v sees edge e across the face: the segment from v to the nearest point of e
 // crosses no other boundary edge. (A vertex on the face side of e's line may lie behind another
 // part of the boundary; then e is no constraint on it.)
-template <class K>
-bool sees_edge(const Submap_boundary_2<K>& b, std::size_t v, std::size_t e)
+template <class K, class Traits>
+bool sees_edge(const Submap_boundary_2<K>& b, std::size_t v, std::size_t e, const Traits& traits)
 {
-  using Segment = typename K::Segment_2;
+  const auto segment = traits.construct_segment_2_object();
+  const auto do_intersect = traits.do_intersect_2_object();
   const auto& p = b.vertices[e].point;
   const auto& q = b.vertices[b.next(e)].point;
   const auto& x = b.vertices[v].point;
   const double dx = CGAL::to_double(q.x()) - CGAL::to_double(p.x()), dy = CGAL::to_double(q.y()) - CGAL::to_double(p.y());
   const double t = std::clamp(((CGAL::to_double(x.x()) - CGAL::to_double(p.x())) * dx +
                                (CGAL::to_double(x.y()) - CGAL::to_double(p.y())) * dy) / (dx * dx + dy * dy), 0.0, 1.0);
-  const Segment sight(x, typename K::Point_2(CGAL::to_double(p.x()) + t * dx, CGAL::to_double(p.y()) + t * dy));
+  const auto sight = segment(x, typename K::Point_2(CGAL::to_double(p.x()) + t * dx, CGAL::to_double(p.y()) + t * dy));
   for(std::size_t f = 0; f < b.edges.size(); ++f) {
     if(f == e || f == v || b.next(f) == v || b.next(f) == e || f == b.next(e)) continue;
-    if(CGAL::do_intersect(sight, Segment(b.vertices[f].point, b.vertices[b.next(f)].point))) return false;
+    if(do_intersect(sight, segment(b.vertices[f].point, b.vertices[b.next(f)].point))) return false;
   }
   return true;
 }
@@ -153,10 +177,11 @@ enum class Edge_side { FACE, EXTERIOR };
 // With `Edge_side::EXTERIOR`, the same for a vertex that sees e across the exterior (a serif
 // facing another across a gap, the far wall of a hole): it stays at least one interval outside;
 // not in an O-grid.
-template <class K>
+template <class K, class Traits>
 std::vector<Embedding_constraint> find_overlaps(const Submap_boundary_2<K>& boundary, const std::vector<std::array<int, 2>>& ik,
-                                                int period, Edge_side side = Edge_side::FACE)
+                                                int period, const Traits& traits, Edge_side side = Edge_side::FACE)
 {
+  const auto orientation = traits.orientation_2_object();
   if(side == Edge_side::EXTERIOR && period > 0) return {};
   const int outward = side == Edge_side::FACE ? 1 : -1;
   const CGAL::Orientation seen_from = side == Edge_side::FACE ? CGAL::LEFT_TURN : CGAL::RIGHT_TURN;
@@ -200,8 +225,8 @@ std::vector<Embedding_constraint> find_overlaps(const Submap_boundary_2<K>& boun
       const bool inside = v_along > lo && v_along < hi;
       const bool touching = (v_along == lo || v_along == hi) && v_across == ik[e][across];
       if(!(inside || touching) || outward * sign * (v_across - ik[e][across]) >= 1) continue;
-      if(CGAL::orientation(boundary.vertices[e].point, boundary.vertices[t].point, boundary.vertices[v].point) != seen_from ||
-         !sees_edge(boundary, v, e))
+      if(orientation(boundary.vertices[e].point, boundary.vertices[t].point, boundary.vertices[v].point) != seen_from ||
+         !sees_edge(boundary, v, e, traits))
         continue;
       const int periods = across == 0 ? m : 0;
       const Separation across_e = outward * sign > 0 ? Separation{v, e, across, periods} : Separation{e, v, across, -periods};
@@ -345,8 +370,8 @@ std::optional<std::array<int, 2>> embedding_overlap(const Submap_boundary_2<K>& 
 // least-squares affine map from physical to logical coordinates of the outer loop's vertices
 // (logical coordinates walked with the goals), applied to the hole. Feeds a weak placement
 // objective; the separations, not this, keep the holes inside.
-template <class K>
-std::vector<std::array<double, 2>> estimate_origins(const Submap_boundary_2<K>& b, double size)
+template <class K, class Traits>
+std::vector<std::array<double, 2>> estimate_origins(const Submap_boundary_2<K>& b, double size, const Traits& traits)
 {
   std::vector<std::array<double, 2>> estimate(b.number_of_loops(), {{0, 0}});
   if(b.number_of_loops() < 2) return estimate;
@@ -386,7 +411,7 @@ std::vector<std::array<double, 2>> estimate_origins(const Submap_boundary_2<K>& 
         const double d = std::abs(std::remainder(angle(v) - angle(h), 2 * CGAL_PI));
         if(d < gap) { gap = d; nearest = v; }
       }
-      const double depth = std::sqrt(CGAL::to_double(CGAL::squared_distance(b.vertices[nearest].point, b.vertices[h].point))) / size;
+      const double depth = std::sqrt(CGAL::to_double(traits.compute_squared_distance_2_object()(b.vertices[nearest].point, b.vertices[h].point))) / size;
       estimate[l] = {{walk[0] > 0 ? outer_walk[nearest][0] / walk[0] : 0.0, outer_walk[nearest][1] + depth}};
     }
     return estimate;
@@ -563,31 +588,18 @@ double smallest_feasible_deviation(Submap_boundary_2<K>& boundary, const std::ve
   return least_feasible(candidates, feasible);
 }
 
-} // namespace internal
-
-/// \ingroup PkgSubmap2Stages
-/// Gives every edge its number of intervals `n_e >= 1` (`Boundary_edge_2::intervals`): per loop,
-/// the +i intervals equal the -i ones and the +k the -k ones. The objective follows Mitchell's
-/// interval assignment: minimise the largest relative deviation `|n_e - g_e| / g_e` from the goal
-/// `g_e = max(1, length / element_size)` (user-fixed edges aside), then the sum of relative
-/// deviations. Intervals fixed by `fixed_intervals` are kept. Where the resulting logical polygon
-/// overlaps itself (the prongs of a comb pushed through its back), a separation constraint is
-/// added and the program solved again, at most `max_embedding_rounds` times.
-///
-/// \submap_named_parameters{element_size fixed_intervals max_embedding_rounds}
-/// \throws Not_submappable if the constraints cannot be met, Invalid_input if a fixed interval
-///         names an edge that does not exist or is not positive.
-template <class MIPTraits, class K, class NamedParameters = parameters::Default_named_parameters>
-Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, const NamedParameters& np = parameters::default_values())
+// The stage, with the options resolved and the traits given.
+template <class MIPTraits, class K, class Traits>
+Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, const Options& parameters, const Traits& traits)
 {
-  const internal::Options& parameters = internal::options(np);
+  CGAL_precondition(boundary.has_consistent_loops());
   Interval_assignment_report report;
   const std::size_t n = boundary.edges.size();
 
   for(std::size_t e = 0; e < n; ++e) {
     auto& edge = boundary.edges[e];
-    edge.length = std::sqrt(CGAL::to_double(CGAL::squared_distance(boundary.vertices[e].point,
-                                                                   boundary.vertices[boundary.next(e)].point)));
+    edge.length = std::sqrt(CGAL::to_double(traits.compute_squared_distance_2_object()(boundary.vertices[e].point,
+                                                                                       boundary.vertices[boundary.next(e)].point)));
     edge.user_fixed = false;
   }
   for(const auto& [where, count] : parameters.fixed_intervals) {
@@ -614,17 +626,17 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
   // looks at a finer one.
   std::vector<std::array<double, 2>> estimate;
   const auto at_size = [&](double size) {
-    for(auto& edge : boundary.edges) edge.goal = std::max(1.0, internal::quantize(edge.length / size, internal::goal_quantum));
-    estimate = internal::estimate_origins(boundary, size);
+    for(auto& edge : boundary.edges) edge.goal = std::max(1.0, quantize(edge.length / size, goal_quantum));
+    estimate = estimate_origins(boundary, size, traits);
   };
   at_size(parameters.element_size);
-  std::vector<internal::Embedding_constraint> constraints;
+  std::vector<Embedding_constraint> constraints;
   std::optional<std::vector<std::array<int, 2>>> guide; // an embedding found at a finer size
-  const auto add = [&](const std::vector<internal::Embedding_constraint>& found) { // the new ones, counted
+  const auto add = [&](const std::vector<Embedding_constraint>& found) { // the new ones, counted
     std::size_t added = 0;
     for(const auto& c : found)
       if(std::find(constraints.begin(), constraints.end(), c) == constraints.end()) {
-        constraints.push_back(guide && boundary.period == 0 ? internal::guided(c, *guide) : c);
+        constraints.push_back(guide && boundary.period == 0 ? guided(c, *guide) : c);
         ++report.embedding_constraints;
         ++added;
       }
@@ -634,21 +646,21 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
     const auto start = std::chrono::steady_clock::now();
     const auto budget = [&] { // seconds left to the disjunctive program (0: the LP-tight one)
       if(!disjunctive) return 0.0;
-      const double left = internal::max_disjunctive_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const double left = max_disjunctive_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if(left <= 0) throw Not_submappable("interval assignment: the disjunctive embedding constraints found no embedding within " +
-                                          internal::shortest_text(internal::max_disjunctive_seconds) + " s");
+                                          shortest_text(max_disjunctive_seconds) + " s");
       return left;
     };
     for(report.rounds = 1; report.rounds <= parameters.max_embedding_rounds; ++report.rounds) {
-      const double z = internal::smallest_feasible_deviation<MIPTraits>(boundary, constraints, budget(), estimate, report);
+      const double z = smallest_feasible_deviation<MIPTraits>(boundary, constraints, budget(), estimate, report);
       std::vector<int> lo, hi;
-      if(z < 0 || !internal::bounds_at(boundary, z, lo, hi) ||
-         !internal::solve_interval_program<MIPTraits>(boundary, lo, hi, constraints, budget(), estimate, true, report))
+      if(z < 0 || !bounds_at(boundary, z, lo, hi) ||
+         !solve_interval_program<MIPTraits>(boundary, lo, hi, constraints, budget(), estimate, true, report))
         throw Not_submappable("interval assignment is infeasible: no positive interval counts make opposite sides "
                               "match" + std::string(constraints.empty() ? "" : " without the logical polygon overlapping itself") +
                               (parameters.fixed_intervals.empty() ? "" : " with the fixed intervals"));
-      const auto ik = internal::logical_coordinates(boundary);
-      if(add(internal::find_overlaps(boundary, ik, boundary.period)) > 0) continue;
+      const auto ik = logical_coordinates(boundary);
+      if(add(find_overlaps(boundary, ik, boundary.period, traits)) > 0) continue;
       // The separations look at vertices against edges, and a disjunctive solution may meet a
       // constraint by another alternative than the one found violated: once nothing new applies,
       // check the whole polygon exactly, so that the fill never meets an overlap let through
@@ -656,16 +668,16 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
       // keep apart what faces across the exterior (only then: an embedding may well bring such
       // parts nearer than the drawing has them, and each such separation taken "across" can
       // leave the LP-tight program with no solution, a serif H among the real outlines).
-      if(const auto at = internal::embedding_overlap(boundary, ik, boundary.period)) {
-        if(add(internal::edges_touching_near(boundary, ik, *at)) > 0 ||
-           add(internal::find_overlaps(boundary, ik, boundary.period, internal::Edge_side::EXTERIOR)) > 0)
+      if(const auto at = embedding_overlap(boundary, ik, boundary.period)) {
+        if(add(edges_touching_near(boundary, ik, *at)) > 0 ||
+           add(find_overlaps(boundary, ik, boundary.period, traits, Edge_side::EXTERIOR)) > 0)
           continue;
         throw Not_submappable("interval assignment: the logical polygon overlaps itself near (i,k) = (" +
                               std::to_string((*at)[0]) + ", " + std::to_string((*at)[1]) +
                               "), where no separation of a vertex from an edge applies");
       }
       for(std::size_t e = 0; e < n; ++e) boundary.edges[e].logical_source = ik[e];
-      report.status = disjunctive ? "optimal, embedding constraints chosen by the program" : "optimal";
+      report.status = disjunctive ? Interval_status::OPTIMAL_CHOSEN_BY_PROGRAM : Interval_status::OPTIMAL;
       report.max_relative_deviation = 0; // of this solve alone: a finer size's may come first
       report.total_intervals = 0;
       for(const auto& edge : boundary.edges) {
@@ -695,17 +707,18 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
   // embedding meets them all, and guides the side of every one added after, so the program at
   // the given size keeps it among its solutions.
   const auto from_finer = [&] {
-    const std::vector<internal::Embedding_constraint> coarse = constraints;
-    for(double factor : internal::finer_sizes) {
+    const std::vector<Embedding_constraint> coarse = constraints;
+    for(double factor : finer_sizes) {
       constraints.clear();
       at_size(parameters.element_size / factor);
       const bool found = embeds();
-      if(found) guide = internal::logical_coordinates(boundary);
+      if(found) guide = logical_coordinates(boundary);
       at_size(parameters.element_size);
       const bool meshed = found && embeds();
       guide.reset();
       if(meshed) {
-        report.status = "optimal, embedding constraints found at 1/" + internal::shortest_text(factor) + " of the size";
+        report.status = Interval_status::OPTIMAL_FROM_FINER_SIZE;
+        report.finer_size_factor = factor;
         return true;
       }
     }
@@ -728,6 +741,27 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
     }
   }
   return report;
+}
+
+} // namespace internal
+
+/// \ingroup PkgSubmap2Stages
+/// Gives every edge its number of intervals `n_e >= 1` (`Boundary_edge_2::intervals`): per loop,
+/// the +i intervals equal the -i ones and the +k the -k ones. The objective follows Mitchell's
+/// interval assignment: minimise the largest relative deviation `|n_e - g_e| / g_e` from the goal
+/// `g_e = max(1, length / element_size)` (user-fixed edges aside), then the sum of relative
+/// deviations. Intervals fixed by `fixed_intervals` are kept. Where the resulting logical polygon
+/// overlaps itself (the prongs of a comb pushed through its back), a separation constraint is
+/// added and the program solved again, at most `max_embedding_rounds` times.
+///
+/// \submap_named_parameters{element_size fixed_intervals max_embedding_rounds geom_traits}
+/// \pre `boundary` passed `parameterize_sides()`.
+/// \throws Not_submappable if the constraints cannot be met, Invalid_input if a fixed interval
+///         names an edge that does not exist or is not positive.
+template <class MIPTraits, class K, class NamedParameters = parameters::Default_named_parameters>
+Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, const NamedParameters& np = parameters::default_values())
+{
+  return internal::assign_intervals<MIPTraits>(boundary, internal::options(np), internal::geom_traits<K>(np));
 }
 
 } // namespace Submap_2

@@ -7,6 +7,8 @@
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/internal/quad_geometry.h>
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -63,6 +65,7 @@ struct Mesh_check
 template <class K>
 Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary)
 {
+  CGAL_precondition(mesh.has_consistent_arrays() && boundary.has_consistent_loops());
   Mesh_check r;
   const std::size_t n = mesh.number_of_nodes();
   std::vector<std::uint32_t> count(n, 0);

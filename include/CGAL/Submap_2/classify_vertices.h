@@ -10,6 +10,7 @@
 #include <CGAL/Submap_2/internal/point_text.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
@@ -28,12 +29,13 @@ constexpr double tie_band_deg = 1e-6;
 // Interior angle at p between the edges to a (previous) and b (next), the face on the left of
 // a -> p -> b, rounded to `angle_quantum_deg` (resolution.h). Its side of 180 degrees always
 // agrees with the exact orientation predicate.
-template <class K>
-double interior_angle_deg(const typename K::Point_2& a, const typename K::Point_2& p, const typename K::Point_2& b)
+template <class Traits>
+double interior_angle_deg(const typename Traits::Point_2& a, const typename Traits::Point_2& p, const typename Traits::Point_2& b,
+                          const Traits& traits)
 {
-  const CGAL::Orientation o = CGAL::orientation(a, p, b);
+  const CGAL::Orientation o = traits.orientation_2_object()(a, p, b);
   if(o == CGAL::COLLINEAR)
-    return CGAL::collinear_are_strictly_ordered_along_line(a, p, b) ? 180.0 : 0.0;
+    return traits.collinear_are_strictly_ordered_along_line_2_object()(a, p, b) ? 180.0 : 0.0;
   // Normalised vectors keep cross and dot products in range for any accepted coordinates.
   double ux = CGAL::to_double(a.x()) - CGAL::to_double(p.x()), uy = CGAL::to_double(a.y()) - CGAL::to_double(p.y());
   double vx = CGAL::to_double(b.x()) - CGAL::to_double(p.x()), vy = CGAL::to_double(b.y()) - CGAL::to_double(p.y());
@@ -160,14 +162,15 @@ private:
 template <class K, class NamedParameters = parameters::Default_named_parameters>
 void classify_vertices(Submap_boundary_2<K>& boundary, const NamedParameters& np = parameters::default_values())
 {
+  CGAL_precondition(boundary.has_consistent_loops());
   const internal::Options& parameters = internal::options(np);
-  const auto traits = internal::typed_parameter<Submap_traits_2<K>>(np, CGAL::internal_np::geom_traits);
+  const auto traits = internal::geom_traits<K>(np);
   const auto classifier = internal::typed_parameter<Angle_rule_classifier>(np, internal_np::vertex_classifier);
   for(std::size_t v = 0; v < boundary.vertices.size(); ++v) {
     auto& vertex = boundary.vertices[v];
     const auto& a = boundary.vertices[boundary.prev(v)].point;
     const auto& b = boundary.vertices[boundary.next(v)].point;
-    vertex.angle_deg = internal::interior_angle_deg<K>(a, vertex.point, b);
+    vertex.angle_deg = internal::interior_angle_deg(a, vertex.point, b, traits);
     vertex.effective_angle_deg = vertex.angle_deg;
     vertex.angle_type = classifier.angle_type(a, vertex.point, b, vertex.angle_deg, traits);
     std::tie(vertex.min_type, vertex.max_type) = classifier.admissible_types(vertex.angle_deg, vertex.angle_type, parameters.epsilon);

@@ -44,9 +44,14 @@ struct Composite_polygon_2
 /// paper reads off angles never need a node there. The others, and those in `keep` (named by
 /// the user's parameters), stay. Each ring starts at its sharpest vertex, which the simplification never removes.
 /// \pre `b` passed `validate_polygon()`, `tolerance > 0`.
-template <class K>
-Composite_polygon_2<K> composite_smooth_runs(const Submap_boundary_2<K>& b, double tolerance, const std::set<Loop_index>& keep)
+///
+/// \submap_named_parameters{geom_traits}
+template <class K, class NamedParameters = parameters::Default_named_parameters>
+Composite_polygon_2<K> composite_smooth_runs(const Submap_boundary_2<K>& b, double tolerance, const std::set<Loop_index>& keep,
+                                             const NamedParameters& np = parameters::default_values())
 {
+  CGAL_precondition(tolerance > 0 && b.has_consistent_loops());
+  const auto traits = internal::geom_traits<K>(np);
   namespace PS = CGAL::Polyline_simplification_2;
   using Vb = PS::Vertex_base_2<K>;
   using Fb = CGAL::Constrained_triangulation_face_base_2<K>;
@@ -54,8 +59,8 @@ Composite_polygon_2<K> composite_smooth_runs(const Submap_boundary_2<K>& b, doub
   using Ct = CGAL::Constrained_triangulation_plus_2<CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>>;
 
   const auto turn = [&](std::size_t v) { // |turning| at vertex v, in degrees, from stage 1's angle
-    return std::abs(180 - internal::interior_angle_deg<K>(b.vertices[b.prev(v)].point, b.vertices[v].point,
-                                                          b.vertices[b.next(v)].point));
+    return std::abs(180 - internal::interior_angle_deg(b.vertices[b.prev(v)].point, b.vertices[v].point,
+                                                       b.vertices[b.next(v)].point, traits));
   };
   Ct ct;
   std::vector<typename Ct::Constraint_id> rings;
@@ -95,8 +100,9 @@ Composite_polygon_2<K> composite_smooth_runs(const Submap_boundary_2<K>& b, doub
       out.input_index.back().push_back(b.vertices[u].input_index);
       for(std::size_t v = b.next(u); v != w; v = b.next(v)) {
         out.dropped.push_back({l, b.vertices[v].input_index});
-        const typename K::Segment_2 edge(b.vertices[u].point, b.vertices[w].point);
-        out.max_deviation = std::max(out.max_deviation, std::sqrt(CGAL::to_double(CGAL::squared_distance(b.vertices[v].point, edge))));
+        const auto edge = traits.construct_segment_2_object()(b.vertices[u].point, b.vertices[w].point);
+        const double deviation = std::sqrt(CGAL::to_double(traits.compute_squared_distance_2_object()(b.vertices[v].point, edge)));
+        out.max_deviation = std::max(out.max_deviation, deviation);
       }
     }
   }

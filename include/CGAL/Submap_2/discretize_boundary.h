@@ -5,6 +5,9 @@
 
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 
+#include <CGAL/assertions.h>
+
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <vector>
@@ -32,9 +35,12 @@ inline double edge_node_fraction(int j, int n) { return static_cast<double>(j) /
 /// a node: on a straight edge along it, on the chord of a circle (`Boundary_vertex_2::circle`)
 /// on the circle, by angle between the chord's ends. Returns one node sequence per loop, in
 /// loop order (face on the left), each node one logical step from the next.
+/// \pre `boundary` passed `assign_intervals()`.
 template <class K>
 std::vector<std::vector<Boundary_node_2<K>>> discretize_boundary(const Submap_boundary_2<K>& boundary)
 {
+  CGAL_precondition(boundary.has_consistent_loops() &&
+                    std::all_of(boundary.edges.begin(), boundary.edges.end(), [](const Boundary_edge_2& e) { return e.intervals >= 1; }));
   std::vector<std::vector<Boundary_node_2<K>>> loops(boundary.number_of_loops());
   for(std::size_t l = 0; l < boundary.number_of_loops(); ++l)
     for(std::size_t e = boundary.loop_begin[l]; e < boundary.loop_begin[l + 1]; ++e) {

@@ -9,6 +9,8 @@
 #include <CGAL/Submap_2/discretize_boundary.h>
 #include <CGAL/Submap_2/internal/logical_lattice.h>
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <climits>
 #include <cstdint>
@@ -35,6 +37,7 @@ namespace Submap_2 {
 template <class K>
 Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>& loops, int period = 0)
 {
+  CGAL_precondition(!loops.empty() && period >= 0);
   using FT = typename K::FT;
   using Point = typename K::Point_2;
   Quad_mesh_2<K> mesh;

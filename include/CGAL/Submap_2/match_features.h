@@ -8,12 +8,11 @@
 #include <CGAL/Submap_2/Feature_2.h>
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
-#include <CGAL/Submap_2/Named_function_parameters.h>
+#include <CGAL/Submap_2/Submap_traits_2.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 
-#include <CGAL/Kernel/global_functions_2.h>
+#include <CGAL/assertions.h>
 #include <CGAL/number_utils.h>
-#include <CGAL/squared_distance_2.h>
 
 #include <algorithm>
 #include <cmath>
@@ -35,11 +34,12 @@ std::array<double, 2> xy(const Submap_boundary_2<K>& b, std::size_t v)
 }
 
 // Circle through the first, middle and last vertex of a chain; false if they are collinear.
-template <class K>
-bool fit_circle(const Submap_boundary_2<K>& b, const std::vector<std::size_t>& chain, std::array<double, 2>& c, double& r)
+template <class K, class Traits>
+bool fit_circle(const Submap_boundary_2<K>& b, const std::vector<std::size_t>& chain, std::array<double, 2>& c, double& r,
+                const Traits& traits)
 {
   const std::size_t mid = chain.size() / 2;
-  if(CGAL::collinear(b.vertices[chain.front()].point, b.vertices[chain[mid]].point, b.vertices[chain.back()].point)) return false;
+  if(traits.collinear_2_object()(b.vertices[chain.front()].point, b.vertices[chain[mid]].point, b.vertices[chain.back()].point)) return false;
   const auto p = xy(b, chain.front()), q = xy(b, chain[mid]), s = xy(b, chain.back());
   const double ax = q[0] - p[0], ay = q[1] - p[1], bx = s[0] - p[0], by = s[1] - p[1];
   const double d = 2 * (ax * by - ay * bx);
@@ -49,14 +49,14 @@ bool fit_circle(const Submap_boundary_2<K>& b, const std::vector<std::size_t>& c
   return std::isfinite(r) && r > 0;
 }
 
-template <class K>
-void describe_chain(const Submap_boundary_2<K>& b, Feature_2& f)
+template <class K, class Traits>
+void describe_chain(const Submap_boundary_2<K>& b, Feature_2& f, const Traits& traits)
 {
   f.turning_deg = 0;
   for(std::size_t v : f.chain) f.turning_deg += turning_deg(b, v);
   f.corners = std::max(1, static_cast<int>(std::lround(std::abs(f.turning_deg) / 90.0)));
   if(f.kind != Feature_kind::CHAMFER && f.kind != Feature_kind::RING) f.kind = f.turning_deg > 0 ? Feature_kind::ROUND : Feature_kind::FILLET;
-  if(f.chain.size() >= 3) fit_circle(b, f.chain, f.center, f.radius);
+  if(f.chain.size() >= 3) fit_circle(b, f.chain, f.center, f.radius, traits);
 }
 
 // A marked chain on a circle (as `sample_arcs()` makes them) may end at corners, where the
@@ -114,8 +114,8 @@ struct Arc_template
   double turning_tolerance_deg = 35;  ///< half and three quarters: the corpus's Fig. 10 knob spans 240 degrees
 
   /// Appends the arcs and rings of `b` to `out` (`SubmapFeatureTemplate_2`).
-  template <class K>
-  void detect(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out) const
+  template <class K, class Traits>
+  void detect(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out, const Traits& traits) const
   {
     const std::size_t first_found = out.size();
     for(std::size_t l = 0; l < b.number_of_loops(); ++l) {
@@ -127,19 +127,19 @@ struct Arc_template
       };
       std::vector<std::size_t> all;
       for(std::size_t k = 0; k < n; ++k) all.push_back(at(k));
-      if(sign(0) != 0 && on_one_circle(b, all)) { // a whole circle
+      if(sign(0) != 0 && on_one_circle(b, all, traits)) { // a whole circle
         Feature_2 f;
         f.loop = l;
         f.whole_loop = true;
         f.chain = all;
-        consider(b, f, out);
+        consider(b, f, out, traits);
         continue;
       }
       // Start where an arc cannot continue: after a corner, a change of turning, or a straight
       // edge between two arcs (where the circle through the last points breaks).
       std::size_t start = 0;
       while(start < n && sign(start) != 0 && sign(start) == sign(start + n - 1) &&
-            on_one_circle(b, {at(start + n - 3), at(start + n - 2), at(start + n - 1), at(start)}))
+            on_one_circle(b, {at(start + n - 3), at(start + n - 2), at(start + n - 1), at(start)}, traits))
         ++start;
       // Grow arcs greedily along runs of same-turning vertices: extend while every vertex
       // stays on the circle through the arc's first, middle and last vertex.
@@ -151,22 +151,22 @@ struct Arc_template
         f.chain.push_back(at(start + k++));
         while(k < n && sign(start + k) == s) {
           f.chain.push_back(at(start + k));
-          if(f.chain.size() > 3 && !on_one_circle(b, f.chain)) { f.chain.pop_back(); break; }
+          if(f.chain.size() > 3 && !on_one_circle(b, f.chain, traits)) { f.chain.pop_back(); break; }
           ++k;
         }
-        consider(b, f, out);
+        consider(b, f, out, traits);
       }
     }
     internal::pair_concentric_arcs(out, first_found, circle_tolerance);
   }
 
 private:
-  template <class K>
-  bool on_one_circle(const Submap_boundary_2<K>& b, const std::vector<std::size_t>& chain) const
+  template <class K, class Traits>
+  bool on_one_circle(const Submap_boundary_2<K>& b, const std::vector<std::size_t>& chain, const Traits& traits) const
   {
     std::array<double, 2> c;
     double r;
-    if(!internal::fit_circle(b, chain, c, r)) return false;
+    if(!internal::fit_circle(b, chain, c, r, traits)) return false;
     for(std::size_t v : chain) {
       const auto p = internal::xy(b, v);
       if(std::abs(std::hypot(p[0] - c[0], p[1] - c[1]) - r) > circle_tolerance * r) return false;
@@ -174,11 +174,11 @@ private:
     return true;
   }
 
-  template <class K>
-  void consider(const Submap_boundary_2<K>& b, Feature_2& f, std::vector<Feature_2>& out) const
+  template <class K, class Traits>
+  void consider(const Submap_boundary_2<K>& b, Feature_2& f, std::vector<Feature_2>& out, const Traits& traits) const
   {
-    if(f.chain.size() < 3 || !on_one_circle(b, f.chain)) return;
-    internal::describe_chain(b, f);
+    if(f.chain.size() < 3 || !on_one_circle(b, f.chain, traits)) return;
+    internal::describe_chain(b, f, traits);
     const double turning = std::abs(f.turning_deg);
     const long k = std::lround(turning / 90.0);
     if(k < 1 || std::abs(turning - 90.0 * k) > (k == 1 ? quarter_tolerance_deg : turning_tolerance_deg)) return;
@@ -199,11 +199,11 @@ struct Chamfer_template
   double max_relative_length = 0.5; ///< the chamfer's length over the shorter neighbouring edge's
 
   /// Appends the chamfers of `b` to `out` (`SubmapFeatureTemplate_2`).
-  template <class K>
-  void detect(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out) const
+  template <class K, class Traits>
+  void detect(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out, const Traits& traits) const
   {
     const auto length = [&](std::size_t v) {
-      return std::sqrt(CGAL::to_double(CGAL::squared_distance(b.vertices[v].point, b.vertices[b.next(v)].point)));
+      return std::sqrt(CGAL::to_double(traits.compute_squared_distance_2_object()(b.vertices[v].point, b.vertices[b.next(v)].point)));
     };
     for(std::size_t v = 0; v < b.vertices.size(); ++v) {
       const std::size_t w = b.next(v);
@@ -216,7 +216,7 @@ struct Chamfer_template
       f.source = "chamfer template";
       f.loop = b.loop_of(v);
       f.chain = {v, w};
-      internal::describe_chain(b, f);
+      internal::describe_chain(b, f, traits);
       out.push_back(f);
     }
   }
@@ -235,8 +235,8 @@ struct Smooth_run_template
   double min_turning_deg = 70; ///< as the arc template's quarter: a 60-degree bend is no feature
 
   /// Appends the smooth runs of `b` that no arc took to `out` (`SubmapFeatureTemplate_2`).
-  template <class K>
-  void detect(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out) const
+  template <class K, class Traits>
+  void detect(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out, const Traits& traits) const
   {
     const std::size_t first_found = out.size();
     std::vector<std::uint8_t> taken(b.vertices.size(), 0);
@@ -257,7 +257,7 @@ struct Smooth_run_template
         f.loop = l;
         f.whole_loop = true;
         for(std::size_t k = 0; k < n; ++k) f.chain.push_back(at(k));
-        consider(b, f, out);
+        consider(b, f, out, traits);
         continue;
       }
       for(std::size_t k = 0; k < n;) {
@@ -266,10 +266,10 @@ struct Smooth_run_template
         Feature_2 f;
         f.loop = l;
         while(k < n && sign(start + k) == s) f.chain.push_back(at(start + k++));
-        consider(b, f, out);
+        consider(b, f, out, traits);
       }
     }
-    pair_parallel_runs(b, out, first_found);
+    pair_parallel_runs(b, out, first_found, traits);
   }
 
 private:
@@ -277,11 +277,11 @@ private:
   // and lie side by side, each end near the other's opposite end and the middles near, as the
   // two sides of a bent stroke do (a C, the bowl of a J): the two sides of a ring, meshed as a
   // strip with no template corners (the paper's Fig. 7 for curves that are no circles).
-  template <class K>
-  void pair_parallel_runs(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out, std::size_t first) const
+  template <class K, class Traits>
+  void pair_parallel_runs(const Submap_boundary_2<K>& b, std::vector<Feature_2>& out, std::size_t first, const Traits& traits) const
   {
     const auto distance = [&](std::size_t u, std::size_t v) {
-      return std::sqrt(CGAL::to_double(CGAL::squared_distance(b.vertices[u].point, b.vertices[v].point)));
+      return std::sqrt(CGAL::to_double(traits.compute_squared_distance_2_object()(b.vertices[u].point, b.vertices[v].point)));
     };
     const auto length = [&](const Feature_2& f) {
       double total = 0;
@@ -307,11 +307,11 @@ public:
   double ring_turning_tolerance_deg = 30;
 
 private:
-  template <class K>
-  void consider(const Submap_boundary_2<K>& b, Feature_2& f, std::vector<Feature_2>& out) const
+  template <class K, class Traits>
+  void consider(const Submap_boundary_2<K>& b, Feature_2& f, std::vector<Feature_2>& out, const Traits& traits) const
   {
     if(f.chain.size() < 3) return;
-    internal::describe_chain(b, f);
+    internal::describe_chain(b, f, traits);
     if(std::abs(f.turning_deg) < min_turning_deg || (f.whole_loop && f.corners != 4)) return;
     f.radius = 0; // no circle
     f.placed_by_turning = true;
@@ -434,10 +434,11 @@ auto feature_templates(const NamedParameters& np)
   return typed_parameter<Built_in_templates>(np, internal_np::feature_templates);
 }
 
-template <class K, class... Templates>
+template <class K, class Traits, class... Templates>
 std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Options& parameters, std::vector<std::string>& warnings,
-                                      const std::tuple<Templates...>& templates)
+                                      const std::tuple<Templates...>& templates, const Traits& traits)
 {
+  CGAL_precondition(b.has_consistent_loops());
   std::vector<Feature_2> found;
   for(const auto& mark : parameters.marked_features) {
     const auto find = [&](std::size_t index) {
@@ -457,12 +458,12 @@ std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Options& pa
       f.chain.push_back(v);
       if(b.next(v) == (f.whole_loop ? first : b.next(last))) break;
     }
-    internal::describe_chain(b, f);
+    internal::describe_chain(b, f, traits);
     internal::use_sweep_of_marked_arc(b, f);
     found.push_back(f);
   }
   internal::pair_concentric_arcs(found, 0, Arc_template().circle_tolerance); // marked rings too
-  if(parameters.use_feature_templates) std::apply([&](const auto&... t) { (t.detect(b, found), ...); }, templates);
+  if(parameters.use_feature_templates) std::apply([&](const auto&... t) { (t.detect(b, found, traits), ...); }, templates);
   std::vector<Feature_2> applied;
   // Which kind of feature took a vertex (1: a template's, 2: a mark's), and whether as one of
   // its inner vertices.
@@ -499,13 +500,13 @@ std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, const Options& pa
 /// earlier one, and applies each. Returns the applied features; `warnings` says which were
 /// dropped and why.
 ///
-/// \submap_named_parameters{marked_features use_feature_templates feature_templates}
+/// \submap_named_parameters{marked_features use_feature_templates feature_templates geom_traits}
 /// \throws Invalid_input if a mark names a vertex that does not exist.
 template <class K, class NamedParameters = parameters::Default_named_parameters>
 std::vector<Feature_2> match_features(Submap_boundary_2<K>& b, std::vector<std::string>& warnings,
                                       const NamedParameters& np = parameters::default_values())
 {
-  return internal::match_features(b, internal::options(np), warnings, internal::feature_templates(np));
+  return internal::match_features(b, internal::options(np), warnings, internal::feature_templates(np), internal::geom_traits<K>(np));
 }
 
 } // namespace Submap_2

@@ -6,6 +6,8 @@
 #include <CGAL/Submap_2/Quad_mesh_2.h>
 #include <CGAL/Submap_2/internal/quad_geometry.h>
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <array>
 #include <vector>
@@ -32,6 +34,7 @@ struct Quality_report
 template <class K>
 Quality_report measure_quality(const Quad_mesh_2<K>& mesh)
 {
+  CGAL_precondition(mesh.has_consistent_arrays());
   Quality_report r;
   r.scaled_jacobian.resize(mesh.number_of_quads());
   double sum = 0;

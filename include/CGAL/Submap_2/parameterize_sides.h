@@ -5,10 +5,11 @@
 
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
+#include <CGAL/Submap_2/Submap_traits_2.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 
+#include <CGAL/assertions.h>
 #include <CGAL/number_utils.h>
-#include <CGAL/squared_distance_2.h>
 
 #include <cmath>
 
@@ -23,10 +24,14 @@ namespace Submap_2 {
 /// counter-clockwise, +k toward the hole). Edges joined by SIDE vertices share a logical side; sides are numbered over all
 /// loops. Returns the number of sides.
 ///
+/// \submap_named_parameters{geom_traits}
+/// \pre `boundary` passed `assign_corners()`.
 /// \throws Not_submappable if a loop's types do not make its directions close (sum not 0 mod 4).
-template <class K>
-std::size_t parameterize_sides(Submap_boundary_2<K>& boundary)
+template <class K, class NamedParameters = parameters::Default_named_parameters>
+std::size_t parameterize_sides(Submap_boundary_2<K>& boundary, const NamedParameters& np = parameters::default_values())
 {
+  CGAL_precondition(boundary.has_consistent_loops());
+  const auto traits = internal::geom_traits<K>(np);
   std::size_t sides = 0;
   // O-grid: the centre of the polar frame.
   const std::array<double, 2> center = boundary.embedding == Map_embedding::O_GRID
@@ -48,7 +53,7 @@ std::size_t parameterize_sides(Submap_boundary_2<K>& boundary)
     const bool polar = boundary.embedding == Map_embedding::O_GRID; // every loop: other holes sit in the cylinder
     double best = -1e300, tolerance = 0;
     for(std::size_t e = first; e < end; ++e)
-      tolerance += internal::relative_tie * std::sqrt(CGAL::to_double(CGAL::squared_distance(
+      tolerance += internal::relative_tie * std::sqrt(CGAL::to_double(traits.compute_squared_distance_2_object()(
                      boundary.vertices[e].point, boundary.vertices[boundary.next(e)].point)));
     int rotation = 0;
     for(int r = 0; r < 4; ++r) {

@@ -6,10 +6,10 @@
 
 #include <CGAL/Submap_2/Feature_2.h>
 #include <CGAL/Submap_2/Submap_boundary_2.h>
+#include <CGAL/Submap_2/Submap_traits_2.h>
 
-#include <CGAL/Kernel/global_functions_2.h>
+#include <CGAL/assertions.h>
 #include <CGAL/number_utils.h>
-#include <CGAL/squared_distance_2.h>
 
 #include <cmath>
 #include <vector>
@@ -60,9 +60,14 @@ void rebuild_boundary(Submap_boundary_2<K>& b, std::vector<Feature_2>& features,
 /// type sum or close its sides without a degenerate quad (a triangular hole needs a fourth
 /// CORNER) gets one this way, at a cost in the corner objective, so it is used only where it wins.
 /// Features' vertex indices are renumbered.
-template <class K>
-void place_virtual_vertices(Submap_boundary_2<K>& b, std::vector<Feature_2>& features, double size)
+///
+/// \submap_named_parameters{geom_traits}
+template <class K, class NamedParameters = parameters::Default_named_parameters>
+void place_virtual_vertices(Submap_boundary_2<K>& b, std::vector<Feature_2>& features, double size,
+                            const NamedParameters& np = parameters::default_values())
 {
+  CGAL_precondition(size > 0 && b.has_consistent_loops());
+  const auto traits = internal::geom_traits<K>(np);
   std::vector<std::uint8_t> along_feature(b.vertices.size(), 0); // the edge from v runs along a feature
   for(const auto& f : features)
     for(std::size_t j = 0; j + (f.whole_loop ? 0 : 1) < f.chain.size(); ++j) along_feature[f.chain[j]] = 1;
@@ -71,9 +76,9 @@ void place_virtual_vertices(Submap_boundary_2<K>& b, std::vector<Feature_2>& fea
     [&](std::size_t v, Boundary_vertex_2<K>& x) {
       const auto& p = b.vertices[v].point;
       const auto& q = b.vertices[b.next(v)].point;
-      if(along_feature[v] || !(std::sqrt(CGAL::to_double(CGAL::squared_distance(p, q))) >= 2 * size)) return false;
+      if(along_feature[v] || !(std::sqrt(CGAL::to_double(traits.compute_squared_distance_2_object()(p, q))) >= 2 * size)) return false;
       x = Boundary_vertex_2<K>();
-      x.point = CGAL::midpoint(p, q);
+      x.point = traits.construct_midpoint_2_object()(p, q);
       x.loop = b.vertices[v].loop;
       x.input_index = b.vertices[v].input_index;
       x.is_virtual = true;

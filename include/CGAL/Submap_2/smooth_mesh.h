@@ -8,6 +8,8 @@
 #include <CGAL/Submap_2/internal/deadline.h>
 #include <CGAL/Submap_2/internal/grid_stencil.h>
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -51,6 +53,7 @@ inline int max_smoothing_sweeps(std::size_t nodes)
 template <class K, class NamedParameters = parameters::Default_named_parameters>
 Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const NamedParameters& np = parameters::default_values())
 {
+  CGAL_precondition(mesh.has_consistent_arrays());
   const internal::Options& parameters = internal::options(np);
   Smoothing_report report;
   internal::Grid_stencil<K> g(mesh);

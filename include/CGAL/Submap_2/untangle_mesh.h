@@ -7,6 +7,8 @@
 #include <CGAL/Submap_2/internal/deadline.h>
 #include <CGAL/Submap_2/internal/grid_stencil.h>
 
+#include <CGAL/assertions.h>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 
@@ -285,6 +287,7 @@ std::vector<std::uint8_t> nodes_near_inverted(const Grid_stencil<K>& g, std::siz
 template <class K>
 Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh)
 {
+  CGAL_precondition(mesh.has_consistent_arrays());
   Untangling_report report;
   for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
     std::array<double, 4> x, y;

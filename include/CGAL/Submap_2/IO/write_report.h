@@ -120,9 +120,9 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r,
   }
   out << (r.features.empty() ? "" : "\n  ") << "],\n  \"type_sum\": " << type_sum << ",\n  \"max_angle_deviation_deg\": " << json_number(r.corners.max_deviation_deg)
       << ",\n  \"sum_angle_deviation_deg\": " << json_number(r.corners.sum_deviation_deg)
-      << ",\n  \"corner_solver\": {\"status\": " << json_string(r.corners.status) << ", \"seconds\": " << json_number(r.corners.seconds)
+      << ",\n  \"corner_solver\": {\"status\": " << json_string(status_text(r.corners)) << ", \"seconds\": " << json_number(r.corners.seconds)
       << ", \"solver_calls\": " << r.corners.solver_calls << "},\n  \"sides\": " << r.number_of_sides << ",\n  \"intervals\": {\n    \"status\": "
-      << json_string(r.intervals.status) << ", \"seconds\": " << json_number(r.intervals.seconds) << ", \"solver_calls\": "
+      << json_string(status_text(r.intervals)) << ", \"seconds\": " << json_number(r.intervals.seconds) << ", \"solver_calls\": "
       << r.intervals.solver_calls << ", \"rounds\": " << r.intervals.rounds << ", \"embedding_constraints\": "
       << r.intervals.embedding_constraints << ",\n    \"max_relative_deviation\": " << json_number(r.intervals.max_relative_deviation)
       << ", \"total\": " << r.intervals.total_intervals << ",\n    \"edges\": [\n";
