@@ -15,8 +15,10 @@ S2::Corner_assignment_report corners(Boundary& b, S2::Corner_classifier c = S2::
   return S2::assign_corners<MIP>(b, SP::classifier(c));
 }
 
-// Exhaustive optimum: (min beta, then min sum of deviations) over all admissible assignments.
-std::pair<double, double> brute_force(const Boundary& b, bool restricted)
+// Exhaustive optimum: (min beta, then min sum of deviations) over all admissible assignments
+// for which `allowed` holds.
+template <class Allowed>
+std::pair<double, double> brute_force(const Boundary& b, bool restricted, Allowed allowed)
 {
   const std::size_t n = b.vertices.size();
   std::vector<int> lo(n), hi(n), a(n);
@@ -35,7 +37,7 @@ std::pair<double, double> brute_force(const Boundary& b, bool restricted)
       beta = std::max(beta, d);
       total += d;
     }
-    if(sum == b.required_type_sum() && (beta < best.first - 1e-9 || (beta < best.first + 1e-9 && total < best.second)))
+    if(sum == b.required_type_sum() && allowed(a) && (beta < best.first - 1e-9 || (beta < best.first + 1e-9 && total < best.second)))
       best = {beta, total};
     std::size_t i = 0;
     while(i < n && a[i] == hi[i]) { a[i] = lo[i]; ++i; }
@@ -43,6 +45,11 @@ std::pair<double, double> brute_force(const Boundary& b, bool restricted)
     ++a[i];
   }
   return best;
+}
+
+std::pair<double, double> brute_force(const Boundary& b, bool restricted)
+{
+  return brute_force(b, restricted, [](const std::vector<int>&) { return true; });
 }
 
 // A random star-shaped polygon: sorted random directions, random radii.
@@ -90,6 +97,42 @@ TEST(AssignCorners, OptimalAgainstBruteForceOnRandomPolygons)
   }
   EXPECT_GT(checked, 400);
   EXPECT_GT(infeasible, 0); // the restricted program fails on some of them
+}
+
+TEST(AssignCorners, BlamedVerticesExcludeEveryAssignmentThatAgreesOnThem)
+{
+  // An assignment that did not mesh, with the vertices its failure is put down to: the next
+  // is the best of those that change a type there, by brute force.
+  std::mt19937 rng(777);
+  int checked = 0;
+  for(int trial = 0; trial < 200; ++trial) {
+    const Polygon p = random_polygon(rng, 5 + trial % 5);
+    if(!p.is_simple()) continue;
+    Boundary b = classified(Polygon_with_holes(p));
+    if(brute_force(b, false).first > 1e299) continue;
+    Boundary first = b;
+    corners(first);
+    S2::Corner_assignment failed = S2::corner_assignment_of(first);
+    failed.blamed.assign(b.vertices.size(), 0);
+    for(std::size_t i = 0; i < b.vertices.size(); i += 2) failed.blamed[i] = 1;
+    const auto changes_a_blamed_type = [&](const std::vector<int>& a) {
+      for(std::size_t i = 0; i < a.size(); ++i)
+        if(failed.blamed[i] && a[i] != failed.types[i]) return true;
+      return false;
+    };
+    const auto expected = brute_force(b, false, changes_a_blamed_type);
+    const auto assign = [&] { return S2::internal::assign_corners<MIP>(b, S2::internal::Options(), {failed}, S2::Submap_traits_2<K>()); };
+    if(expected.first > 1e299) {
+      EXPECT_THROW(assign(), S2::Not_submappable) << "trial " << trial;
+      continue;
+    }
+    const auto report = assign();
+    EXPECT_TRUE(changes_a_blamed_type(types(b))) << "trial " << trial;
+    EXPECT_NEAR(report.max_deviation_deg, expected.first, 1e-6) << "trial " << trial;
+    EXPECT_NEAR(report.sum_deviation_deg, expected.second, 1e-6) << "trial " << trial;
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
 }
 
 TEST(AssignCorners, RectilinearLettersKeepTheirAngleTypes)

@@ -145,6 +145,36 @@ TEST(FillInterior, CornerAssignmentThatDoesNotMeshGivesWayToTheNextBest)
   EXPECT_THROW(S2::submap_2(star, SP::element_size(0.5).corner_attempts(0)), S2::Invalid_input);
 }
 
+TEST(FillInterior, AFoldIsPutDownToTheVerticesAroundIt)
+{
+  // The letter L at size 0.5 (logical 0..12 by 0..16), as if the quad at its foot's tip, next
+  // to (6, 0) and (6, 2), stayed inverted: the later assignments must change a type there (four
+  // cells round the quad), not at the top of the stem.
+  auto r = S2::submap_2(read_corpus("letter_L"), SP::element_size(0.5));
+  std::size_t tip = r.mesh.number_of_quads(); // the cell [11, 12] x [0, 1]
+  for(std::size_t q = 0; q < r.mesh.number_of_quads(); ++q)
+    if(r.mesh.logical[r.mesh.quads[q][0]] == std::array<int, 2>{{11, 0}}) tip = q;
+  ASSERT_LT(tip, r.mesh.number_of_quads());
+  r.quality.scaled_jacobian[tip] = -0.5;
+  std::vector<long> kept(r.boundary.vertices.size());
+  for(std::size_t v = 0; v < kept.size(); ++v) kept[v] = long(v);
+  const auto blamed = S2::internal::blamed_for_folds(r, kept);
+  ASSERT_EQ(blamed.size(), r.boundary.vertices.size());
+  const auto at = [&](double x, double y) {
+    for(std::size_t v = 0; v < r.boundary.vertices.size(); ++v)
+      if(r.boundary.vertices[v].point == Point(x, y)) return blamed[v];
+    ADD_FAILURE() << "no vertex at " << x << " " << y;
+    return std::uint8_t(0);
+  };
+  EXPECT_EQ(at(6, 0), 1);
+  EXPECT_EQ(at(6, 2), 1);
+  EXPECT_EQ(at(0, 8), 0);
+  EXPECT_EQ(at(2, 8), 0);
+  // No inverted quad: nothing to put it down to, every vertex counts.
+  r.quality.scaled_jacobian[tip] = 1;
+  EXPECT_TRUE(S2::internal::blamed_for_folds(r, kept).empty());
+}
+
 TEST(FillInterior, OverlappingLogicalPolygonIsRefused)
 {
   // A figure-eight walk in the lattice: no quad mesh has it as boundary.

@@ -39,6 +39,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <climits>
 #include <iterator>
@@ -244,6 +245,43 @@ double worst_quad_along(const Submap_result_2<K>& r, const Feature_mark& arc)
   return worst;
 }
 
+// The vertices that a fill which stays folded is put down to, by index before the unused
+// virtual vertices went (`kept`: the index after, or -1): those inside the logical box of the
+// inverted quads grown by its own size and at least four cells each way, and the candidates
+// removed beside them. The runners-up that only move a corner elsewhere fold alike; a cut that
+// names these vertices skips them. Empty (every vertex) for an O-grid, whose i wraps, and where
+// the box holds no corner.
+template <class K>
+std::vector<std::uint8_t> blamed_for_folds(const Submap_result_2<K>& r, const std::vector<long>& kept)
+{
+  if(r.boundary.period > 0) return {};
+  std::array<long, 2> lo{{LONG_MAX, LONG_MAX}}, hi{{LONG_MIN, LONG_MIN}};
+  for(std::size_t q = 0; q < r.mesh.number_of_quads(); ++q) {
+    if(r.quality.scaled_jacobian[q] > 0) continue;
+    for(std::uint32_t node : r.mesh.quads[q])
+      for(int a = 0; a < 2; ++a) { lo[a] = std::min<long>(lo[a], r.mesh.logical[node][a]); hi[a] = std::max<long>(hi[a], r.mesh.logical[node][a]); }
+  }
+  if(lo[0] > hi[0]) return {};
+  for(int a = 0; a < 2; ++a) {
+    const long grow = std::max(4L, hi[a] - lo[a]);
+    lo[a] -= grow;
+    hi[a] += grow;
+  }
+  std::vector<std::uint8_t> blamed(kept.size(), 0);
+  bool corner = false;
+  for(std::size_t old = 0; old < kept.size(); ++old) {
+    if(kept[old] < 0) continue;
+    const auto& at = r.boundary.edges[std::size_t(kept[old])].logical_source;
+    if(at[0] < lo[0] || at[0] > hi[0] || at[1] < lo[1] || at[1] > hi[1]) continue;
+    blamed[old] = 1;
+    corner |= r.boundary.vertices[std::size_t(kept[old])].type != 0;
+  }
+  for(std::size_t old = 1; old < kept.size(); ++old) // a candidate sits after its edge's source
+    if(kept[old] < 0 && blamed[old - 1]) blamed[old] = 1;
+  if(!corner) return {};
+  return blamed;
+}
+
 inline const char* ordinal_suffix(int n) { return n % 100 / 10 == 1 ? "th" : n % 10 == 1 ? "st" : n % 10 == 2 ? "nd" : n % 10 == 3 ? "rd" : "th"; }
 
 // Stages 3 to 7, from the classified boundary and its features in `r`. Throws Not_submappable
@@ -257,7 +295,7 @@ void submap_from_corners(Submap_result_2<K>& r, const Options& parameters, const
   Stage_timer time(r.seconds);
   r.corners = time("assign_corners", [&] { return assign_corners<MIPTraits>(r.boundary, parameters, excluded, traits); });
   assigned = corner_assignment_of(r.boundary);
-  remove_unused_virtual_vertices(r.boundary, r.features);
+  const std::vector<long> kept = remove_unused_virtual_vertices(r.boundary, r.features);
   for(auto& f : r.features) // round loops run around the O-grid, with no corners
     if(f.whole_loop && r.boundary.is_periodic_loop(f.loop)) f.virtual_vertices.clear();
   r.number_of_sides = time("parameterize_sides", [&] { return parameterize_sides(r.boundary, Submap_2::parameters::geom_traits(traits)); });
@@ -277,10 +315,21 @@ void submap_from_corners(Submap_result_2<K>& r, const Options& parameters, const
   r.quality = time("measure_quality", [&] { return measure_quality(r.mesh); });
   r.check = time("check", [&] { return check_mesh(r.mesh, r.boundary); });
   if(!r.check.valid() && r.untangling.stopped_by_time_limit) throw time_limit_error("the untangling of a folded fill");
-  if(!r.check.valid())
+  if(!r.check.valid()) {
+    assigned.blamed = blamed_for_folds(r, kept);
     throw Not_submappable("the structured mesh failed the self-check (" + r.check.failures() +
                           "); the corner and interval assignment admit no valid mesh with this fill");
+  }
 }
+
+// The retries of the corner assignment: the first `exactly_cut_attempts` assignments that do
+// not mesh are excluded alone. Past them a fill that stays folded excludes every assignment
+// that agrees with it near the fold (`blamed_for_folds()`), and those later attempts are made
+// only while the run has taken less than `late_attempts_within_seconds`, whatever
+// `corner_attempts` allows: a face whose first six already took that long is refused as soon as
+// it was before, and a later attempt adds at most its own time to that.
+constexpr int exactly_cut_attempts = 6;
+constexpr double late_attempts_within_seconds = 10;
 
 // Stages 1 and 2 on the validated boundary in `r`: classification, features, virtual vertices.
 // `np` is the caller's pack, for the names whose types the caller chooses (the traits, the
@@ -328,14 +377,20 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Option
     } catch(const Not_submappable& e) {
       if(failed.empty()) first_error = e.what();
       const bool corners_failed = assigned.types.empty(); // nothing was assigned to exclude
-      if(corners_failed || attempt >= parameters.corner_attempts) {
+      const bool spent = attempt >= exactly_cut_attempts && seconds_elapsed() > late_attempts_within_seconds;
+      if(corners_failed || attempt >= parameters.corner_attempts || spent) {
         if(attempt == 1) throw;
         const int others = corners_failed ? attempt - 2 : attempt - 1; // tried after the best
         throw Not_submappable(first_error + " (" +
                               (others > 0 ? "the next " + std::to_string(others) + " best corner assignments did not mesh either" : "") +
+                              (spent && !corners_failed && attempt > exactly_cut_attempts
+                                 ? " within the " + shortest_text(late_attempts_within_seconds) + " s in which attempts past the " +
+                                     std::to_string(exactly_cut_attempts) + "th are made"
+                                 : "") +
                               (others > 0 && corners_failed ? ", and " : "") +
                               (corners_failed ? "no other corner assignment is admissible" : "") + ")");
       }
+      if(attempt < exactly_cut_attempts) assigned.blamed.clear();
       failed.push_back(assigned);
       if(out_of_time())
         throw Time_limit_reached(first_error + " (the time limit was reached before the next best corner assignment)");

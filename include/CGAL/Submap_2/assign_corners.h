@@ -13,7 +13,9 @@
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <queue>
@@ -87,10 +89,13 @@ struct Corner_assignment
   Map_embedding embedding = Map_embedding::LOGICAL_HOLES; ///< how the loops sit in the map
   std::size_t o_grid_hole = 0;                            ///< for an O-grid, the loop it runs around
   std::vector<int> types;                                 ///< alpha of every vertex
-  /// The same embedding and types.
+  /// For an assignment that did not mesh: the vertices its failure is put down to, so that
+  /// every assignment that agrees with it there is excluded too; empty: all of them.
+  std::vector<std::uint8_t> blamed;
+  /// The same embedding, types and blame.
   bool operator==(const Corner_assignment& o) const
   {
-    return embedding == o.embedding && o_grid_hole == o.o_grid_hole && types == o.types;
+    return embedding == o.embedding && o_grid_hole == o.o_grid_hole && types == o.types && blamed == o.blamed;
   }
 };
 
@@ -162,6 +167,22 @@ inline double smallest_feasible_beta(const std::vector<double>& theta, const std
   return least_feasible(candidates, feasible); // the largest candidate admits every type
 }
 
+// In an excluded assignment, a vertex whose type does not matter to the exclusion.
+constexpr int any_type = INT_MIN;
+
+// Whether `type` is one of the assignments `cut` excludes: it agrees on every vertex the cut names.
+inline bool excluded_by(const std::vector<int>& cut, const std::vector<int>& type)
+{
+  for(std::size_t i = 0; i < cut.size(); ++i)
+    if(cut[i] != any_type && cut[i] != type[i]) return false;
+  return true;
+}
+
+inline bool excluded_by_any(const std::vector<std::vector<int>>& cuts, const std::vector<int>& type)
+{
+  return std::any_of(cuts.begin(), cuts.end(), [&](const std::vector<int>& c) { return excluded_by(c, type); });
+}
+
 // The choice program without cuts separates by loop, each loop a separable convex program
 // with one sum (a resource allocation problem: the deviation is convex in the type): every
 // vertex starts at its least deviation within beta, then the cheapest unit moves toward the
@@ -209,7 +230,8 @@ bool allocate_types(Submap_boundary_2<K>& boundary, const std::vector<double>& t
 // The MIP over one binary per vertex and admissible type (Eq. 27's d_i), one type per vertex
 // and Eq. 9's sum: among the assignments of largest deviation beta, the one with the least sum
 // of deviations; `allocate_types()` where no assignment is excluded. Assignments in
-// `excluded` are cut off (no-good cuts: at least one vertex differs), which couples the loops.
+// `excluded` are cut off (no-good cuts: at least one vertex they name differs), which couples
+// the loops.
 // Returns false if no assignment is left at this beta.
 template <class MIPTraits, class K>
 bool solve_choice_program(Submap_boundary_2<K>& boundary, const std::vector<double>& theta, const std::vector<int>& lo,
@@ -241,10 +263,14 @@ bool solve_choice_program(Submap_boundary_2<K>& boundary, const std::vector<doub
   }
   for(const auto& types : excluded) {
     std::vector<Variable*> chosen;
-    for(std::size_t i = 0; i < n; ++i)
+    std::size_t named = 0;
+    for(std::size_t i = 0; i < n; ++i) {
+      if(types[i] == any_type) continue;
+      ++named;
       for(const auto& [a, y] : choice[i]) if(a == types[i]) chosen.push_back(y);
-    if(chosen.size() < n) continue; // not admissible at this beta anyway
-    auto* cut = program.create_constraint(-Variable::infinity(), double(n) - 1);
+    }
+    if(chosen.size() < named) continue; // not admissible at this beta anyway
+    auto* cut = program.create_constraint(-Variable::infinity(), double(named) - 1);
     for(Variable* y : chosen) cut->add_coefficient(y, 1.0);
   }
   std::string message;
@@ -530,7 +556,7 @@ bool solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
       for(std::size_t i = 0; i < n; ++i) type[i] = boundary.vertices[i].type;
       const std::vector<int> solved = type;
       if(close_loops(boundary, theta, lo, hi, beta, type) &&
-         std::find(excluded.begin(), excluded.end(), type) == excluded.end()) {
+         !excluded_by_any(excluded, type)) {
         reclosed = type != solved;
         break;
       }
@@ -551,7 +577,7 @@ bool solve_corner_program(Submap_boundary_2<K>& boundary, const std::vector<int>
   break_ties(boundary, range, boundary.required_type_sum(), traits);
   std::vector<int> broken(n);
   for(std::size_t i = 0; i < n; ++i) broken[i] = boundary.vertices[i].type;
-  if(std::find(excluded.begin(), excluded.end(), broken) != excluded.end() || // keep the solver's
+  if(excluded_by_any(excluded, broken) || // keep the solver's
      !closable(loop_directions(boundary, 0, broken), boundary.is_periodic_loop(0))) {
     for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = type[i];
     return true;
@@ -578,8 +604,12 @@ bool assign_corners_in(Submap_boundary_2<K>& boundary, const Options& parameters
                        double beta_limit = std::numeric_limits<double>::infinity())
 {
   std::vector<std::vector<int>> cut;
-  for(const auto& a : excluded)
-    if(a.embedding == boundary.embedding && a.o_grid_hole == boundary.o_grid_hole) cut.push_back(a.types);
+  for(const auto& a : excluded) {
+    if(a.embedding != boundary.embedding || a.o_grid_hole != boundary.o_grid_hole) continue;
+    cut.push_back(a.types);
+    for(std::size_t i = 0; i < a.blamed.size(); ++i)
+      if(!a.blamed[i]) cut.back()[i] = any_type;
+  }
   report = Corner_assignment_report();
   report.embedding = embedding_label(boundary);
   report.classifier = internal::classifier_name(parameters.classifier);
@@ -630,7 +660,7 @@ bool assign_corners_in(Submap_boundary_2<K>& boundary, const Options& parameters
   }
 
   if(parameters.classifier == Corner_classifier::ANGLE) {
-    if(std::find(cut.begin(), cut.end(), lo) != cut.end())
+    if(excluded_by_any(cut, lo))
       throw Not_submappable("corner assignment (angle): the angle-based types are the only assignment, and they did not mesh");
     for(std::size_t i = 0; i < n; ++i) boundary.vertices[i].type = lo[i];
     report.status = Corner_status::ANGLE_BASED_TYPES;

@@ -19,9 +19,10 @@ namespace Submap_2 {
 namespace internal {
 
 // The boundary with the vertices for which `keep(old index)` holds, and `extra(old index)`
-// (a vertex, or nothing) after each; features' vertex indices follow.
+// (a vertex, or nothing) after each; features' vertex indices follow. Returns the new index of
+// every old vertex, -1 for those dropped.
 template <class K, class Keep, class Extra>
-void rebuild_boundary(Submap_boundary_2<K>& b, std::vector<Feature_2>& features, Keep keep, Extra extra)
+std::vector<long> rebuild_boundary(Submap_boundary_2<K>& b, std::vector<Feature_2>& features, Keep keep, Extra extra)
 {
   Submap_boundary_2<K> out = b;
   out.vertices.clear();
@@ -48,6 +49,7 @@ void rebuild_boundary(Submap_boundary_2<K>& b, std::vector<Feature_2>& features,
     f.virtual_vertices = corners;
   }
   b = std::move(out);
+  return moved;
 }
 
 } // namespace internal
@@ -92,11 +94,12 @@ void place_virtual_vertices(Submap_boundary_2<K>& b, std::vector<Feature_2>& fea
 
 /// \ingroup PkgSubmap2Stages
 /// Removes the virtual vertices of `place_virtual_vertices()` that the corner assignment left
-/// SIDE; features' vertex indices are renumbered. Call it after `assign_corners()`.
+/// SIDE; features' vertex indices are renumbered. Call it after `assign_corners()`. Returns the
+/// new index of every vertex before, -1 for those removed.
 template <class K>
-void remove_unused_virtual_vertices(Submap_boundary_2<K>& b, std::vector<Feature_2>& features)
+std::vector<long> remove_unused_virtual_vertices(Submap_boundary_2<K>& b, std::vector<Feature_2>& features)
 {
-  internal::rebuild_boundary(
+  return internal::rebuild_boundary(
     b, features, [&](std::size_t v) { return !(b.vertices[v].is_virtual && b.vertices[v].type == 0 && b.vertices[v].feature < 0); },
     [](std::size_t, Boundary_vertex_2<K>&) { return false; });
 }

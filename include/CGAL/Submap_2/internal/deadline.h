@@ -19,6 +19,7 @@ namespace internal {
 // `Deadline_scope`), so that stages called alone, and their signatures, know nothing of it.
 struct Deadline
 {
+  std::chrono::steady_clock::time_point start; // of the outermost run
   std::chrono::steady_clock::time_point end;
   double limit = std::numeric_limits<double>::infinity(); // seconds, as the user gave it
 
@@ -35,6 +36,7 @@ public:
   explicit Deadline_scope(double seconds) : m_previous(Deadline::current())
   {
     m_deadline.limit = seconds;
+    m_deadline.start = m_previous ? m_previous->start : std::chrono::steady_clock::now();
     // Far enough never to come, without overflowing the clock.
     const double capped = std::min(seconds, 1e9);
     m_deadline.end = std::chrono::steady_clock::now() +
@@ -61,6 +63,13 @@ inline double seconds_left()
 }
 
 inline bool out_of_time() { return seconds_left() <= 0; }
+
+// Seconds since the run began (0 outside one).
+inline double seconds_elapsed()
+{
+  const Deadline* d = Deadline::current();
+  return d ? std::chrono::duration<double>(std::chrono::steady_clock::now() - d->start).count() : 0.0;
+}
 
 inline Time_limit_reached time_limit_error(const std::string& stage)
 {
