@@ -322,15 +322,6 @@ void submap_from_corners(Submap_result_2<K>& r, const Options& parameters, const
   }
 }
 
-// The retries of the corner assignment: the first `exactly_cut_attempts` assignments that do
-// not mesh are excluded alone. Past them a fill that stays folded excludes every assignment
-// that agrees with it near the fold (`blamed_for_folds()`), and those later attempts are made
-// only while the run has taken less than `late_attempts_within_seconds`, whatever
-// `corner_attempts` allows: a face whose first six already took that long is refused as soon as
-// it was before, and a later attempt adds at most its own time to that.
-constexpr int exactly_cut_attempts = 6;
-constexpr double late_attempts_within_seconds = 10;
-
 // Stages 1 and 2 on the validated boundary in `r`: classification, features, virtual vertices.
 // `np` is the caller's pack, for the names whose types the caller chooses (the traits, the
 // templates); `parameters` the options resolved from it.
@@ -343,6 +334,15 @@ void classify_and_match(Submap_result_2<K>& r, const Options& parameters, const 
   r.features = time("match_features", [&] { return match_features(r.boundary, parameters, r.warnings, feature_templates(np), traits); });
   place_virtual_vertices(r.boundary, r.features, parameters.element_size, Submap_2::parameters::geom_traits(traits));
 }
+
+// The retries of the corner assignment: the first `exactly_cut_attempts` assignments that do
+// not mesh are excluded alone. Past them a fill that stays folded excludes every assignment
+// that agrees with it near the fold (`blamed_for_folds()`), and those later attempts are made
+// only while the run has taken less than `late_attempts_within_seconds`, whatever
+// `corner_attempts` allows: a face whose first six already took that long is refused as soon as
+// it was before, and a later attempt adds at most its own time to that.
+constexpr int exactly_cut_attempts = 6;
+constexpr double late_attempts_within_seconds = 10;
 
 // Stages 3 to 7 from the classified boundary in `r`, with the retries of the corner assignment.
 template <class MIPTraits, class K, class Traits>
