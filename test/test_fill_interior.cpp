@@ -81,6 +81,7 @@ TEST(FillInterior, SmoothingNeverInvertsAndUntanglingRepairsFolds)
     ASSERT_GT(folded.inverted, 0u) << name;
     const auto u = S2::untangle_mesh(r.mesh);
     EXPECT_EQ(u.inverted_before, folded.inverted);
+    EXPECT_FALSE(u.pinned_by_boundary) << name; // only interior nodes moved
     EXPECT_EQ(u.inverted_after, 0u) << name;
     const double before = S2::measure_quality(r.mesh).min;
     S2::smooth_mesh(r.mesh, SP::element_size(0.4));
@@ -108,6 +109,8 @@ TEST(FillInterior, UntanglingEndsWhereNoInteriorNodeCanHelp)
   const auto u = S2::untangle_mesh(r.mesh);
   EXPECT_EQ(u.inverted_before, 1u);
   EXPECT_EQ(u.inverted_after, 1u);
+  EXPECT_TRUE(u.pinned_by_boundary); // its corner at (8, 0) has three boundary nodes
+  EXPECT_EQ(u.newton_steps, 0);
   EXPECT_EQ(r.mesh.points, before);
 }
 

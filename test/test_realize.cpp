@@ -178,6 +178,50 @@ TEST(Realize, ARealCornerAtAnArcsEndKeepsItsClassification)
   EXPECT_EQ(ends, 4);
 }
 
+TEST(Realize, RefinedCountsAreTheSameLogicalPolygonTwiceAsFine)
+{
+  // A map, a map with a logical hole and an O-grid (whose period doubles too): twice the
+  // counts fill to four times the quads, and the mesh is as valid as at the program's counts.
+  bool o_grid = false;
+  for(const char* name : {"letter_E", "plate_square_hole", "ring_100"}) {
+    const auto r = S2::submap_2(read_corpus(name), SP::element_size(0.5));
+    auto b = r.boundary;
+    auto report = r.intervals;
+    S2::refine_intervals(b, 2, report);
+    EXPECT_EQ(report.refinement, 2) << name;
+    EXPECT_EQ(report.total_intervals, 2 * r.intervals.total_intervals) << name;
+    EXPECT_EQ(b.period, 2 * r.boundary.period) << name;
+    o_grid |= b.period > 0;
+    for(std::size_t e = 0; e < b.edges.size(); ++e) EXPECT_EQ(b.edges[e].intervals, 2 * r.boundary.edges[e].intervals) << name;
+    auto m = S2::fill_interior(S2::discretize_boundary(b), b.period);
+    EXPECT_EQ(m.number_of_quads(), 4 * r.mesh.number_of_quads()) << name;
+    S2::untangle_mesh(m);
+    EXPECT_TRUE(S2::check_mesh(m, b).valid()) << name << ": " << S2::check_mesh(m, b).failures();
+  }
+  EXPECT_TRUE(o_grid);
+}
+
+TEST(Realize, AFoldPinnedByTheBoundaryMeshesAtTwiceTheCountsWithTheSameCorners)
+{
+  // FreeMono's "S" (test/real): the fill of its best corner assignment has an inverted quad
+  // corner whose three nodes are boundary nodes, at a stroke end one interval across, which no
+  // interior node can repair. The same corners at twice the counts mesh; it used to be refused.
+  S2::Curve_polygon_2<K> face;
+  S2::IO::read_curve_polygon_WKT_file(std::string(SUBMAP_TEST_CORPUS) + "/../real/free_mono_S.wkt", face);
+  const auto r = S2::submap_2(S2::polygon_with_holes(face), SP::element_size(20).corner_attempts(1));
+  expect_valid_structured_mesh(r);
+  EXPECT_EQ(r.corners.status, S2::Corner_status::OPTIMAL);
+  EXPECT_EQ(r.intervals.refinement, 2);
+  for(const auto& e : r.boundary.edges) EXPECT_EQ(e.intervals % 2, 0);
+  EXPECT_TRUE(std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+    return w.rfind("the fill at the assigned interval counts folded (", 0) == 0 &&
+           w.find("; an inverted corner has three boundary nodes); meshed with every count 2 times as large, the same corners") != std::string::npos;
+  }));
+  const auto folded = std::find_if(r.seconds.begin(), r.seconds.end(), [](const auto& s) { return s.first == "folded_fills"; });
+  ASSERT_NE(folded, r.seconds.end());
+  EXPECT_LT(folded - r.seconds.begin(), std::find_if(r.seconds.begin(), r.seconds.end(), [](const auto& s) { return s.first == "fill"; }) - r.seconds.begin());
+}
+
 TEST(Realize, AFaceWhoseTemplateCornersDoNotMeshMeshesWithItsOwnCorners)
 {
   // A circular segment of 150 degrees in 5 chords: the run turns too little for a second

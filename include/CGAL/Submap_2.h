@@ -183,11 +183,17 @@ void check_size_before_meshing(const Curve_polygon_2<K>& face, const Options& p)
   check_size_before_meshing(area, lengths, p);
 }
 
-// The same once the intervals are known, before the fill: the exact number of quads (the area of
-// the logical region, integer shoelace; for an O-grid the same sum taken on the cylinder) and
-// the lattice the fill rasterizes.
+// The size of the fill once the intervals are known: the exact number of quads (the area of the
+// logical region, integer shoelace; for an O-grid the same sum taken on the cylinder), the
+// cells of the lattice the fill rasterizes, and the boundary nodes.
+struct Fill_size
+{
+  double quads = 0, lattice_cells = 0, boundary_nodes = 0;
+  Fill_size refined(int factor) const { return {quads * factor * factor, lattice_cells * factor * factor, boundary_nodes * factor}; }
+};
+
 template <class K>
-void check_size_before_fill(const Submap_boundary_2<K>& b, const Options& p)
+Fill_size fill_size(const Submap_boundary_2<K>& b)
 {
   long long area = 0, boundary = 0;
   long long lo[2] = {LLONG_MAX, LLONG_MAX}, hi[2] = {LLONG_MIN, LLONG_MIN};
@@ -203,8 +209,16 @@ void check_size_before_fill(const Submap_boundary_2<K>& b, const Options& p)
     }
   }
   const double width = b.period > 0 ? double(b.period) : double(hi[0] - lo[0]);
-  check_memory(double(area), width * double(hi[1] - lo[1]), double(boundary), p.memory_limit,
-               "with the " + count_text(double(boundary)) + " boundary intervals assigned,");
+  return {double(area), width * double(hi[1] - lo[1]), double(boundary)};
+}
+
+// The memory check of check_size_before_meshing(), once the intervals are known, before the fill.
+template <class K>
+void check_size_before_fill(const Submap_boundary_2<K>& b, const Options& p)
+{
+  const Fill_size s = fill_size(b);
+  check_memory(s.quads, s.lattice_cells, s.boundary_nodes, p.memory_limit,
+               "with the " + count_text(s.boundary_nodes) + " boundary intervals assigned,");
 }
 
 // A mesh far finer than the size asks for: every boundary vertex is a node, so a finely sampled
@@ -284,13 +298,36 @@ std::vector<std::uint8_t> blamed_for_folds(const Submap_result_2<K>& r, const st
 
 inline const char* ordinal_suffix(int n) { return n % 100 / 10 == 1 ? "th" : n % 10 == 1 ? "st" : n % 10 == 2 ? "nd" : n % 10 == 3 ? "rd" : "th"; }
 
+// The refinements tried when the fill at the program's counts folds (refine_intervals()), each
+// twice the last, while the refined mesh has at most `max_refined_quads` quads and fits the
+// memory limit: beyond that one would cost more than every corner attempt together.
+constexpr int max_refinement = 4;
+constexpr double max_refined_quads = 1e6;
+
+// Stages 4c to 7 at the boundary's interval counts: nodes, fill, untangling, smoothing, quality
+// and the self-check, into `r`, their times into `seconds`.
+template <class K>
+void mesh_at_counts(Submap_result_2<K>& r, const Options& parameters, std::vector<std::pair<std::string, double>>& seconds)
+{
+  Stage_timer time(seconds);
+  const auto nodes = time("discretize", [&] { return discretize_boundary(r.boundary); });
+  r.mesh = time("fill", [&] { return fill_interior(nodes, r.boundary.period); });
+  r.untangling = time("untangle", [&] { return untangle_mesh(r.mesh); });
+  r.smoothing = Smoothing_report();
+  if(parameters.do_smooth) r.smoothing = time("smooth", [&] { return smooth_mesh(r.mesh, parameters); });
+  r.quality = time("measure_quality", [&] { return measure_quality(r.mesh); });
+  r.check = time("check", [&] { return check_mesh(r.mesh, r.boundary); });
+  if(!r.check.valid() && r.untangling.stopped_by_time_limit) throw time_limit_error("the untangling of a folded fill");
+}
+
 // Stages 3 to 7, from the classified boundary and its features in `r`. Throws Not_submappable
 // if any stage fails or the mesh fails the self-check.
 // `assigned` receives the corner assignment tried (over the boundary with every virtual vertex
-// offered), for excluding it if it does not mesh.
+// offered), for excluding it if it does not mesh. With `refine_folds`, a fill that stays folded
+// is tried again at 2 and 4 times the counts (refine_intervals()).
 template <class MIPTraits, class K, class Traits>
 void submap_from_corners(Submap_result_2<K>& r, const Options& parameters, const Traits& traits,
-                         const std::vector<Corner_assignment>& excluded, Corner_assignment& assigned)
+                         const std::vector<Corner_assignment>& excluded, Corner_assignment& assigned, bool refine_folds = false)
 {
   Stage_timer time(r.seconds);
   r.corners = time("assign_corners", [&] { return assign_corners<MIPTraits>(r.boundary, parameters, excluded, traits); });
@@ -301,25 +338,41 @@ void submap_from_corners(Submap_result_2<K>& r, const Options& parameters, const
   r.number_of_sides = time("parameterize_sides", [&] { return parameterize_sides(r.boundary, Submap_2::parameters::geom_traits(traits)); });
   r.intervals = time("assign_intervals", [&] { return assign_intervals<MIPTraits>(r.boundary, parameters, traits); });
   check_size_before_fill(r.boundary, parameters);
-  const auto nodes = time("discretize", [&] { return discretize_boundary(r.boundary); });
-  r.mesh = time("fill", [&] { return fill_interior(nodes, r.boundary.period); });
-  r.untangling = time("untangle", [&] { return untangle_mesh(r.mesh); });
-  if(parameters.do_smooth) {
-    r.smoothing = time("smooth", [&] { return smooth_mesh(r.mesh, parameters); });
-    if(r.smoothing.stopped_by_time_limit)
-      r.warnings.push_back("smoothing stopped at the time limit after " + std::to_string(r.smoothing.sweeps) +
-                           " sweeps; the mesh is valid but less smooth");
+  std::vector<std::pair<std::string, double>> seconds;
+  mesh_at_counts(r, parameters, seconds);
+  if(!r.check.valid()) {
+    // A fold the untangler cannot undo is most often a quad whose nodes the boundary pins (a
+    // serif one interval thick, a counter two across). The same corners and the same logical
+    // polygon at twice the counts give such quads free nodes.
+    const std::string failures = r.check.failures() + (r.untangling.pinned_by_boundary ? "; an inverted corner has three boundary nodes" : "");
+    assigned.blamed = blamed_for_folds(r, kept);
+    const bool user_counts = std::any_of(r.boundary.edges.begin(), r.boundary.edges.end(), [](const Boundary_edge_2& e) { return e.user_fixed; });
+    double folded_seconds = 0;
+    for(int factor = 2; refine_folds && !r.check.valid() && !user_counts && factor <= max_refinement; factor *= 2) {
+      const bool folded_only = r.check.inverted > 0 && r.check.structured() && r.check.nonconforming_edges == 0 && r.check.nodes_off_boundary == 0;
+      const Fill_size refined = fill_size(r.boundary).refined(2);
+      if(!folded_only || refined.quads > max_refined_quads ||
+         !(memory_estimate(refined.quads, refined.lattice_cells, refined.boundary_nodes) <= allowed_memory(parameters.memory_limit)))
+        break;
+      for(const auto& s : seconds) folded_seconds += s.second;
+      seconds.clear();
+      refine_intervals(r.boundary, 2, r.intervals);
+      mesh_at_counts(r, parameters, seconds);
+    }
+    if(!r.check.valid())
+      throw Not_submappable("the structured mesh failed the self-check (" + failures +
+                            "); the corner and interval assignment admit no valid mesh with this fill" +
+                            (r.intervals.refinement > 1 ? " (nor at " + std::to_string(r.intervals.refinement) + " times the interval counts)" : ""));
+    r.seconds.emplace_back("folded_fills", folded_seconds);
+    r.warnings.push_back("the fill at the assigned interval counts folded (" + failures + "); meshed with every count " +
+                         std::to_string(r.intervals.refinement) + " times as large, the same corners");
   }
+  r.seconds.insert(r.seconds.end(), seconds.begin(), seconds.end());
+  if(r.smoothing.stopped_by_time_limit)
+    r.warnings.push_back("smoothing stopped at the time limit after " + std::to_string(r.smoothing.sweeps) +
+                         " sweeps; the mesh is valid but less smooth");
   const std::string oversize = oversize_warning(r, parameters);
   if(!oversize.empty()) r.warnings.push_back(oversize);
-  r.quality = time("measure_quality", [&] { return measure_quality(r.mesh); });
-  r.check = time("check", [&] { return check_mesh(r.mesh, r.boundary); });
-  if(!r.check.valid() && r.untangling.stopped_by_time_limit) throw time_limit_error("the untangling of a folded fill");
-  if(!r.check.valid()) {
-    assigned.blamed = blamed_for_folds(r, kept);
-    throw Not_submappable("the structured mesh failed the self-check (" + r.check.failures() +
-                          "); the corner and interval assignment admit no valid mesh with this fill");
-  }
 }
 
 // Stages 1 and 2 on the validated boundary in `r`: classification, features, virtual vertices.
@@ -344,15 +397,52 @@ void classify_and_match(Submap_result_2<K>& r, const Options& parameters, const 
 constexpr int exactly_cut_attempts = 6;
 constexpr double late_attempts_within_seconds = 10;
 
-// Stages 3 to 7 from the classified boundary in `r`, with the retries of the corner assignment.
+// What a way's retries leave for a refinement when none of its assignments meshed: the
+// exclusions in force when its best folded assignment came, the first refusal (for the warning)
+// and the whole refusal.
+struct Folded_attempt
+{
+  std::vector<Corner_assignment> excluded;
+  std::string first_error, error;
+};
+
+// The assignment of `fold` again, its fill tried at 2 and 4 times the counts; the result, or
+// Not_submappable with the refusal of the retries and what the refinement reached.
 template <class MIPTraits, class K, class Traits>
-Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Options& parameters, const Traits& traits)
+Submap_result_2<K> submap_refined(const Submap_result_2<K>& r, const Options& parameters, const Traits& traits, const Folded_attempt& fold)
+{
+  Submap_result_2<K> t = r;
+  Corner_assignment assigned;
+  const std::size_t rank = fold.excluded.size() + 1;
+  try {
+    submap_from_corners<MIPTraits>(t, parameters, traits, fold.excluded, assigned, true);
+  } catch(const Not_submappable&) {
+    if(t.intervals.refinement == 1) throw Not_submappable(fold.error);
+    throw Not_submappable(fold.error + "; the fill of the " + (rank == 1 ? std::string() : std::to_string(rank) + ordinal_suffix(int(rank)) + " ") +
+                          "best assignment still folded at " + std::to_string(t.intervals.refinement) + " times the interval counts");
+  }
+  if(rank > 1)
+    t.warnings.push_back("the best corner assignment did not mesh (" + fold.first_error + "); meshed with the " + std::to_string(rank) +
+                         ordinal_suffix(int(rank)) + " best (" +
+                         (t.boundary.number_of_holes() > 0 ? t.corners.embedding + ", " : std::string()) + "beta " +
+                         std::to_string(t.corners.max_deviation_deg) + " deg)");
+  return t;
+}
+
+// Stages 3 to 7 from the classified boundary in `r`, with the retries of the corner assignment.
+// When none meshes, the best assignment whose fill folded is refined (submap_refined()), or,
+// with `deferred`, left there for the caller to refine if no other way meshes.
+template <class MIPTraits, class K, class Traits>
+Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Options& parameters, const Traits& traits,
+                                       std::optional<Folded_attempt>* deferred = nullptr)
 {
   // The corner objective does not see the later stages: when the best assignment does not mesh
   // (no embedding of the intervals, a fold the untangler cannot undo, an O-grid whose loops
-  // cannot share one period), it is excluded and the next best is tried.
+  // cannot share one period), it is excluded and the next best is tried. The refinement comes
+  // last, so that a face that meshes at the program's counts keeps that mesh.
   std::vector<Corner_assignment> failed;
   std::string first_error;
+  std::optional<std::size_t> first_fold; // how many were excluded when the first fold came
   // Every attempt's time: the stage times of those that did not mesh are gone with them.
   std::vector<std::pair<std::string, double>> attempts;
   for(int attempt = 1;; ++attempt) {
@@ -376,19 +466,27 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Option
       throw;
     } catch(const Not_submappable& e) {
       if(failed.empty()) first_error = e.what();
+      if(!first_fold && t.check.inverted > 0) first_fold = failed.size();
       const bool corners_failed = assigned.types.empty(); // nothing was assigned to exclude
       const bool spent = attempt >= exactly_cut_attempts && seconds_elapsed() > late_attempts_within_seconds;
       if(corners_failed || attempt >= parameters.corner_attempts || spent) {
-        if(attempt == 1) throw;
         const int others = corners_failed ? attempt - 2 : attempt - 1; // tried after the best
-        throw Not_submappable(first_error + " (" +
-                              (others > 0 ? "the next " + std::to_string(others) + " best corner assignments did not mesh either" : "") +
-                              (spent && !corners_failed && attempt > exactly_cut_attempts
-                                 ? " within the " + shortest_text(late_attempts_within_seconds) + " s in which attempts past the " +
-                                     std::to_string(exactly_cut_attempts) + "th are made"
-                                 : "") +
-                              (others > 0 && corners_failed ? ", and " : "") +
-                              (corners_failed ? "no other corner assignment is admissible" : "") + ")");
+        const std::string error = attempt == 1 ? std::string(e.what()) :
+                                    first_error + " (" +
+                                    (others > 0 ? "the next " + std::to_string(others) + " best corner assignments did not mesh either" : "") +
+                                    (spent && !corners_failed && attempt > exactly_cut_attempts
+                                       ? " within the " + shortest_text(late_attempts_within_seconds) + " s in which attempts past the " +
+                                           std::to_string(exactly_cut_attempts) + "th are made"
+                                       : "") +
+                                    (others > 0 && corners_failed ? ", and " : "") +
+                                    (corners_failed ? "no other corner assignment is admissible" : "") + ")";
+        if(!first_fold) throw Not_submappable(error);
+        Folded_attempt fold{std::vector<Corner_assignment>(failed.begin(), failed.begin() + std::ptrdiff_t(*first_fold)), first_error, error};
+        if(deferred) {
+          *deferred = std::move(fold);
+          throw Not_submappable(error);
+        }
+        return submap_refined<MIPTraits>(r, parameters, traits, fold);
       }
       if(attempt < exactly_cut_attempts) assigned.blamed.clear();
       failed.push_back(assigned);
@@ -479,8 +577,9 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Options& paramet
   std::vector<std::pair<std::string, double>> with_time, own_time;
   std::optional<Submap_result_2<K>> with;
   std::string with_error;
+  std::optional<Folded_attempt> with_fold, own_fold; // refined only if neither way meshes
   try {
-    with = Stage_timer(with_time)("mesh_with_templates", [&] { return submap_with_retries<MIPTraits>(r, parameters, traits); });
+    with = Stage_timer(with_time)("mesh_with_templates", [&] { return submap_with_retries<MIPTraits>(r, parameters, traits, &with_fold); });
   } catch(const Time_limit_reached&) {
     throw;
   } catch(const Not_submappable& e) {
@@ -500,7 +599,7 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Options& paramet
   std::optional<Submap_result_2<K>> own;
   std::string own_error;
   try {
-    own = Stage_timer(own_time)("mesh_without_templates", [&] { return submap_with_retries<MIPTraits>(plain, without, traits); });
+    own = Stage_timer(own_time)("mesh_without_templates", [&] { return submap_with_retries<MIPTraits>(plain, without, traits, &own_fold); });
   } catch(const Time_limit_reached&) {
     if(!with) throw;
   } catch(const Not_submappable& e) {
@@ -509,6 +608,21 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Options& paramet
   if(with && !(own && better_without_templates(*own, *with))) {
     with->seconds.insert(with->seconds.end(), own_time.begin(), own_time.end());
     return *with;
+  }
+  if(!own && !with) { // neither way meshed: the best folded assignment at finer counts, templates' first
+    for(auto* way : {&with_fold, &own_fold}) {
+      if(!*way) continue;
+      try {
+        Submap_result_2<K> refined = way == &with_fold ? submap_refined<MIPTraits>(r, parameters, traits, **way)
+                                                       : submap_refined<MIPTraits>(plain, without, traits, **way);
+        refined.seconds.insert(refined.seconds.end(), with_time.begin(), with_time.end());
+        refined.seconds.insert(refined.seconds.end(), own_time.begin(), own_time.end());
+        if(way == &own_fold) refined.warnings.push_back("meshed without the feature templates, whose corners did not mesh (" + with_error + ")");
+        return refined;
+      } catch(const Not_submappable& e) {
+        (way == &with_fold ? with_error : own_error) = e.what();
+      }
+    }
   }
   if(!own) throw Not_submappable(with_error + "; without the feature templates: " + own_error);
   own->seconds.insert(own->seconds.end(), with_time.begin(), with_time.end());

@@ -47,6 +47,9 @@ struct Interval_assignment_report
   int embedding_constraints = 0;     ///< constraints added because the logical polygon overlapped
   double max_relative_deviation = 0; ///< max |n_e - g_e| / g_e
   int total_intervals = 0;           ///< the sum of the intervals over the edges
+  /// Every count was multiplied by this after the program (`refine_intervals()`): the fill at the
+  /// counts it chose folded. 1 if not.
+  int refinement = 1;
 };
 
 /// The status in words, as the report writes it: "optimal", "optimal, embedding constraints
@@ -762,6 +765,31 @@ template <class MIPTraits, class K, class NamedParameters = parameters::Default_
 Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, const NamedParameters& np = parameters::default_values())
 {
   return internal::assign_intervals<MIPTraits>(boundary, internal::options(np), internal::geom_traits<K>(np));
+}
+
+/// \ingroup PkgSubmap2Stages
+/// Multiplies every interval count, every logical coordinate and the period of an O-grid by
+/// `factor`: the same corners and the same logical polygon, `factor` times finer. Opposite sides
+/// still match and the polygon still embeds, so what the interval program proved holds; the
+/// pipeline uses it when the fill at the program's counts folds (doc/pipeline.md, stage 5b).
+/// The report's deviation and total are those of the refined counts.
+/// \pre `boundary` passed `assign_intervals()`, no edge's count was fixed by the user, and `factor >= 1`.
+template <class K>
+void refine_intervals(Submap_boundary_2<K>& boundary, int factor, Interval_assignment_report& report)
+{
+  CGAL_precondition(factor >= 1 && std::none_of(boundary.edges.begin(), boundary.edges.end(), [](const Boundary_edge_2& e) { return e.user_fixed; }));
+  report.refinement *= factor;
+  report.max_relative_deviation = 0;
+  report.total_intervals = 0;
+  for(auto& edge : boundary.edges) {
+    edge.intervals *= factor;
+    for(int& c : edge.logical_source) c *= factor;
+    report.max_relative_deviation = std::max(report.max_relative_deviation, std::abs(edge.intervals - edge.goal) / edge.goal);
+    report.total_intervals += edge.intervals;
+  }
+  for(auto& origin : boundary.loop_origin)
+    for(int& c : origin) c *= factor;
+  boundary.period *= factor;
 }
 
 } // namespace Submap_2

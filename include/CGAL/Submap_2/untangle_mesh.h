@@ -31,6 +31,9 @@ struct Untangling_report
   int newton_steps = 0;    ///< Newton steps in all
   double min_corner_jacobian = 0; ///< the worst corner of any quad at the end, over the size squared
   bool stopped_by_time_limit = false; ///< the run's time limit ended it early
+  /// A quad corner whose three nodes are boundary nodes is inverted: no placement of the
+  /// interior repairs it, so nothing was tried.
+  bool pinned_by_boundary = false;
 };
 
 namespace internal {
@@ -243,6 +246,23 @@ std::size_t count_inverted(const Grid_stencil<K>& g)
   return n;
 }
 
+// Whether an inverted quad has a corner whose three nodes are boundary nodes and whose
+// Jacobian is not positive: no placement of the interior nodes repairs that corner.
+template <class K>
+bool has_pinned_fold(const Grid_stencil<K>& g)
+{
+  for(std::uint32_t q = 0; q < g.mesh.number_of_quads(); ++q) {
+    if(g.quad_quality(q) > 0) continue;
+    const auto& quad = g.mesh.quads[q];
+    for(int c = 0; c < 4; ++c) {
+      const std::uint32_t a = quad[c], b = quad[(c + 1) % 4], d = quad[(c + 3) % 4];
+      if(g.movable[a] || g.movable[b] || g.movable[d]) continue;
+      if((g.x[b] - g.x[a]) * (g.y[d] - g.y[a]) - (g.y[b] - g.y[a]) * (g.x[d] - g.x[a]) <= 0) return true;
+    }
+  }
+  return false;
+}
+
 // The untangler's first region: the interior nodes this many rings of quads from an inverted
 // one, with this many rounds of eps (the 102 scattered folds of a 500-hole plate take 8; a fold
 // the region cannot repair then costs a quarter of a whole-mesh run more).
@@ -281,7 +301,8 @@ std::vector<std::uint8_t> nodes_near_inverted(const Grid_stencil<K>& g, std::siz
 /// within a few rings of the inverted quads first, then, if some remain, every interior node
 /// connected to them: a fold is usually local, and a Newton step costs as much as the region
 /// is large. Does nothing to a mesh without inverted quads, so a valid
-/// fill costs one pass over its quads. The mesh may remain folded (no valid
+/// fill costs one pass over its quads, nor to one where an inverted corner has three boundary
+/// nodes (`Untangling_report::pinned_by_boundary`). The mesh may remain folded (no valid
 /// placement with this topology, or the time limit); the self-check then refuses it. Inside
 /// `submap_2()`, it stops when the run's time limit is reached.
 template <class K>
@@ -297,6 +318,10 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh)
   report.inverted_after = report.inverted_before;
   if(report.inverted_before == 0) return report;
   internal::Grid_stencil<K> g(mesh);
+  if(internal::has_pinned_fold(g)) {
+    report.pinned_by_boundary = true;
+    return report;
+  }
   std::size_t inverted = report.inverted_before;
   // (rings, rounds of eps): the rings round the folds, then all the rings reach
   const std::pair<std::size_t, int> regions[] = {{internal::first_untangling_rings, internal::local_untangling_rounds},

@@ -125,7 +125,7 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r,
       << json_string(status_text(r.intervals)) << ", \"seconds\": " << json_number(r.intervals.seconds) << ", \"solver_calls\": "
       << r.intervals.solver_calls << ", \"rounds\": " << r.intervals.rounds << ", \"embedding_constraints\": "
       << r.intervals.embedding_constraints << ",\n    \"max_relative_deviation\": " << json_number(r.intervals.max_relative_deviation)
-      << ", \"total\": " << r.intervals.total_intervals << ",\n    \"edges\": [\n";
+      << ", \"total\": " << r.intervals.total_intervals << ", \"refinement\": " << r.intervals.refinement << ",\n    \"edges\": [\n";
   for(std::size_t e = 0; e < b.edges.size(); ++e) {
     const auto& x = b.edges[e];
     out << "      {\"loop\": " << b.vertices[e].loop << ", \"from\": " << b.vertices[e].input_index << ", \"direction\": "

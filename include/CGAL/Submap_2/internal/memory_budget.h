@@ -58,14 +58,23 @@ inline std::string count_text(double n)
   return text;
 }
 
-// Refuses a mesh of about `quads` quads on a lattice of `lattice_cells` cells with
-// `boundary_nodes` boundary nodes if it would need more than `limit` bytes (0: the
-// available memory), before anything of that size is allocated.
+// The memory a mesh of about `quads` quads on a lattice of `lattice_cells` cells with
+// `boundary_nodes` boundary nodes takes at the peak of a run, in bytes.
+inline double memory_estimate(double quads, double lattice_cells, double boundary_nodes)
+{
+  return quads * bytes_per_quad + lattice_cells * bytes_per_lattice_cell + boundary_nodes * bytes_per_boundary_node;
+}
+
+// The bytes a run may take: `limit`, or with 0 the available memory.
+inline double allowed_memory(double limit) { return limit > 0 ? limit : available_memory_bytes(); }
+
+// Refuses a mesh of that size if it would need more than `limit` bytes (0: the available
+// memory), before anything of that size is allocated.
 // \throws Invalid_input, with the estimate, the limit and `what` (how the counts were found).
 inline void check_memory(double quads, double lattice_cells, double boundary_nodes, double limit, const std::string& what)
 {
-  const double bytes = quads * bytes_per_quad + lattice_cells * bytes_per_lattice_cell + boundary_nodes * bytes_per_boundary_node;
-  const double allowed = limit > 0 ? limit : available_memory_bytes();
+  const double bytes = memory_estimate(quads, lattice_cells, boundary_nodes);
+  const double allowed = allowed_memory(limit);
   if(!(bytes <= allowed))
     throw Invalid_input(what + " the mesh would have about " + count_text(quads) + " quads and " + count_text(boundary_nodes) +
                         " boundary nodes, needing about " + gigabytes(bytes) + " of memory; " +
