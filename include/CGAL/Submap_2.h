@@ -348,7 +348,7 @@ void submap_from_corners(Submap_result_2<K>& r, const Options& parameters, const
     assigned.blamed = blamed_for_folds(r, kept);
     const bool user_counts = std::any_of(r.boundary.edges.begin(), r.boundary.edges.end(), [](const Boundary_edge_2& e) { return e.user_fixed; });
     double folded_seconds = 0;
-    for(int factor = 2; refine_folds && !r.check.valid() && !user_counts && factor <= max_refinement; factor *= 2) {
+    while(refine_folds && !r.check.valid() && !user_counts && r.intervals.refinement < max_refinement) {
       const bool folded_only = r.check.inverted > 0 && r.check.structured() && r.check.nonconforming_edges == 0 && r.check.nodes_off_boundary == 0;
       const Fill_size refined = fill_size(r.boundary).refined(2);
       if(!folded_only || refined.quads > max_refined_quads ||
@@ -361,8 +361,7 @@ void submap_from_corners(Submap_result_2<K>& r, const Options& parameters, const
     }
     if(!r.check.valid())
       throw Not_submappable("the structured mesh failed the self-check (" + failures +
-                            "); the corner and interval assignment admit no valid mesh with this fill" +
-                            (r.intervals.refinement > 1 ? " (nor at " + std::to_string(r.intervals.refinement) + " times the interval counts)" : ""));
+                            "); the corner and interval assignment admit no valid mesh with this fill");
     r.seconds.emplace_back("folded_fills", folded_seconds);
     r.warnings.push_back("the fill at the assigned interval counts folded (" + failures + "); meshed with every count " +
                          std::to_string(r.intervals.refinement) + " times as large, the same corners");
