@@ -396,6 +396,16 @@ void classify_and_match(Submap_result_2<K>& r, const Options& parameters, const 
 constexpr int exactly_cut_attempts = 6;
 constexpr double late_attempts_within_seconds = 10;
 
+// The warning of a mesh made with the `rank`-th best corner assignment, the best having been
+// refused for `first_error`.
+template <class K>
+std::string later_assignment_warning(const Submap_result_2<K>& t, const std::string& first_error, int rank)
+{
+  return "the best corner assignment did not mesh (" + first_error + "); meshed with the " + std::to_string(rank) +
+         ordinal_suffix(rank) + " best (" + (t.boundary.number_of_holes() > 0 ? t.corners.embedding + ", " : std::string()) +
+         "beta " + std::to_string(t.corners.max_deviation_deg) + " deg)";
+}
+
 // What a way's retries leave for a refinement when none of its assignments meshed: the
 // exclusions in force when its best folded assignment came, the first refusal (for the warning)
 // and the whole refusal.
@@ -421,10 +431,7 @@ Submap_result_2<K> submap_refined(const Submap_result_2<K>& r, const Options& pa
                           "best assignment still folded at " + std::to_string(t.intervals.refinement) + " times the interval counts");
   }
   if(rank > 1)
-    t.warnings.push_back("the best corner assignment did not mesh (" + fold.first_error + "); meshed with the " + std::to_string(rank) +
-                         ordinal_suffix(int(rank)) + " best (" +
-                         (t.boundary.number_of_holes() > 0 ? t.corners.embedding + ", " : std::string()) + "beta " +
-                         std::to_string(t.corners.max_deviation_deg) + " deg)");
+    t.warnings.push_back(later_assignment_warning(t, fold.first_error, int(rank)));
   return t;
 }
 
@@ -455,10 +462,7 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Option
         double failed_seconds = 0;
         for(const auto& a : attempts) failed_seconds += a.second;
         t.seconds.emplace(t.seconds.begin() + std::ptrdiff_t(r.seconds.size()), attempts.front().first, failed_seconds); // before its own stages
-        t.warnings.push_back("the best corner assignment did not mesh (" + first_error + "); meshed with the " +
-                             std::to_string(attempt) + ordinal_suffix(attempt) + " best (" +
-                             (t.boundary.number_of_holes() > 0 ? t.corners.embedding + ", " : std::string()) + "beta " +
-                             std::to_string(t.corners.max_deviation_deg) + " deg)");
+        t.warnings.push_back(later_assignment_warning(t, first_error, attempt));
       }
       return t;
     } catch(const Time_limit_reached&) {
