@@ -21,14 +21,15 @@ $(BUILD)/CMakeCache.txt:
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
-# Each bundled example: OUT.off (mesh), OUT.vtk (ParaView), OUT.svg (picture), OUT.json (report).
+# Each bundled example: OUT.off (mesh), OUT.vtk (ParaView), OUT.msh (Gmsh), OUT.svg (picture), OUT.json (report).
 demo: build
 	@mkdir -p out
 	@for f in $(EXAMPLES); do \
 	  n=out/$$(basename $$f .wkt); \
 	  $(BUILD)/bin/submap $$f --size $(SIZE) --output $$n.off --svg $$n.svg --report $$n.json --quiet && \
 	  $(BUILD)/bin/submap $$f --size $(SIZE) --output $$n.vtk --quiet && \
-	  echo "== $$f -> $$n.{off,vtk,svg,json}" && python3 scripts/summarize_report.py $$n.json || exit 1; \
+	  $(BUILD)/bin/submap $$f --size $(SIZE) --output $$n.msh --quiet && \
+	  echo "== $$f -> $$n.{off,vtk,msh,svg,json}" && python3 scripts/summarize_report.py $$n.json || exit 1; \
 	done
 
 test: build

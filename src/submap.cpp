@@ -5,6 +5,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Submap_2.h>
 #include <CGAL/Submap_2/IO/read_curve_WKT.h>
+#include <CGAL/Submap_2/IO/write_MSH.h>
 #include <CGAL/Submap_2/IO/write_SVG.h>
 #include <CGAL/Submap_2/IO/write_VTK.h>
 #include <CGAL/Submap_2/IO/write_report.h>
@@ -32,7 +33,7 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 namespace S2 = CGAL::Submap_2;
 
 const char* usage =
-  "usage: submap INPUT.wkt --size H --output OUT.{off,obj,ply,vtk} [--report R.json] [--svg P.svg]\n"
+  "usage: submap INPUT.wkt --size H --output OUT.{off,obj,ply,vtk,msh} [--binary] [--report R.json] [--svg P.svg]\n"
   "              [--classifier optimal|angle|restricted] [--embedding auto|holes|o-grid] [--eps DEG]\n"
   "              [--vertex-type N=END|SIDE|CORNER|REVERSAL]...\n"
   "              [--intervals N=COUNT]... [--no-templates] [--no-smooth] [--smoothing-iterations N]\n"
@@ -47,6 +48,7 @@ struct Options
 {
   std::string input, output, report, svg;
   bool quiet = false;
+  bool binary = false; // a binary .msh
   // What the flags set, over the defaults of the named parameters' table; handed to the
   // library as named parameters by as_named_parameters().
   S2::internal::Options parameters;
@@ -126,6 +128,7 @@ Options parse(int argc, char** argv)
     else if(a == "--output" || a == "-o") o.output = value();
     else if(a == "--report") o.report = value();
     else if(a == "--svg") o.svg = value();
+    else if(a == "--binary") o.binary = true;
     else if(a == "--eps") o.parameters.epsilon = parse_number(a, value());
     else if(a == "--no-smooth") o.parameters.do_smooth = false;
     else if(a == "--no-templates") o.parameters.use_feature_templates = false;
@@ -175,9 +178,23 @@ Options parse(int argc, char** argv)
   if(!size_given) throw Usage_error("--size is required");
   if(o.output.empty()) throw Usage_error("--output is required");
   const std::string e = extension(o.output);
-  if(e != "off" && e != "obj" && e != "ply" && e != "vtk")
-    throw Usage_error("--output must end in .off, .obj, .ply or .vtk, got '" + o.output + "'");
+  if(e != "off" && e != "obj" && e != "ply" && e != "vtk" && e != "msh")
+    throw Usage_error("--output must end in .off, .obj, .ply, .vtk or .msh, got '" + o.output + "'");
+  if(o.binary && e != "msh") throw Usage_error("--binary is for a .msh output, got '" + o.output + "'");
   return o;
+}
+
+// The face as a Gmsh model: one physical surface named after the input file, and a physical
+// curve per boundary loop.
+bool write_MSH(std::ostream& out, const Options& o, const S2::Submap_result_2<K>& r, CGAL::Surface_mesh<K::Point_3>& sm)
+{
+  S2::IO::add_boundary_curve_map(r.mesh, sm);
+  S2::IO::MSH_names names;
+  const std::string file = o.input.substr(o.input.find_last_of('/') + 1);
+  names.regions.push_back(file.substr(0, file.find_last_of('.')));
+  names.curves.push_back("outer boundary");
+  for(std::size_t h = 1; h <= r.boundary.number_of_holes(); ++h) names.curves.push_back("hole " + std::to_string(h));
+  return S2::IO::write_MSH(out, sm, names, CGAL::parameters::use_binary_mode(o.binary));
 }
 
 double since(std::chrono::steady_clock::time_point t)
@@ -300,6 +317,7 @@ int main(int argc, char** argv)
     const std::string e = extension(o.output);
     const auto precision = CGAL::parameters::stream_precision(17);
     const bool ok = e == "vtk" ? S2::IO::write_VTK_legacy(mesh_out, sm)
+                  : e == "msh" ? write_MSH(mesh_out, o, r, sm)
                   : e == "obj" ? CGAL::IO::write_OBJ(mesh_out, sm, precision)
                   : e == "ply" ? CGAL::IO::write_PLY(mesh_out, sm, precision)
                                : CGAL::IO::write_OFF(mesh_out, sm, precision);

@@ -27,6 +27,9 @@ add_test(NAME cli_contract
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 # Hostile input (exit codes, messages, files left as they were, bounded time), and the corpus
 # moved far from the origin.
+# The .msh output read back by Gmsh (python3-gmsh: Debian's, under /usr/bin/python3).
+add_test(NAME msh_read_by_gmsh
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_msh.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 add_test(NAME hostile_input
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_hostile_input.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 add_test(NAME translated_corpus

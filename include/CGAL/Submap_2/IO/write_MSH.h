@@ -1,0 +1,274 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2: Gmsh MSH 4.1 output (ASCII and binary), with a physical group per region and curve.
+#ifndef CGAL_SUBMAP_2_IO_WRITE_MSH_H
+#define CGAL_SUBMAP_2_IO_WRITE_MSH_H
+
+#include <CGAL/Submap_2/Named_function_parameters.h>
+#include <CGAL/Submap_2/Quad_mesh_2.h>
+
+#include <CGAL/Named_function_parameters.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <ostream>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Submap_2 {
+namespace internal {
+
+// The sections of an MSH file write numbers as text, a line at a time, or as raw bytes: one
+// writer for both. In binary files every count is a size_t and every tag an int (MSH 4.1 with
+// data-size 8).
+class MSH_stream
+{
+public:
+  MSH_stream(std::ostream& out, bool binary) : m_out(out), m_binary(binary) {}
+  void count(std::size_t n) { put(static_cast<std::uint64_t>(n)); }
+  void tag(long t) { put(static_cast<std::int32_t>(t)); }
+  void real(double x) { put(x); }
+  void line() // ends a line of numbers (a binary file has none)
+  {
+    if(!m_binary) m_out << '\n';
+    m_first = true;
+  }
+  void end_section() { if(m_binary) m_out << '\n'; } // binary data ends with a newline before $End...
+
+private:
+  template <class T>
+  void put(T value)
+  {
+    if(m_binary) { m_out.write(reinterpret_cast<const char*>(&value), sizeof(T)); return; }
+    char buffer[32] = {' '};
+    const auto end = std::to_chars(buffer + 1, buffer + sizeof(buffer), value).ptr;
+    const char* begin = m_first ? buffer + 1 : buffer;
+    m_out.write(begin, end - begin);
+    m_first = false;
+  }
+  std::ostream& m_out;
+  bool m_binary;
+  bool m_first = true; // no space before the first number of a line
+};
+
+// A physical name as MSH quotes it: a double quote inside would end it.
+inline std::string msh_quoted(std::string name)
+{
+  std::replace(name.begin(), name.end(), '"', '\'');
+  return '"' + name + '"';
+}
+
+} // namespace internal
+
+namespace IO {
+
+/// \ingroup PkgSubmap2IO
+/// The physical names of an MSH file. Region `r` of the quads is the physical surface `r + 1`,
+/// curve `c` of the edges the physical curve `c + 1`; a region or curve without a name here is
+/// called "region r" or "curve c".
+struct MSH_names
+{
+  std::vector<std::string> regions; ///< the name of each region, by index
+  std::vector<std::string> curves;  ///< the name of each curve, by index
+};
+
+/// \ingroup PkgSubmap2IO
+/// The value of the `"e:curve"` map on an edge that is on no curve.
+constexpr std::size_t no_curve = std::numeric_limits<std::size_t>::max();
+
+/// \ingroup PkgSubmap2IO
+/// Puts every border edge of a `Surface_mesh` built from `mesh` (`build_surface_mesh()`) on the
+/// curve of its boundary loop, in the edge map `"e:curve"` (`std::size_t`): the outer boundary is
+/// curve 0, hole `h` curve `h`. Interior edges get `no_curve`.
+template <class K, class Point_3>
+void add_boundary_curve_map(const Quad_mesh_2<K>& mesh, CGAL::Surface_mesh<Point_3>& sm)
+{
+  using SM = CGAL::Surface_mesh<Point_3>;
+  using V = typename SM::Vertex_index;
+  auto curve = sm.template add_property_map<typename SM::Edge_index, std::size_t>("e:curve", no_curve).first;
+  for(std::size_t l = 0; l < mesh.boundary_loops.size(); ++l) {
+    const auto& loop = mesh.boundary_loops[l];
+    for(std::size_t i = 0; i < loop.size(); ++i) {
+      const auto h = sm.halfedge(V(loop[i]), V(loop[(i + 1) % loop.size()]));
+      if(h != SM::null_halfedge()) curve[sm.edge(h)] = l;
+    }
+  }
+}
+
+
+/// \ingroup PkgSubmap2IO
+/// Writes a quad `Surface_mesh` as a Gmsh MSH 4.1 file, ASCII or binary
+/// (`CGAL::parameters::use_binary_mode`, default `false`), as Gmsh and meshio read it.
+/// - Each region of the quads (the face map `"f:region"`, `std::size_t`; all quads are region 0
+///   without it) is a surface entity and a physical surface, with its quads (element type 3).
+/// - Each curve of the edges (the edge map `"e:curve"`, `std::size_t`, `no_curve` for none;
+///   without it every border cycle is a curve) is a curve entity and a physical curve, with its
+///   edges as 2-node lines (type 1), oriented along the quad on their left.
+/// - A node where curves meet or a curve ends is a point entity; a node on one curve belongs to
+///   that curve, every other node to the surface of a quad around it.
+/// Node tags are the vertex indices plus 1; the mesh must have no garbage.
+/// \returns `false` if the stream failed.
+template <class Point_3, class NamedParameters = parameters::Default_named_parameters>
+bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const MSH_names& names = {},
+               const NamedParameters& np = parameters::default_values())
+{
+  using SM = CGAL::Surface_mesh<Point_3>;
+  using V = typename SM::Vertex_index;
+  using E = typename SM::Edge_index;
+  using F = typename SM::Face_index;
+  using H = typename SM::Halfedge_index;
+  CGAL_precondition(!sm.has_garbage());
+  const bool binary = CGAL::parameters::choose_parameter(internal::lookup(np, CGAL::internal_np::use_binary_mode), false);
+  const std::size_t nv = sm.number_of_vertices();
+
+  // Region of every quad, curve of every edge.
+  std::vector<std::size_t> region(sm.number_of_faces(), 0);
+  if(const auto [map, found] = sm.template property_map<F, std::size_t>("f:region"); found)
+    for(F f : sm.faces()) region[f] = map[f];
+  std::vector<std::size_t> curve(sm.number_of_edges(), no_curve);
+  if(const auto [map, found] = sm.template property_map<E, std::size_t>("e:curve"); found) {
+    for(E e : sm.edges()) curve[e] = map[e];
+  } else { // each border cycle, in the order of its first edge
+    std::size_t cycles = 0;
+    for(E e : sm.edges()) {
+      H h = sm.halfedge(e, 0);
+      if(!sm.is_border(h)) h = sm.opposite(h);
+      if(!sm.is_border(h) || curve[e] != no_curve) continue;
+      for(H g : CGAL::halfedges_around_face(h, sm)) curve[sm.edge(g)] = cycles;
+      ++cycles;
+    }
+  }
+  std::size_t n_regions = 0, n_curves = 0;
+  for(std::size_t r : region) n_regions = std::max(n_regions, r + 1);
+  for(std::size_t c : curve)
+    if(c != no_curve) n_curves = std::max(n_curves, c + 1);
+
+  // The entity of every node: (dimension, tag), entity tags counted from 1 per dimension.
+  std::vector<std::array<long, 2>> entity(nv, {{2, 1}});
+  std::vector<std::array<double, 3>> point_position; // of the point entities, in tag order
+  std::vector<std::set<long>> curve_points(n_curves);
+  for(V v : sm.vertices()) {
+    std::map<std::size_t, int> edges_of; // curve -> this node's edges on it
+    for(H h : CGAL::halfedges_around_target(sm.halfedge(v), sm))
+      if(curve[sm.edge(h)] != no_curve) ++edges_of[curve[sm.edge(h)]];
+    for(H h : CGAL::halfedges_around_target(sm.halfedge(v), sm))
+      if(!sm.is_border(h)) { entity[v] = {{2, long(region[sm.face(h)]) + 1}}; break; }
+    if(edges_of.size() == 1 && edges_of.begin()->second == 2) {
+      entity[v] = {{1, long(edges_of.begin()->first) + 1}};
+    } else if(!edges_of.empty()) {
+      const auto& p = sm.point(v);
+      point_position.push_back({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}});
+      entity[v] = {{0, long(point_position.size())}};
+      for(const auto& c : edges_of) curve_points[c.first].insert(long(point_position.size()));
+    }
+  }
+  // Bounding boxes and bounding entities of curves and surfaces.
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::array<double, 6>> curve_box(n_curves, {{inf, inf, inf, -inf, -inf, -inf}}), region_box = std::vector<std::array<double, 6>>(n_regions, {{inf, inf, inf, -inf, -inf, -inf}});
+  const auto grow = [&](std::array<double, 6>& box, V v) {
+    const auto& p = sm.point(v);
+    const double x[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    for(int i = 0; i < 3; ++i) { box[i] = std::min(box[i], x[i]); box[3 + i] = std::max(box[3 + i], x[i]); }
+  };
+  std::vector<std::set<long>> region_curves(n_regions);
+  std::vector<std::vector<H>> lines(n_curves); // each curve's edges, as the halfedge of the quad on their left
+  for(E e : sm.edges()) {
+    if(curve[e] == no_curve) continue;
+    H h = sm.halfedge(e, 0);
+    if(sm.is_border(h)) h = sm.opposite(h);
+    lines[curve[e]].push_back(h);
+    grow(curve_box[curve[e]], sm.source(h));
+    grow(curve_box[curve[e]], sm.target(h));
+    for(H g : {h, sm.opposite(h)})
+      if(!sm.is_border(g)) region_curves[region[sm.face(g)]].insert(long(curve[e]) + 1);
+  }
+  std::vector<std::vector<F>> quads(n_regions);
+  for(F f : sm.faces()) {
+    quads[region[f]].push_back(f);
+    for(V v : CGAL::vertices_around_face(sm.halfedge(f), sm)) grow(region_box[region[f]], v);
+  }
+  const auto name = [](const std::vector<std::string>& given, const char* kind, std::size_t i) {
+    return i < given.size() && !given[i].empty() ? given[i] : std::string(kind) + " " + std::to_string(i);
+  };
+
+  internal::MSH_stream s(out, binary);
+  out << "$MeshFormat\n4.1 " << (binary ? 1 : 0) << " 8\n";
+  if(binary) { const int one = 1; out.write(reinterpret_cast<const char*>(&one), sizeof one); out << '\n'; }
+  out << "$EndMeshFormat\n$PhysicalNames\n" << n_regions + n_curves << '\n';
+  for(std::size_t c = 0; c < n_curves; ++c) out << "1 " << c + 1 << ' ' << internal::msh_quoted(name(names.curves, "curve", c)) << '\n';
+  for(std::size_t r = 0; r < n_regions; ++r) out << "2 " << r + 1 << ' ' << internal::msh_quoted(name(names.regions, "region", r)) << '\n';
+  out << "$EndPhysicalNames\n$Entities\n";
+  s.count(point_position.size()); s.count(n_curves); s.count(n_regions); s.count(0); s.line();
+  for(std::size_t p = 0; p < point_position.size(); ++p) {
+    s.tag(long(p) + 1);
+    for(double x : point_position[p]) s.real(x);
+    s.count(0); s.line();
+  }
+  for(std::size_t c = 0; c < n_curves; ++c) {
+    s.tag(long(c) + 1);
+    for(double x : curve_box[c]) s.real(x);
+    s.count(1); s.tag(long(c) + 1);
+    s.count(curve_points[c].size());
+    for(long p : curve_points[c]) s.tag(p);
+    s.line();
+  }
+  for(std::size_t r = 0; r < n_regions; ++r) {
+    s.tag(long(r) + 1);
+    for(double x : region_box[r]) s.real(x);
+    s.count(1); s.tag(long(r) + 1);
+    s.count(region_curves[r].size());
+    for(long c : region_curves[r]) s.tag(c);
+    s.line();
+  }
+  s.end_section();
+  out << "$EndEntities\n$Nodes\n";
+  // Nodes by entity: points, then curves, then surfaces, each in vertex order.
+  std::map<std::array<long, 2>, std::vector<V>> blocks;
+  for(V v : sm.vertices()) blocks[entity[v]].push_back(v);
+  s.count(blocks.size()); s.count(nv); s.count(nv == 0 ? 0 : 1); s.count(nv); s.line();
+  for(const auto& [where, vs] : blocks) {
+    s.tag(where[0]); s.tag(where[1]); s.tag(0); s.count(vs.size()); s.line();
+    for(V v : vs) { s.count(std::size_t(v) + 1); s.line(); }
+    for(V v : vs) {
+      const auto& p = sm.point(v);
+      s.real(CGAL::to_double(p.x())); s.real(CGAL::to_double(p.y())); s.real(CGAL::to_double(p.z())); s.line();
+    }
+  }
+  s.end_section();
+  out << "$EndNodes\n$Elements\n";
+  std::size_t n_blocks = 0, n_lines = 0;
+  for(const auto& l : lines) { n_blocks += !l.empty(); n_lines += l.size(); }
+  for(const auto& q : quads) n_blocks += !q.empty();
+  const std::size_t n_elements = n_lines + sm.number_of_faces();
+  s.count(n_blocks); s.count(n_elements); s.count(n_elements == 0 ? 0 : 1); s.count(n_elements); s.line();
+  std::size_t element = 0;
+  for(std::size_t c = 0; c < n_curves; ++c) {
+    if(lines[c].empty()) continue;
+    s.tag(1); s.tag(long(c) + 1); s.tag(1); s.count(lines[c].size()); s.line();
+    for(H h : lines[c]) { s.count(++element); s.count(std::size_t(sm.source(h)) + 1); s.count(std::size_t(sm.target(h)) + 1); s.line(); }
+  }
+  for(std::size_t r = 0; r < n_regions; ++r) {
+    if(quads[r].empty()) continue;
+    s.tag(2); s.tag(long(r) + 1); s.tag(3); s.count(quads[r].size()); s.line();
+    for(F f : quads[r]) {
+      s.count(++element);
+      for(V v : CGAL::vertices_around_face(sm.halfedge(f), sm)) s.count(std::size_t(v) + 1);
+      s.line();
+    }
+  }
+  s.end_section();
+  out << "$EndElements\n";
+  return static_cast<bool>(out);
+}
+
+} // namespace IO
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_IO_WRITE_MSH_H
