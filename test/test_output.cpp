@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Stage 8 and the writers: the Surface_mesh, its property maps, OFF/OBJ/PLY/VTK/SVG/JSON.
+// Stage 8 and the writers: the Surface_mesh, its property maps, OFF/OBJ/PLY/VTK/MSH/SVG/JSON.
 #include "test_support.h"
 
+#include <CGAL/Submap_2/IO/write_MSH.h>
 #include <CGAL/Submap_2/IO/write_SVG.h>
 #include <CGAL/Submap_2/IO/write_VTK.h>
 #include <CGAL/Submap_2/IO/write_report.h>
@@ -170,6 +171,32 @@ TEST(Writers, LegacyVTK)
   EXPECT_NE(s.find("SCALARS vertex_type int 1"), std::string::npos);
   EXPECT_NE(s.find("logical_ik 2 "), std::string::npos);
   EXPECT_NE(s.find("SCALARS scaled_jacobian double 1"), std::string::npos);
+}
+
+// Two regions meeting on one curve, as a model gives them: the curve is written once, its two
+// ends are point entities, and a region index without quads gets no entity. (Gmsh reads the
+// CLI's files back in test_msh.py.)
+TEST(Writers, MSHRegionsAndASharedCurve)
+{
+  Mesh sm;
+  using V = Mesh::Vertex_index;
+  V v[6];
+  for(int i = 0; i < 6; ++i) v[i] = sm.add_vertex(K::Point_3(i % 3, i / 3, 0));
+  sm.add_face(v[0], v[1], v[4], v[3]);
+  const auto right = sm.add_face(v[1], v[2], v[5], v[4]);
+  auto region = sm.add_property_map<Mesh::Face_index, std::size_t>("f:region", 0).first;
+  region[right] = 2;
+  auto curve = sm.add_property_map<Mesh::Edge_index, std::size_t>("e:curve", S2::IO::no_curve).first;
+  curve[sm.edge(sm.halfedge(v[1], v[4]))] = 0;
+  std::ostringstream out;
+  S2::IO::MSH_names names;
+  names.regions = {"iron", "unused", "air \"gap\""};
+  ASSERT_TRUE(S2::IO::write_MSH(out, sm, names));
+  const std::string s = out.str();
+  EXPECT_NE(s.find("$PhysicalNames\n3\n1 1 \"curve 0\"\n2 1 \"iron\"\n2 3 \"air 'gap'\"\n$EndPhysicalNames"), std::string::npos) << s;
+  EXPECT_NE(s.find("$Entities\n2 1 2 0\n1 1 0 0 0\n2 1 1 0 0\n1 1 0 0 1 1 0 1 1 2 1 2\n1 0 0 0 1 1 0 1 1 1 1\n3 1 0 0 2 1 0 1 3 1 1\n$EndEntities"),
+            std::string::npos) << s;
+  EXPECT_NE(s.find("$Elements\n3 3 1 3\n1 1 1 1\n1 2 5\n2 1 3 1\n2 1 2 5 4\n2 3 3 1\n3 2 3 6 5\n$EndElements"), std::string::npos) << s;
 }
 
 TEST(Writers, SVGHasQuadsVerticesAndLegend)

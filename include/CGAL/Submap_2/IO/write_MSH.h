@@ -170,7 +170,8 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
   }
   // Bounding boxes and bounding entities of curves and surfaces.
   const double inf = std::numeric_limits<double>::infinity();
-  std::vector<std::array<double, 6>> curve_box(n_curves, {{inf, inf, inf, -inf, -inf, -inf}}), region_box = std::vector<std::array<double, 6>>(n_regions, {{inf, inf, inf, -inf, -inf, -inf}});
+  const std::array<double, 6> empty_box{{inf, inf, inf, -inf, -inf, -inf}};
+  std::vector<std::array<double, 6>> curve_box(n_curves, empty_box), region_box(n_regions, empty_box);
   const auto grow = [&](std::array<double, 6>& box, V v) {
     const auto& p = sm.point(v);
     const double x[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
@@ -200,17 +201,24 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
   internal::MSH_stream s(out, binary);
   out << "$MeshFormat\n4.1 " << (binary ? 1 : 0) << " 8\n";
   if(binary) { const int one = 1; out.write(reinterpret_cast<const char*>(&one), sizeof one); out << '\n'; }
-  out << "$EndMeshFormat\n$PhysicalNames\n" << n_regions + n_curves << '\n';
-  for(std::size_t c = 0; c < n_curves; ++c) out << "1 " << c + 1 << ' ' << internal::msh_quoted(name(names.curves, "curve", c)) << '\n';
-  for(std::size_t r = 0; r < n_regions; ++r) out << "2 " << r + 1 << ' ' << internal::msh_quoted(name(names.regions, "region", r)) << '\n';
+  // A region or curve index with no element (a gap in the maps' values) gets no entity.
+  const auto used = [](const auto& elements) {
+    return std::size_t(std::count_if(elements.begin(), elements.end(), [](const auto& e) { return !e.empty(); }));
+  };
+  out << "$EndMeshFormat\n$PhysicalNames\n" << used(lines) + used(quads) << '\n';
+  for(std::size_t c = 0; c < n_curves; ++c)
+    if(!lines[c].empty()) out << "1 " << c + 1 << ' ' << internal::msh_quoted(name(names.curves, "curve", c)) << '\n';
+  for(std::size_t r = 0; r < n_regions; ++r)
+    if(!quads[r].empty()) out << "2 " << r + 1 << ' ' << internal::msh_quoted(name(names.regions, "region", r)) << '\n';
   out << "$EndPhysicalNames\n$Entities\n";
-  s.count(point_position.size()); s.count(n_curves); s.count(n_regions); s.count(0); s.line();
+  s.count(point_position.size()); s.count(used(lines)); s.count(used(quads)); s.count(0); s.line();
   for(std::size_t p = 0; p < point_position.size(); ++p) {
     s.tag(long(p) + 1);
     for(double x : point_position[p]) s.real(x);
     s.count(0); s.line();
   }
   for(std::size_t c = 0; c < n_curves; ++c) {
+    if(lines[c].empty()) continue;
     s.tag(long(c) + 1);
     for(double x : curve_box[c]) s.real(x);
     s.count(1); s.tag(long(c) + 1);
@@ -219,6 +227,7 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
     s.line();
   }
   for(std::size_t r = 0; r < n_regions; ++r) {
+    if(quads[r].empty()) continue;
     s.tag(long(r) + 1);
     for(double x : region_box[r]) s.real(x);
     s.count(1); s.tag(long(r) + 1);
