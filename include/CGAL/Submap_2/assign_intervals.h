@@ -435,14 +435,36 @@ std::vector<std::array<double, 2>> estimate_origins(const Submap_boundary_2<K>& 
 // Relative deviation of n intervals from the goal g.
 inline double relative_deviation(int n, double g) { return std::abs(n - g) / g; }
 
-// Interval counts within z of every goal: [lo_e, hi_e] (fixed edges: their count).
+// The faces of one interval program and the count variable of each of their edges: a face
+// alone, with a variable per edge, or the faces of a model, whose shared edges share one.
 template <class K>
-bool bounds_at(const Submap_boundary_2<K>& boundary, double z, std::vector<int>& lo, std::vector<int>& hi)
+struct Interval_system
 {
-  const std::size_t n = boundary.edges.size();
+  std::vector<Submap_boundary_2<K>*> faces;
+  std::vector<std::vector<std::size_t>> variable;            // [face][edge]: its count's variable
+  std::vector<std::pair<std::size_t, std::size_t>> edge_of;  // per variable, a (face, edge) of it
+  std::vector<std::vector<Embedding_constraint>> constraints; // per face
+  std::vector<std::vector<std::array<double, 2>>> estimate;   // per face: where its holes go
+
+  explicit Interval_system(Submap_boundary_2<K>& boundary) : faces{&boundary}, constraints(1), estimate(1)
+  {
+    for(std::size_t e = 0; e < boundary.edges.size(); ++e) edge_of.emplace_back(0, e);
+    variable.emplace_back(edge_of.size());
+    for(std::size_t e = 0; e < boundary.edges.size(); ++e) variable[0][e] = e;
+  }
+  Interval_system() = default;
+  std::size_t number_of_variables() const { return edge_of.size(); }
+  const Boundary_edge_2& edge(std::size_t x) const { return faces[edge_of[x].first]->edges[edge_of[x].second]; }
+};
+
+// Interval counts within z of every goal: [lo_x, hi_x] for every variable (fixed edges: their count).
+template <class K>
+bool bounds_at(const Interval_system<K>& system, double z, std::vector<int>& lo, std::vector<int>& hi)
+{
+  const std::size_t n = system.number_of_variables();
   lo.resize(n); hi.resize(n);
   for(std::size_t e = 0; e < n; ++e) {
-    const auto& edge = boundary.edges[e];
+    const auto& edge = system.edge(e);
     if(edge.user_fixed) { lo[e] = hi[e] = edge.intervals; continue; }
     const double slack = z * edge.goal * (1 + 1e-12) + 1e-12;
     lo[e] = std::max(1, static_cast<int>(std::ceil(edge.goal - slack)));
@@ -456,14 +478,13 @@ bool bounds_at(const Submap_boundary_2<K>& boundary, double z, std::vector<int>&
 // and (if `minimise`) the sum of relative deviations, as the convex interpolation of
 // |n - g| / g between consecutive integers. Closure rows have one +-1 per variable, so with
 // integer breakpoints the LP relaxation is integral but for the separations: GLPK closes it at
-// the root. Returns false if infeasible; sets the counts on success.
+// the root. Returns false if infeasible; sets the counts of every face on success.
 template <class MIPTraits, class K>
-bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<int>& lo, const std::vector<int>& hi,
-                            const std::vector<Embedding_constraint>& constraints, double disjunctive_seconds,
-                            const std::vector<std::array<double, 2>>& estimate, bool minimise, Interval_assignment_report& report)
+bool solve_interval_program(Interval_system<K>& system, const std::vector<int>& lo, const std::vector<int>& hi,
+                            double disjunctive_seconds, bool minimise, Interval_assignment_report& report)
 {
   using Variable = typename MIPTraits::Variable;
-  const std::size_t n = boundary.edges.size();
+  const std::size_t n = system.number_of_variables();
   MIPTraits program;
   std::vector<Variable*> x(n);
   auto* objective = program.create_objective(MIPTraits::Linear_objective::MINIMIZE);
@@ -487,66 +508,75 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
   };
   for(std::size_t e = 0; e < n; ++e) {
     x[e] = program.create_variable(Variable::INTEGER, lo[e], hi[e], "n" + std::to_string(e));
-    const auto& edge = boundary.edges[e];
+    const auto& edge = system.edge(e);
     if(!minimise || edge.user_fixed || lo[e] == hi[e]) continue;
     deviation(x[e], lo[e], hi[e], edge.goal, 1.0 / edge.goal);
   }
-  // An O-grid's outer loop goes once round the period P in +i, its hole once in -i.
-  const bool o_grid = boundary.embedding == Map_embedding::O_GRID;
-  Variable* period = o_grid ? program.create_variable(Variable::INTEGER, 3, 1e8, "period") : nullptr;
-  for(std::size_t l = 0; l < boundary.number_of_loops(); ++l)
-    for(int axis = 0; axis < 2; ++axis) {
-      auto* closure = program.create_constraint(0, 0);
-      for(std::size_t e = boundary.loop_begin[l]; e < boundary.loop_begin[l + 1]; ++e)
-        if(const int s = logical_step(boundary.edges[e].direction)[axis]) closure->add_coefficient(x[e], s);
-      if(axis == 0 && boundary.is_periodic_loop(l)) closure->add_coefficient(period, l == 0 ? -1.0 : 1.0);
-    }
-  // No two coordinates of an embedding are further apart than the boundary is long.
-  double extent = 4;
-  for(std::size_t e = 0; e < n; ++e) extent += hi[e];
-  // The placement of each hole: integer origins, pulled (weakly) toward the least-squares
-  // estimate from the geometry so that the mesh is not sheared.
-  const double placement_weight = 1e-3;
-  std::vector<std::array<Variable*, 2>> origin(boundary.number_of_loops(), {{nullptr, nullptr}});
-  for(std::size_t l = 1; l < boundary.number_of_loops(); ++l)
-    for(int axis = 0; axis < 2; ++axis) {
-      origin[l][axis] = program.create_variable(Variable::INTEGER, -extent, extent,
-                                                "origin" + std::to_string(l) + "_" + std::to_string(axis));
-      if(!minimise) continue;
-      if(!(o_grid && axis == 0)) { deviation(origin[l][axis], -extent, extent, estimate[l][axis], placement_weight); continue; }
-      // The estimate is a fraction of the period: gap >= |origin - estimate * P|.
-      Variable* gap = program.create_variable(Variable::CONTINUOUS, 0, Variable::infinity());
-      for(double sign : {1.0, -1.0}) {
-        auto* row = program.create_constraint(0.0, Variable::infinity());
-        row->add_coefficient(gap, 1.0);
-        row->add_coefficient(origin[l][axis], -sign);
-        row->add_coefficient(period, sign * estimate[l][axis]);
-      }
-      objective->add_coefficient(gap, placement_weight);
-    }
-  // coordinate(a) - coordinate(b) (+ periods P) >= 1: origins plus the steps from the start of
-  // each loop; in the disjunctive program relaxed by `extent` unless its binary `on` is 1.
-  const auto separate = [&](const Separation& s, Variable* on) {
-    auto* c = program.create_constraint(on ? 1 - 2 * extent : 1, Variable::infinity());
-    std::map<std::size_t, double> coefficient;
-    for(const auto& [v, sign] : {std::make_pair(s.a, 1.0), std::make_pair(s.b, -1.0)}) {
-      const std::size_t l = boundary.loop_of(v);
-      for(std::size_t e = boundary.loop_begin[l]; e < v; ++e) coefficient[e] += sign * logical_step(boundary.edges[e].direction)[s.axis];
-      if(origin[l][s.axis]) c->add_coefficient(origin[l][s.axis], sign); // the same loop's cancel out
-    }
-    for(const auto& [e, value] : coefficient)
-      if(value != 0) c->add_coefficient(x[e], value);
-    if(s.periods != 0) c->add_coefficient(period, s.periods);
-    if(on) c->add_coefficient(on, -2 * extent);
-  };
   const bool disjunctive = disjunctive_seconds > 0;
-  for(const auto& c : constraints) {
-    if(!disjunctive || c.alternatives.size() == 1) { separate(c.alternatives[c.chosen], nullptr); continue; }
-    auto* some = program.create_constraint(1, Variable::infinity());
-    for(const Separation& s : c.alternatives) {
-      Variable* on = program.create_variable(Variable::BINARY, 0, 1);
-      some->add_coefficient(on, 1.0);
-      separate(s, on);
+  // Each face's rows, over the variables of its edges.
+  std::vector<Variable*> period(system.faces.size(), nullptr);
+  std::vector<std::vector<std::array<Variable*, 2>>> origin(system.faces.size());
+  for(std::size_t f = 0; f < system.faces.size(); ++f) {
+    const Submap_boundary_2<K>& boundary = *system.faces[f];
+    const auto count = [&](std::size_t e) { return x[system.variable[f][e]]; };
+    const auto& estimate = system.estimate[f];
+    // An O-grid's outer loop goes once round the period P in +i, its hole once in -i.
+    const bool o_grid = boundary.embedding == Map_embedding::O_GRID;
+    if(o_grid) period[f] = program.create_variable(Variable::INTEGER, 3, 1e8, "period");
+    for(std::size_t l = 0; l < boundary.number_of_loops(); ++l)
+      for(int axis = 0; axis < 2; ++axis) {
+        auto* closure = program.create_constraint(0, 0);
+        for(std::size_t e = boundary.loop_begin[l]; e < boundary.loop_begin[l + 1]; ++e)
+          if(const int s = logical_step(boundary.edges[e].direction)[axis]) closure->add_coefficient(count(e), s);
+        if(axis == 0 && boundary.is_periodic_loop(l)) closure->add_coefficient(period[f], l == 0 ? -1.0 : 1.0);
+      }
+    // No two coordinates of an embedding are further apart than the boundary is long.
+    double extent = 4;
+    for(std::size_t e = 0; e < boundary.edges.size(); ++e) extent += hi[system.variable[f][e]];
+    // The placement of each hole: integer origins, pulled (weakly) toward the least-squares
+    // estimate from the geometry so that the mesh is not sheared.
+    const double placement_weight = 1e-3;
+    origin[f].assign(boundary.number_of_loops(), {{nullptr, nullptr}});
+    for(std::size_t l = 1; l < boundary.number_of_loops(); ++l)
+      for(int axis = 0; axis < 2; ++axis) {
+        Variable*& o = origin[f][l][axis];
+        o = program.create_variable(Variable::INTEGER, -extent, extent, "origin" + std::to_string(l) + "_" + std::to_string(axis));
+        if(!minimise) continue;
+        if(!(o_grid && axis == 0)) { deviation(o, -extent, extent, estimate[l][axis], placement_weight); continue; }
+        // The estimate is a fraction of the period: gap >= |origin - estimate * P|.
+        Variable* gap = program.create_variable(Variable::CONTINUOUS, 0, Variable::infinity());
+        for(double sign : {1.0, -1.0}) {
+          auto* row = program.create_constraint(0.0, Variable::infinity());
+          row->add_coefficient(gap, 1.0);
+          row->add_coefficient(o, -sign);
+          row->add_coefficient(period[f], sign * estimate[l][axis]);
+        }
+        objective->add_coefficient(gap, placement_weight);
+      }
+    // coordinate(a) - coordinate(b) (+ periods P) >= 1: origins plus the steps from the start of
+    // each loop; in the disjunctive program relaxed by `extent` unless its binary `on` is 1.
+    const auto separate = [&](const Separation& s, Variable* on) {
+      auto* c = program.create_constraint(on ? 1 - 2 * extent : 1, Variable::infinity());
+      std::map<std::size_t, double> coefficient; // per variable
+      for(const auto& [v, sign] : {std::make_pair(s.a, 1.0), std::make_pair(s.b, -1.0)}) {
+        const std::size_t l = boundary.loop_of(v);
+        for(std::size_t e = boundary.loop_begin[l]; e < v; ++e)
+          coefficient[system.variable[f][e]] += sign * logical_step(boundary.edges[e].direction)[s.axis];
+        if(origin[f][l][s.axis]) c->add_coefficient(origin[f][l][s.axis], sign); // the same loop's cancel out
+      }
+      for(const auto& [e, value] : coefficient)
+        if(value != 0) c->add_coefficient(x[e], value);
+      if(s.periods != 0) c->add_coefficient(period[f], s.periods);
+      if(on) c->add_coefficient(on, -2 * extent);
+    };
+    for(const auto& c : system.constraints[f]) {
+      if(!disjunctive || c.alternatives.size() == 1) { separate(c.alternatives[c.chosen], nullptr); continue; }
+      auto* some = program.create_constraint(1, Variable::infinity());
+      for(const Separation& s : c.alternatives) {
+        Variable* on = program.create_variable(Variable::BINARY, 0, 1);
+        some->add_coefficient(on, 1.0);
+        separate(s, on);
+      }
     }
   }
   std::string message;
@@ -554,11 +584,14 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
   if(!solve_program(program, report.seconds, message, "the interval assignment",
                     disjunctive ? disjunctive_seconds : std::numeric_limits<double>::infinity()))
     return false;
-  for(std::size_t e = 0; e < n; ++e) boundary.edges[e].intervals = integer_value(x[e]);
-  boundary.period = o_grid ? integer_value(period) : 0;
-  boundary.loop_origin.assign(boundary.number_of_loops(), {{0, 0}});
-  for(std::size_t l = 1; l < boundary.number_of_loops(); ++l)
-    for(int axis = 0; axis < 2; ++axis) boundary.loop_origin[l][axis] = integer_value(origin[l][axis]);
+  for(std::size_t f = 0; f < system.faces.size(); ++f) {
+    Submap_boundary_2<K>& boundary = *system.faces[f];
+    for(std::size_t e = 0; e < boundary.edges.size(); ++e) boundary.edges[e].intervals = integer_value(x[system.variable[f][e]]);
+    boundary.period = period[f] ? integer_value(period[f]) : 0;
+    boundary.loop_origin.assign(boundary.number_of_loops(), {{0, 0}});
+    for(std::size_t l = 1; l < boundary.number_of_loops(); ++l)
+      for(int axis = 0; axis < 2; ++axis) boundary.loop_origin[l][axis] = integer_value(origin[f][l][axis]);
+  }
   return true;
 }
 
@@ -567,12 +600,11 @@ bool solve_interval_program(Submap_boundary_2<K>& boundary, const std::vector<in
 // itself has a relaxation of 0 against, on a polyline disk, 0.32, and GLPK's branch and bound
 // does not finish on 32 symmetric edges.) Returns a negative value if no z is feasible.
 template <class MIPTraits, class K>
-double smallest_feasible_deviation(Submap_boundary_2<K>& boundary, const std::vector<Embedding_constraint>& constraints,
-                                   double disjunctive_seconds,
-                                   const std::vector<std::array<double, 2>>& estimate, Interval_assignment_report& report)
+double smallest_feasible_deviation(Interval_system<K>& system, double disjunctive_seconds, Interval_assignment_report& report)
 {
   std::vector<double> candidates{0.0};
-  for(const auto& edge : boundary.edges) {
+  for(std::size_t x = 0; x < system.number_of_variables(); ++x) {
+    const auto& edge = system.edge(x);
     if(edge.user_fixed) continue;
     const int top = static_cast<int>(std::ceil(2 * edge.goal)) + 1;
     for(int m = std::max(1, static_cast<int>(std::floor(edge.goal)) - 1); m <= top; ++m)
@@ -584,11 +616,20 @@ double smallest_feasible_deviation(Submap_boundary_2<K>& boundary, const std::ve
   candidates.push_back(1e3); // last resort, for embedding constraints that need far more than 2g
   std::vector<int> lo, hi;
   const auto feasible = [&](double z) {
-    return bounds_at(boundary, z, lo, hi) &&
-           solve_interval_program<MIPTraits>(boundary, lo, hi, constraints, disjunctive_seconds, estimate, false, report);
+    return bounds_at(system, z, lo, hi) && solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_seconds, false, report);
   };
   if(!feasible(candidates.back())) return -1;
   return least_feasible(candidates, feasible);
+}
+
+// The counts of least largest, then least total, relative deviation that meet every face's
+// constraints: false if none do.
+template <class MIPTraits, class K>
+bool solve_minimax(Interval_system<K>& system, double disjunctive_seconds, Interval_assignment_report& report)
+{
+  const double z = smallest_feasible_deviation<MIPTraits>(system, disjunctive_seconds, report);
+  std::vector<int> lo, hi;
+  return z >= 0 && bounds_at(system, z, lo, hi) && solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_seconds, true, report);
 }
 
 // The stage, with the options resolved and the traits given.
@@ -627,13 +668,14 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
   // alternative of every constraint found (binaries).
   // The goals, and where the holes go, for a size: the given one but where the search below
   // looks at a finer one.
-  std::vector<std::array<double, 2>> estimate;
+  Interval_system<K> system(boundary);
+  std::vector<Embedding_constraint>& constraints = system.constraints[0];
+  std::vector<std::array<double, 2>>& estimate = system.estimate[0];
   const auto at_size = [&](double size) {
     for(auto& edge : boundary.edges) edge.goal = std::max(1.0, quantize(edge.length / size, goal_quantum));
     estimate = estimate_origins(boundary, size, traits);
   };
   at_size(parameters.element_size);
-  std::vector<Embedding_constraint> constraints;
   std::optional<std::vector<std::array<int, 2>>> guide; // an embedding found at a finer size
   const auto add = [&](const std::vector<Embedding_constraint>& found) { // the new ones, counted
     std::size_t added = 0;
@@ -655,10 +697,7 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
       return left;
     };
     for(report.rounds = 1; report.rounds <= parameters.max_embedding_rounds; ++report.rounds) {
-      const double z = smallest_feasible_deviation<MIPTraits>(boundary, constraints, budget(), estimate, report);
-      std::vector<int> lo, hi;
-      if(z < 0 || !bounds_at(boundary, z, lo, hi) ||
-         !solve_interval_program<MIPTraits>(boundary, lo, hi, constraints, budget(), estimate, true, report))
+      if(!solve_minimax<MIPTraits>(system, budget(), report))
         throw Not_submappable("interval assignment is infeasible: no positive interval counts make opposite sides "
                               "match" + std::string(constraints.empty() ? "" : " without the logical polygon overlapping itself") +
                               (parameters.fixed_intervals.empty() ? "" : " with the fixed intervals"));
