@@ -15,7 +15,8 @@ add_executable(submap_tests
   test_output.cpp
   test_read_curve_WKT.cpp
   test_limits.cpp
-  test_realize.cpp)
+  test_realize.cpp
+  test_model.cpp)
 target_link_libraries(submap_tests PRIVATE Submap_2 GTest::gtest GTest::gtest_main)
 target_precompile_headers(submap_tests PRIVATE test_support.h)
 target_compile_definitions(submap_tests PRIVATE SUBMAP_TEST_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")

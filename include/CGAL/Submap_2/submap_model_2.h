@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2 models: many polygons that share edges, one conforming structured quad mesh.
+#ifndef CGAL_SUBMAP_2_SUBMAP_MODEL_2_H
+#define CGAL_SUBMAP_2_SUBMAP_MODEL_2_H
+
+#include <CGAL/Submap_2.h>
+#include <CGAL/Submap_2/Planar_model_2.h>
+#include <CGAL/Submap_2/assign_model_intervals.h>
+#include <CGAL/Submap_2/IO/write_MSH.h>
+
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <iterator>
+#include <map>
+#include <type_traits>
+#include <utility>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Submap_2 {
+
+/// \ingroup PkgSubmap2Ref
+/// What `submap_model_2()` made: the model, each face's corners and mesh, and each curve's count.
+template <class K>
+struct Submap_model_result_2
+{
+  Planar_model_2<K> model;                  ///< the faces, edges and curves of the input
+  std::vector<Submap_result_2<K>> faces;    ///< per model face: its corners, and its mesh at the model's counts
+  Interval_assignment_report intervals;     ///< the one interval program of all faces
+  std::vector<int> curve_intervals;         ///< per model curve: its number of intervals
+  std::vector<double> curve_length;         ///< per model curve: its length
+};
+
+namespace internal {
+
+// The kernel of a range of polygons with holes.
+template <class PolygonRange>
+using Range_kernel = typename CGAL::Kernel_traits<
+  typename std::decay_t<decltype(*std::begin(std::declval<const PolygonRange&>()))>::Polygon_2::Point_2>::Kernel;
+
+// Where a boundary edge of a model face lies: the model edge of the input edge it is part of
+// (a virtual vertex splits an input edge), and whether it is all of that input edge.
+struct Model_edge_of
+{
+  std::size_t edge = 0;
+  bool forward = true;
+  bool whole = true;
+};
+
+template <class K>
+std::vector<Model_edge_of> model_edges_of(const Submap_boundary_2<K>& b, const typename Planar_model_2<K>::Face& face)
+{
+  std::vector<Model_edge_of> of(b.edges.size());
+  for(std::size_t l = 0; l < b.number_of_loops(); ++l)
+    for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e) {
+      std::size_t from = e; // the input vertex the input edge starts at
+      while(b.vertices[from].is_virtual) from = b.prev(from);
+      std::size_t to = b.next(e);
+      while(b.vertices[to].is_virtual) to = b.next(to);
+      const std::size_t n = face.edge[l].size(), i = b.vertices[from].input_index, j = b.vertices[to].input_index;
+      const bool along_ring = j == (i + 1) % n; // else the ring was reversed by validation: j = i - 1
+      const std::size_t ring_edge = along_ring ? i : j;
+      of[e] = {face.edge[l][ring_edge], face.forward[l][ring_edge] == along_ring, !b.vertices[e].is_virtual && !b.vertices[b.next(e)].is_virtual};
+    }
+  return of;
+}
+
+// The faces' meshes as one `Surface_mesh`: a node on a model vertex or inside a model edge is
+// one vertex however many faces have it, found by what it is (the vertex; the edge and the
+// node's index from the edge's source), not by where it is.
+template <class K, class Point_3>
+void merge_face_meshes(const Submap_model_result_2<K>& r, const std::vector<std::vector<Model_edge_of>>& edge_of,
+                       CGAL::Surface_mesh<Point_3>& sm)
+{
+  using SM = CGAL::Surface_mesh<Point_3>;
+  using V = typename SM::Vertex_index;
+  sm.clear();
+  auto region = sm.template add_property_map<typename SM::Face_index, std::size_t>("f:region", 0).first;
+  auto curve = sm.template add_property_map<typename SM::Edge_index, std::size_t>("e:curve", IO::no_curve).first;
+  std::map<std::array<std::size_t, 3>, V> shared; // {0, vertex, 0} or {1, edge, index}
+  for(std::size_t f = 0; f < r.faces.size(); ++f) {
+    const auto& b = r.faces[f].boundary;
+    const auto& mesh = r.faces[f].mesh;
+    const auto& face = r.model.faces[f];
+    std::vector<V> vertex(mesh.number_of_nodes(), SM::null_vertex());
+    std::vector<std::pair<std::uint32_t, std::size_t>> on_edges; // (node, boundary edge it starts)
+    for(std::size_t l = 0; l < b.number_of_loops(); ++l) {
+      std::size_t s = 0;
+      for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e)
+        for(int j = 0; j < b.edges[e].intervals; ++j, ++s) {
+          const std::uint32_t node = mesh.boundary_loops[l][s];
+          on_edges.emplace_back(node, e);
+          const Model_edge_of& m = edge_of[f][e];
+          std::array<std::size_t, 3> key{{2, 0, 0}};
+          if(j == 0 && !b.vertices[e].is_virtual) key = {{0, face.vertex[l][b.vertices[e].input_index], 0}};
+          else if(j > 0 && m.whole) key = {{1, m.edge, std::size_t(m.forward ? j : b.edges[e].intervals - j)}};
+          if(key[0] == 2) continue; // on this face alone
+          const auto [it, added] = shared.emplace(key, SM::null_vertex());
+          if(added) it->second = sm.add_vertex(Point_3(mesh.points[node].x(), mesh.points[node].y(), 0));
+          vertex[node] = it->second;
+        }
+    }
+    for(std::size_t n = 0; n < vertex.size(); ++n)
+      if(vertex[n] == SM::null_vertex()) vertex[n] = sm.add_vertex(Point_3(mesh.points[n].x(), mesh.points[n].y(), 0));
+    for(const auto& q : mesh.quads) {
+      const auto g = sm.add_face(vertex[q[0]], vertex[q[1]], vertex[q[2]], vertex[q[3]]);
+      if(g == SM::null_face())
+        throw Not_submappable("merging the faces' meshes: a quad of face " + std::to_string(f) +
+                              " does not fit the quads of the faces before it (the model's mesh would not conform)");
+      region[g] = face.region;
+    }
+    // Border edges on their model curves, read off the loops: node s to node s + 1.
+    for(std::size_t l = 0; l < b.number_of_loops(); ++l) {
+      const auto& loop = mesh.boundary_loops[l];
+      std::size_t first = 0;
+      for(std::size_t k = 0; k < l; ++k) first += mesh.boundary_loops[k].size();
+      for(std::size_t s = 0; s < loop.size(); ++s) {
+        const auto h = sm.halfedge(vertex[loop[s]], vertex[loop[(s + 1) % loop.size()]]);
+        if(h != SM::null_halfedge()) curve[sm.edge(h)] = r.model.edges[edge_of[f][on_edges[first + s].second].edge].curve;
+      }
+    }
+  }
+  // The mesh conforms where the model's faces meet: no border edge on a curve two faces share.
+  std::vector<bool> shared_curve(r.model.number_of_curves, false);
+  for(const auto& e : r.model.edges) shared_curve[e.curve] = shared_curve[e.curve] || e.faces.size() > 1;
+  for(auto h : sm.halfedges())
+    if(sm.is_border(h) && (curve[sm.edge(h)] == IO::no_curve || shared_curve[curve[sm.edge(h)]]))
+      throw Not_submappable("merging the faces' meshes: curve " + std::to_string(curve[sm.edge(h)]) +
+                            ", shared by two faces, has a node of one face that the other lacks");
+}
+
+} // namespace internal
+
+/// \ingroup PkgSubmap2Ref
+/// Meshes a model, the polygons with holes of `polygons` that share edges, into one conforming
+/// structured quad mesh `sm`, as doc/models.md describes: the planar model of the polygons
+/// (`build_planar_model()`); each face's corners by its own stages 1 to 3 (templates and
+/// retries included, as `submap_2()` finds them); one interval program over all faces, in which
+/// an edge two faces share has one count; each face filled, smoothed and checked at those counts;
+/// and the faces' meshes merged, one vertex per node on a shared edge.
+/// `sm` gets the face map `"f:region"` (`std::size_t`, the input polygon of each quad) and the
+/// edge map `"e:curve"` (`std::size_t`: the model curve of each edge on one, `IO::no_curve`
+/// elsewhere), which `IO::write_MSH()` writes as physical groups.
+///
+/// \submap_named_parameters{element_size epsilon classifier embedding use_feature_templates feature_templates do_smooth number_of_iterations smoothing_tolerance max_embedding_rounds corner_attempts time_limit memory_limit geom_traits}
+/// \throws Invalid_input for a bad polygon, overlapping polygons, or a parameter that names a
+///         vertex of a single face (fixed types and intervals, marked features) or drops
+///         vertices (`composite_tolerance`); Not_submappable naming the face that cannot be
+///         meshed, or a virtual vertex that one face puts on an edge it shares.
+template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class PolygonRange, class Point_3,
+          class NamedParameters = parameters::Default_named_parameters>
+Submap_model_result_2<internal::Range_kernel<PolygonRange>> submap_model_2(const PolygonRange& polygons, CGAL::Surface_mesh<Point_3>& sm,
+                                                                           const NamedParameters& np = parameters::default_values())
+{
+  using K = internal::Range_kernel<PolygonRange>;
+  const internal::Options parameters = internal::options(np);
+  internal::check_parameters(parameters);
+  if(!parameters.fixed_vertex_types.empty() || !parameters.fixed_intervals.empty() || !parameters.marked_features.empty())
+    throw Invalid_input("a model's faces are meshed with their own corners and the model's counts: fixed vertex types, "
+                        "fixed intervals and marked features name a vertex of one face, and are not taken");
+  if(parameters.composite_tolerance > 0)
+    throw Invalid_input("composite smooth runs drop vertices face by face, which two faces that share an edge may not agree "
+                        "on: not taken for a model");
+  const internal::Deadline_scope deadline(parameters.time_limit);
+  Submap_model_result_2<K> r;
+  r.model = build_planar_model<K>(polygons);
+  if(r.model.faces.empty()) throw Invalid_input("the model has no face to mesh");
+  const auto name = [&](std::size_t f) { return "face " + std::to_string(f) + " (polygon " + std::to_string(r.model.faces[f].region) + ")"; };
+  for(std::size_t f = 0; f < r.model.faces.size(); ++f) {
+    try {
+      r.faces.push_back(submap_2<MIPTraits>(r.model.faces[f].polygon, np));
+    } catch(const Not_submappable& e) {
+      throw Not_submappable(name(f) + ": " + e.what());
+    } catch(const Invalid_input& e) {
+      throw Invalid_input(name(f) + ": " + e.what());
+    }
+  }
+  // One variable per model edge that is all of a boundary edge; an input edge that a virtual
+  // vertex splits keeps its own counts, and may not be shared.
+  std::vector<std::vector<internal::Model_edge_of>> edge_of;
+  internal::Interval_system<K> system;
+  std::map<std::size_t, std::size_t> variable_of_edge;
+  for(std::size_t f = 0; f < r.faces.size(); ++f) {
+    auto& b = r.faces[f].boundary;
+    edge_of.push_back(internal::model_edges_of(b, r.model.faces[f]));
+    system.faces.push_back(&b);
+    system.constraints.emplace_back();
+    system.estimate.emplace_back();
+    system.variable.emplace_back(b.edges.size());
+    for(std::size_t e = 0; e < b.edges.size(); ++e) {
+      const auto& m = edge_of[f][e];
+      if(!m.whole && r.model.edges[m.edge].faces.size() > 1)
+        throw Not_submappable(name(f) + " puts a virtual vertex on an edge it shares with another face, from (" +
+                              internal::shortest_text(CGAL::to_double(r.model.vertices[r.model.edges[m.edge].source].x())) + ", " +
+                              internal::shortest_text(CGAL::to_double(r.model.vertices[r.model.edges[m.edge].source].y())) +
+                              "); split that edge at the corner, or mesh the faces apart");
+      const auto [it, added] = m.whole ? variable_of_edge.emplace(m.edge, system.edge_of.size())
+                                       : std::make_pair(variable_of_edge.end(), true);
+      if(added) system.edge_of.emplace_back(f, e);
+      system.variable[f][e] = m.whole ? it->second : system.edge_of.size() - 1;
+    }
+  }
+  const auto traits = internal::geom_traits<K>(np);
+  r.intervals = internal::assign_model_intervals<MIPTraits>(system, parameters, traits, name);
+  for(std::size_t f = 0; f < r.faces.size(); ++f) {
+    auto& face = r.faces[f];
+    face.intervals = r.intervals;
+    // A refinement of the face's own counts is not one of the model's.
+    face.warnings.erase(std::remove_if(face.warnings.begin(), face.warnings.end(), [](const std::string& w) {
+                          return w.rfind("the fill at the assigned interval counts folded", 0) == 0;
+                        }), face.warnings.end());
+    std::vector<std::pair<std::string, double>> seconds;
+    internal::check_size_before_fill(face.boundary, parameters);
+    internal::mesh_at_counts(face, parameters, seconds);
+    face.seconds.insert(face.seconds.end(), seconds.begin(), seconds.end());
+    if(!face.check.valid())
+      throw Not_submappable(name(f) + ": the structured mesh at the model's interval counts failed the self-check (" +
+                            face.check.failures() + ")");
+  }
+  internal::merge_face_meshes(r, edge_of, sm);
+  r.curve_intervals.assign(r.model.number_of_curves, 0);
+  r.curve_length.assign(r.model.number_of_curves, 0);
+  const auto curve = sm.template property_map<typename CGAL::Surface_mesh<Point_3>::Edge_index, std::size_t>("e:curve").first;
+  for(auto e : sm.edges())
+    if(curve[e] != IO::no_curve) ++r.curve_intervals[curve[e]];
+  for(const auto& e : r.model.edges)
+    r.curve_length[e.curve] += std::sqrt(CGAL::to_double(CGAL::squared_distance(r.model.vertices[e.source], r.model.vertices[e.target])));
+  return r;
+}
+
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_SUBMAP_MODEL_2_H

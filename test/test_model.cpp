@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Models: polygons that share edges, their arrangement, one interval program, one mesh.
+#include "test_support.h"
+
+#include <CGAL/Submap_2/IO/write_MSH.h>
+#include <CGAL/Submap_2/submap_model_2.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+using namespace submap_test;
+
+namespace {
+
+using Mesh = CGAL::Surface_mesh<K::Point_3>;
+
+Polygon_with_holes rectangle(double x0, double y0, double x1, double y1)
+{
+  return Polygon_with_holes(polygon({{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}));
+}
+
+// The mesh is one conforming surface: every edge has one or two quads, the border is the
+// model's outer boundary alone (its length in intervals), and the quads cover the area.
+void expect_conforming(const Mesh& sm, int border_intervals, double area)
+{
+  EXPECT_TRUE(sm.is_valid(false));
+  int border = 0;
+  for(auto h : sm.halfedges()) border += sm.is_border(h);
+  EXPECT_EQ(border, border_intervals);
+  double sum = 0;
+  for(auto f : sm.faces()) {
+    std::vector<K::Point_3> p;
+    for(auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) p.push_back(sm.point(v));
+    ASSERT_EQ(p.size(), 4u);
+    for(int i = 0; i < 4; ++i) sum += 0.5 * (p[i].x() * p[(i + 1) % 4].y() - p[(i + 1) % 4].x() * p[i].y());
+  }
+  EXPECT_NEAR(sum, area, 1e-9 * area);
+}
+
+std::set<std::pair<long, long>> points(const Mesh& sm)
+{
+  std::set<std::pair<long, long>> s;
+  for(auto v : sm.vertices()) s.emplace(std::lround(sm.point(v).x() * 1e6), std::lround(sm.point(v).y() * 1e6));
+  return s;
+}
+
+} // namespace
+
+// A plate cut into a square and two rectangles: the square's right edge meets the rectangles'
+// common edge at a T-junction, which the arrangement makes a vertex of all three.
+TEST(Model, PartitionedPlateIsOneConformingMesh)
+{
+  const std::vector<Polygon_with_holes> parts{rectangle(0, 0, 2, 2), rectangle(2, 0, 4, 1), rectangle(2, 1, 4, 2)};
+  Mesh sm;
+  const auto r = S2::submap_model_2(parts, sm, SP::element_size(0.25));
+  ASSERT_EQ(r.model.faces.size(), 3u);
+  EXPECT_EQ(r.model.faces[0].polygon.outer_boundary().size(), 5u); // the T-junction (2, 1) is its vertex
+  for(std::size_t f = 0; f < 3; ++f) EXPECT_EQ(r.model.faces[f].region, f);
+  std::size_t shared = 0;
+  for(const auto& e : r.model.edges) shared += e.faces.size() == 2;
+  EXPECT_EQ(shared, 3u); // (2,0)-(2,1), (2,1)-(2,2), (2,1)-(4,1)
+  EXPECT_EQ(sm.number_of_faces(), 64u + 32 + 32);
+  EXPECT_EQ(sm.number_of_vertices(), 17u * 9);
+  expect_conforming(sm, 2 * (16 + 8), 8.0);
+  const auto region = sm.property_map<Mesh::Face_index, std::size_t>("f:region").first;
+  std::vector<int> per_region(3, 0);
+  for(auto f : sm.faces()) ++per_region[region[f]];
+  EXPECT_EQ(per_region, (std::vector<int>{64, 32, 32}));
+  // Curves: the outer boundary of each part and the shared edges, each with its count.
+  int total = 0;
+  for(int n : r.curve_intervals) total += n;
+  EXPECT_EQ(total, 2 * (16 + 8) + 4 + 4 + 8);
+  for(std::size_t c = 0; c < r.curve_intervals.size(); ++c) EXPECT_NEAR(r.curve_intervals[c], r.curve_length[c] / 0.25, 1e-9);
+}
+
+// The letter E cut into its spine and three arms meshes as the E does alone: the same counts,
+// so the same nodes and quads.
+TEST(Model, LetterECutIntoRectanglesIsTheLetterMesh)
+{
+  const std::vector<Polygon_with_holes> parts{rectangle(0, 0, 2, 12), rectangle(2, 0, 8, 2), rectangle(2, 5, 6, 7),
+                                              rectangle(2, 10, 8, 12)};
+  Mesh model, single;
+  const auto r = S2::submap_model_2(parts, model, SP::element_size(0.5));
+  S2::submap_2(read_corpus("letter_E"), single, SP::element_size(0.5));
+  EXPECT_EQ(r.model.faces[0].polygon.outer_boundary().size(), 8u); // the spine has the arms' corners
+  EXPECT_EQ(model.number_of_faces(), single.number_of_faces());
+  EXPECT_EQ(model.number_of_vertices(), single.number_of_vertices());
+  EXPECT_EQ(points(model), points(single));
+  expect_conforming(model, 2 * 60, 2 * 12 + 6 * 2 + 4 * 2 + 6 * 2); // the E is 60 long
+}
+
+TEST(Model, OverlappingPolygonsAreRefused)
+{
+  const std::vector<Polygon_with_holes> parts{rectangle(0, 0, 2, 2), rectangle(1, 1, 3, 3)};
+  Mesh sm;
+  try {
+    S2::submap_model_2(parts, sm, SP::element_size(0.5));
+    FAIL() << "overlap accepted";
+  } catch(const S2::Invalid_input& e) {
+    EXPECT_STREQ(e.what(), "polygons 0 and 1 overlap; a model's polygons may share edges, not area");
+  }
+}
+
+// A face's hole that another polygon fills: the hole's ring is one curve of both faces, and the
+// MSH file has a physical surface per region and the curves, written once.
+TEST(Model, FilledHoleIsASharedCurveInMSH)
+{
+  Polygon_with_holes plate = rectangle(0, 0, 6, 4);
+  CGAL::Polygon_2<K> hole = polygon({{2, 1}, {2, 3}, {4, 3}, {4, 1}});
+  plate.add_hole(hole);
+  const std::vector<Polygon_with_holes> parts{plate, rectangle(2, 1, 4, 3)};
+  Mesh sm;
+  const auto r = S2::submap_model_2(parts, sm, SP::element_size(0.5));
+  ASSERT_EQ(r.model.faces.size(), 2u);
+  EXPECT_EQ(r.model.number_of_curves, 2u); // the plate's outer ring, and the ring both faces share
+  expect_conforming(sm, 2 * (12 + 8), 24.0);
+  std::ostringstream out;
+  S2::IO::MSH_names names;
+  names.regions = {"plate", "insert"};
+  ASSERT_TRUE(S2::IO::write_MSH(out, sm, names));
+  const std::string s = out.str();
+  EXPECT_NE(s.find("$PhysicalNames\n4\n1 1 \"curve 0\"\n1 2 \"curve 1\"\n2 1 \"plate\"\n2 2 \"insert\"\n"), std::string::npos) << s.substr(0, 300);
+  // 2 * (12 + 8) outer lines and 16 on the ring, each once.
+  EXPECT_NE(s.find("$Elements\n4 " + std::to_string(40 + 16 + sm.number_of_faces()) + " "), std::string::npos);
+}
+
+// One count for the edge two faces share, chosen for both: a trapezoid whose sides 1.3 and 2
+// long must match (6 intervals at size 0.25) next to a square that alone takes 8 on each side.
+// In the model the square's sides take the trapezoid's 6, and the mesh conforms.
+TEST(Model, SharedEdgeCountIsChosenForBothFaces)
+{
+  const Polygon_with_holes trapezoid(polygon({{0, 0}, {2, 0}, {2, 2}, {0, 1.3}})), square = rectangle(2, 0, 4, 2);
+  Mesh sm, alone;
+  const auto r = S2::submap_model_2(std::vector<Polygon_with_holes>{trapezoid, square}, sm, SP::element_size(0.25));
+  const auto single = S2::submap_2(square, alone, SP::element_size(0.25));
+  const auto counts = [](const S2::Submap_result_2<K>& x) {
+    std::vector<int> n;
+    for(const auto& e : x.boundary.edges) n.push_back(e.intervals);
+    return n;
+  };
+  EXPECT_EQ(counts(single), (std::vector<int>{8, 8, 8, 8}));
+  EXPECT_EQ(counts(r.faces[0]), (std::vector<int>{8, 6, 8, 6}));
+  EXPECT_EQ(counts(r.faces[1]), (std::vector<int>{8, 6, 8, 6}));
+  EXPECT_NEAR(r.intervals.max_relative_deviation, 0.25, 1e-12); // 6 for a goal of 8
+  expect_conforming(sm, 2 * 8 + 2 * 8 + 6 + 6, 2 * 1.65 + 4);
+}
