@@ -6,6 +6,7 @@
 #include <CGAL/Submap_2.h>
 #include <CGAL/Submap_2/IO/read_curve_WKT.h>
 #include <CGAL/Submap_2/IO/write_MSH.h>
+#include <CGAL/Submap_2/IO/write_model_report.h>
 #include <CGAL/Submap_2/IO/write_SVG.h>
 #include <CGAL/Submap_2/IO/write_VTK.h>
 #include <CGAL/Submap_2/IO/write_report.h>
@@ -184,9 +185,21 @@ Options parse(int argc, char** argv)
   return o;
 }
 
-// The face as a Gmsh model: one physical surface named after the input file, and a physical
-// curve per boundary loop.
-bool write_MSH(std::ostream& out, const Options& o, const S2::Submap_result_2<K>& r, CGAL::Surface_mesh<K::Point_3>& sm)
+// The mesh in the format of the output's extension; a .msh with the physical names `names`.
+bool write_mesh(std::ostream& out, const Options& o, const CGAL::Surface_mesh<K::Point_3>& sm, const S2::IO::MSH_names& names)
+{
+  const std::string e = extension(o.output);
+  const auto precision = CGAL::parameters::stream_precision(17);
+  return e == "vtk" ? S2::IO::write_VTK_legacy(out, sm)
+       : e == "msh" ? S2::IO::write_MSH(out, sm, names, CGAL::parameters::use_binary_mode(o.binary))
+       : e == "obj" ? CGAL::IO::write_OBJ(out, sm, precision)
+       : e == "ply" ? CGAL::IO::write_PLY(out, sm, precision)
+                    : CGAL::IO::write_OFF(out, sm, precision);
+}
+
+// One face as a Gmsh model: one physical surface named after the input file, and a physical
+// curve per boundary loop (the edge map they need, added to `sm`).
+S2::IO::MSH_names face_names(const Options& o, const S2::Submap_result_2<K>& r, CGAL::Surface_mesh<K::Point_3>& sm)
 {
   S2::IO::add_boundary_curve_map(r.mesh, sm);
   S2::IO::MSH_names names;
@@ -194,12 +207,45 @@ bool write_MSH(std::ostream& out, const Options& o, const S2::Submap_result_2<K>
   names.regions.push_back(file.substr(0, file.find_last_of('.')));
   names.curves.push_back("outer boundary");
   for(std::size_t h = 1; h <= r.boundary.number_of_holes(); ++h) names.curves.push_back("hole " + std::to_string(h));
-  return S2::IO::write_MSH(out, sm, names, CGAL::parameters::use_binary_mode(o.binary));
+  return names;
 }
 
 double since(std::chrono::steady_clock::time_point t)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+// The polygons of a collection as one model (doc/models.md): one conforming mesh, a region per
+// polygon ("polygon N" in a .msh) and a curve per model curve.
+template <class NamedParameters>
+void mesh_model(const Options& o, const std::vector<S2::Curve_polygon_2<K>>& faces, const NamedParameters& np, std::ostream& mesh_out,
+                std::ostream* report_out, std::vector<std::pair<std::string, double>>& io_seconds)
+{
+  std::vector<CGAL::Polygon_with_holes_2<K>> polygons;
+  for(std::size_t i = 0; i < faces.size(); ++i) {
+    if(faces[i].has_arcs())
+      throw S2::Not_submappable("polygon " + std::to_string(i) + " of the model has circular arcs; models are meshed from "
+                                "polygons only so far: give its arcs as polylines");
+    polygons.push_back(S2::polygon_with_holes(faces[i]));
+  }
+  auto start = std::chrono::steady_clock::now();
+  CGAL::Surface_mesh<K::Point_3> sm;
+  const auto r = S2::submap_model_2(polygons, sm, np);
+  io_seconds.emplace_back("mesh_model", since(start));
+  for(std::size_t f = 0; f < r.faces.size(); ++f)
+    for(const auto& w : r.faces[f].warnings) std::cerr << "warning: face " << f << ": " << w << "\n";
+  start = std::chrono::steady_clock::now();
+  S2::IO::MSH_names names;
+  for(std::size_t i = 0; i < polygons.size(); ++i) names.regions.push_back("polygon " + std::to_string(i));
+  if(!write_mesh(mesh_out, o, sm, names) || !mesh_out.flush()) throw S2::Invalid_input("cannot write '" + o.output + "'");
+  io_seconds.emplace_back("write", since(start));
+  if(report_out) S2::IO::write_model_report_JSON(*report_out, r, sm, io_seconds, np);
+  if(o.quiet) return;
+  std::printf("%s: a model of %zu polygons, %zu faces, %zu curves\n", o.input.c_str(), polygons.size(), r.faces.size(),
+              r.model.number_of_curves);
+  std::printf("  %zu nodes, %zu quads, one interval program (max relative deviation %.3f)\n", std::size_t(sm.number_of_vertices()),
+              std::size_t(sm.number_of_faces()), r.intervals.max_relative_deviation);
+  std::printf("  meshed in %.3f s; wrote %s\n", io_seconds[io_seconds.size() - 2].second, o.output.c_str());
 }
 
 // Options that take a value, for reading a command line that does not parse.
@@ -299,12 +345,20 @@ int main(int argc, char** argv)
 
     std::vector<std::pair<std::string, double>> io_seconds;
     auto start = std::chrono::steady_clock::now();
-    // One reader for POLYGON and CURVEPOLYGON; a face without arcs is meshed as a polygon.
-    S2::Curve_polygon_2<K> face;
-    S2::IO::read_curve_polygon_WKT_file(o.input, face);
+    // One reader for POLYGON, CURVEPOLYGON and their collections; a face without arcs is meshed
+    // as a polygon, a collection of more than one as a model.
+    std::vector<S2::Curve_polygon_2<K>> faces;
+    S2::IO::read_curve_polygons_WKT_file(o.input, faces);
     io_seconds.emplace_back("read", since(start));
 
     const auto np = as_named_parameters(o.parameters);
+    if(faces.size() > 1) {
+      if(svg_out) throw S2::Invalid_input("--svg draws one face; a model's picture is not written yet");
+      mesh_model(o, faces, np, mesh_out, report_out, io_seconds);
+      files.commit();
+      return 0;
+    }
+    const S2::Curve_polygon_2<K>& face = faces.front();
     const auto r = face.has_arcs() ? S2::submap_2(face, np) : S2::submap_2(S2::polygon_with_holes(face), np);
     for(const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
 
@@ -314,14 +368,8 @@ int main(int argc, char** argv)
     io_seconds.emplace_back("surface_mesh", since(start));
 
     start = std::chrono::steady_clock::now();
-    const std::string e = extension(o.output);
-    const auto precision = CGAL::parameters::stream_precision(17);
-    const bool ok = e == "vtk" ? S2::IO::write_VTK_legacy(mesh_out, sm)
-                  : e == "msh" ? write_MSH(mesh_out, o, r, sm)
-                  : e == "obj" ? CGAL::IO::write_OBJ(mesh_out, sm, precision)
-                  : e == "ply" ? CGAL::IO::write_PLY(mesh_out, sm, precision)
-                               : CGAL::IO::write_OFF(mesh_out, sm, precision);
-    if(!ok || !mesh_out.flush()) throw S2::Invalid_input("cannot write '" + o.output + "'");
+    const S2::IO::MSH_names names = extension(o.output) == "msh" ? face_names(o, r, sm) : S2::IO::MSH_names();
+    if(!write_mesh(mesh_out, o, sm, names) || !mesh_out.flush()) throw S2::Invalid_input("cannot write '" + o.output + "'");
     if(svg_out) {
       const std::string title = o.input.substr(o.input.find_last_of('/') + 1);
       if(!S2::IO::write_SVG(*svg_out, r.boundary, r.mesh, title) || !svg_out->flush())

@@ -112,7 +112,7 @@ check("--composite-tolerance", rc == 0 and c["composite_tolerance"] == 0.05 and 
 bad = {
     "bad_bowtie": "error: self-intersection: outer boundary edge 0 (0, 0)-(4, 4) crosses outer boundary edge 2",
     "bad_empty": "error: WKT, line 1, column 9: the POLYGON is empty",
-    "bad_garbage": "error: WKT, line 1, column 1: the input is a THIS; only POLYGON and CURVEPOLYGON are read",
+    "bad_garbage": "error: WKT, line 1, column 1: the input is a THIS; only POLYGON, CURVEPOLYGON, MULTIPOLYGON and GEOMETRYCOLLECTION are read",
     "bad_hole_outside": "error: hole 1 lies outside the outer boundary",
 }
 for name, message in bad.items():
@@ -122,7 +122,7 @@ cases = {
     "nan": ("POLYGON ((0 0, 1 0, nan 1, 0 0))", 2, "error: WKT, line 1, column 21: ring 0, point 2: 'nan' is not a finite number"),
     "two_points": ("POLYGON ((0 0, 1 0, 1 0, 0 0))", 2, "error: outer boundary has 2 distinct vertices"),
     "collinear": ("POLYGON ((0 0, 1 0, 2 0, 0 0))", 2, "error: outer boundary has zero area"),
-    "linestring": ("LINESTRING (0 0, 1 1)", 2, "error: WKT, line 1, column 1: the input is a LINESTRING; only POLYGON and CURVEPOLYGON are read"),
+    "linestring": ("LINESTRING (0 0, 1 1)", 2, "error: WKT, line 1, column 1: the input is a LINESTRING; only POLYGON, CURVEPOLYGON, MULTIPOLYGON and GEOMETRYCOLLECTION are read"),
     "broken": ("POLYGON ((0 0, 1 0, 1 1", 2, "error: WKT, line 1, column 24: expected ',' or ')', got the end of the text"),
     "hole_crossing": ("POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (8 4, 12 4, 12 6, 8 6, 8 4))", 2, "error: hole 1 is not strictly inside the outer boundary"),
     "triangle": ("POLYGON ((0 0, 6 0, 3 5, 0 0))", 3, "error: corner assignment (optimal): the admissible types"),

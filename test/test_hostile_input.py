@@ -115,7 +115,7 @@ try:
     report = json.load(open(path("b.json"), encoding="utf-8"))
 except (ValueError, OSError) as e:
     report = {"error": str(e)}
-check_that("binary input", rc == 2 and se.startswith("error: WKT, line 1, column 1: expected POLYGON or CURVEPOLYGON, got")
+check_that("binary input", rc == 2 and se.startswith("error: WKT, line 1, column 1: expected POLYGON, CURVEPOLYGON, MULTIPOLYGON or GEOMETRYCOLLECTION, got")
            and report.get("exit_code") == 2, (rc, se[:200], report))
 
 # A usage error still writes the report it was asked for.

@@ -339,3 +339,54 @@ TEST(ReadCurveWKT, FilesAreBounded)
   }
   EXPECT_EQ(S2::internal::read_text_file(path, 4096).size(), 2048u + 30u);
 }
+
+namespace {
+
+std::vector<S2::Curve_polygon_2<K>> read_all(const std::string& wkt)
+{
+  std::vector<S2::Curve_polygon_2<K>> out;
+  S2::IO::read_curve_polygons_WKT_text(wkt, out);
+  return out;
+}
+
+std::string all_error(const std::string& wkt)
+{
+  try {
+    read_all(wkt);
+  } catch(const S2::Invalid_input& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+} // namespace
+
+// The faces of a model: a MULTIPOLYGON's polygons, a GEOMETRYCOLLECTION's members, in order; one
+// POLYGON is a model of one face.
+TEST(ReadCurveWKT, CollectionsAreTheFacesOfAModel)
+{
+  const auto multi = read_all("MULTIPOLYGON (((0 0, 1 0, 1 1, 0 0)), ((1 0, 2 0, 1 1, 1 0), (1.2 0.1, 1.4 0.1, 1.2 0.3, 1.2 0.1)))");
+  ASSERT_EQ(multi.size(), 2u);
+  EXPECT_EQ(multi[0].rings.size(), 1u);
+  EXPECT_EQ(multi[1].rings.size(), 2u);
+  EXPECT_EQ(multi[1].rings[0].front().source, K::Point_2(1, 0));
+  const auto collection = read_all("geometrycollection (POLYGON ((0 0, 1 0, 1 1, 0 0)), CURVEPOLYGON (CIRCULARSTRING (3 0, 5 0, 3 0)))");
+  ASSERT_EQ(collection.size(), 2u);
+  EXPECT_FALSE(collection[0].has_arcs());
+  EXPECT_TRUE(collection[1].has_arcs());
+  EXPECT_EQ(read_all("POLYGON ((0 0, 1 0, 1 1, 0 0))").size(), 1u);
+}
+
+TEST(ReadCurveWKT, CollectionErrorsSayWhere)
+{
+  EXPECT_EQ(all_error("GEOMETRYCOLLECTION EMPTY"), "WKT, line 1, column 20: the GEOMETRYCOLLECTION is empty");
+  EXPECT_EQ(all_error("GEOMETRYCOLLECTION (POLYGON ((0 0, 1 0, 1 1, 0 0)), LINESTRING (0 0, 1 1))"),
+            "WKT, line 1, column 53: member 1 of the collection is a LINESTRING; only POLYGON and CURVEPOLYGON members are read");
+  EXPECT_EQ(all_error("MULTICURVE ((0 0, 1 1))"),
+            "WKT, line 1, column 1: the input is a MULTICURVE; only POLYGON, CURVEPOLYGON, MULTIPOLYGON and GEOMETRYCOLLECTION are read");
+  EXPECT_EQ(all_error("MULTIPOLYGON (((0 0, 1 0, 1 1, 0 0)) x"), "WKT, line 1, column 38: expected ',' or ')', got 'x'");
+  EXPECT_EQ(all_error("MULTIPOLYGON (((0 0, 1 0, 1 1, 0 0))) POLYGON"),
+            "WKT, line 1, column 39: unexpected text after the MULTIPOLYGON: 'POLYGON'");
+  EXPECT_EQ(all_error("MULTIPOLYGON ((CIRCULARSTRING (3 0, 5 0, 3 0)))"),
+            "WKT, line 1, column 16: expected '(', got 'CIRCULARSTRING'; curved rings need a CURVEPOLYGON");
+}

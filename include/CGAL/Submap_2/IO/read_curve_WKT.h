@@ -9,6 +9,7 @@
 #include <CGAL/Submap_2/IO/internal/read_text_file.h>
 
 #include <string>
+#include <vector>
 
 namespace CGAL {
 namespace Submap_2 {
@@ -49,7 +50,28 @@ void read_curve_polygon_WKT_text(const std::string& text, Curve_polygon_2<K>& ou
 }
 
 /// \ingroup PkgSubmap2IO
+/// Reads the faces of a model: `MULTIPOLYGON (((x y, ...), ...), ...)`, or
+/// `GEOMETRYCOLLECTION (POLYGON (...), CURVEPOLYGON (...), ...)`, or one `POLYGON` or
+/// `CURVEPOLYGON` as `read_curve_polygon_WKT_text()` reads it, into `out` in their order.
+/// \throws Invalid_input as `read_curve_polygon_WKT_text()` does, and for an empty collection
+///         or a member of another type.
+template <class K>
+void read_curve_polygons_WKT_text(const std::string& text, std::vector<Curve_polygon_2<K>>& out)
+{
+  out = internal::WKT_reader<K>(text, true).read_all();
+}
+
+/// \ingroup PkgSubmap2IO
 /// Same, from a file of at most 256 MiB.
+/// \throws Invalid_input also if the file cannot be read, is a directory or is longer.
+template <class K>
+void read_curve_polygons_WKT_file(const std::string& path, std::vector<Curve_polygon_2<K>>& out)
+{
+  read_curve_polygons_WKT_text(internal::read_text_file(path), out);
+}
+
+/// \ingroup PkgSubmap2IO
+/// Same as `read_curve_polygon_WKT_text()`, from a file of at most 256 MiB.
 /// \throws Invalid_input also if the file cannot be read, is a directory or is longer.
 template <class K>
 void read_curve_polygon_WKT_file(const std::string& path, Curve_polygon_2<K>& out)

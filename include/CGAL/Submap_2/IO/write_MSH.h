@@ -124,7 +124,7 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
   using F = typename SM::Face_index;
   using H = typename SM::Halfedge_index;
   CGAL_precondition(!sm.has_garbage());
-  const bool binary = CGAL::parameters::choose_parameter(internal::lookup(np, CGAL::internal_np::use_binary_mode), false);
+  const bool binary = CGAL::parameters::choose_parameter(Submap_2::internal::lookup(np, CGAL::internal_np::use_binary_mode), false);
   const std::size_t nv = sm.number_of_vertices();
 
   // Region of every quad, curve of every edge.
@@ -198,7 +198,7 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
     return i < given.size() && !given[i].empty() ? given[i] : std::string(kind) + " " + std::to_string(i);
   };
 
-  internal::MSH_stream s(out, binary);
+  Submap_2::internal::MSH_stream s(out, binary);
   out << "$MeshFormat\n4.1 " << (binary ? 1 : 0) << " 8\n";
   if(binary) { const int one = 1; out.write(reinterpret_cast<const char*>(&one), sizeof one); out << '\n'; }
   // A region or curve index with no element (a gap in the maps' values) gets no entity.
@@ -207,9 +207,9 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
   };
   out << "$EndMeshFormat\n$PhysicalNames\n" << used(lines) + used(quads) << '\n';
   for(std::size_t c = 0; c < n_curves; ++c)
-    if(!lines[c].empty()) out << "1 " << c + 1 << ' ' << internal::msh_quoted(name(names.curves, "curve", c)) << '\n';
+    if(!lines[c].empty()) out << "1 " << c + 1 << ' ' << Submap_2::internal::msh_quoted(name(names.curves, "curve", c)) << '\n';
   for(std::size_t r = 0; r < n_regions; ++r)
-    if(!quads[r].empty()) out << "2 " << r + 1 << ' ' << internal::msh_quoted(name(names.regions, "region", r)) << '\n';
+    if(!quads[r].empty()) out << "2 " << r + 1 << ' ' << Submap_2::internal::msh_quoted(name(names.regions, "region", r)) << '\n';
   out << "$EndPhysicalNames\n$Entities\n";
   s.count(point_position.size()); s.count(used(lines)); s.count(used(quads)); s.count(0); s.line();
   for(std::size_t p = 0; p < point_position.size(); ++p) {

@@ -47,7 +47,7 @@ bool write_VTK_legacy(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm)
       ++c;
     }
     out << '\n';
-    sj.push_back(c == 4 ? internal::scaled_jacobian(x, y) : -1.0);
+    sj.push_back(c == 4 ? Submap_2::internal::scaled_jacobian(x, y) : -1.0);
   }
   out << "CELL_TYPES " << sm.number_of_faces() << '\n';
   for(std::size_t f = 0; f < sm.number_of_faces(); ++f) out << "9\n";

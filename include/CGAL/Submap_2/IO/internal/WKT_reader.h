@@ -20,6 +20,8 @@ namespace internal {
 
 // A recursive-descent reader of the grammar
 //   polygon := ( POLYGON | CURVEPOLYGON ) ( EMPTY | '(' ring {',' ring} ')' )
+//   model   := polygon | MULTIPOLYGON '(' '(' ring {',' ring} ')' {',' ...} ')'
+//            | GEOMETRYCOLLECTION '(' polygon {',' polygon} ')'             (read_all() only)
 //   ring    := list | CIRCULARSTRING list | COMPOUNDCURVE '(' piece {',' piece} ')'
 //   piece   := list | CIRCULARSTRING list
 //   list    := '(' x y {',' x y} ')'
@@ -44,34 +46,97 @@ public:
 
   Curve_polygon_2<K> read()
   {
+    const std::size_t start = start_text();
+    const std::string keyword = read_word();
+    check_polygon_keyword(keyword, start, m_curves ? "POLYGON or CURVEPOLYGON" : "POLYGON");
+    Curve_polygon_2<K> polygon = read_polygon(keyword);
+    end_text("the polygon");
+    return polygon;
+  }
+
+  // The members of a MULTIPOLYGON, or of a GEOMETRYCOLLECTION of POLYGONs and CURVEPOLYGONs, or
+  // the one POLYGON or CURVEPOLYGON: the faces of a model.
+  std::vector<Curve_polygon_2<K>> read_all()
+  {
+    const std::size_t start = start_text();
+    const std::string keyword = read_word();
+    std::vector<Curve_polygon_2<K>> polygons;
+    const auto members = [&](auto read_member) {
+      skip_space();
+      const std::size_t after_keyword = m_pos;
+      if(read_word() == "EMPTY") fail(after_keyword, "the " + keyword + " is empty");
+      m_pos = after_keyword;
+      expect('(', "'('");
+      do polygons.push_back(read_member());
+      while(accept(','));
+      expect(')', "',' or ')'");
+    };
+    if(keyword == "MULTIPOLYGON") {
+      members([&] { return read_polygon("POLYGON", false); });
+    } else if(keyword == "GEOMETRYCOLLECTION") {
+      members([&] {
+        skip_space();
+        const std::size_t at = m_pos;
+        const std::string member = read_word();
+        check_polygon_keyword(member, at, "POLYGON or CURVEPOLYGON", "member " + std::to_string(polygons.size()) + " of the collection",
+                              "POLYGON and CURVEPOLYGON members are");
+        return read_polygon(member);
+      });
+    } else {
+      check_polygon_keyword(keyword, start, "POLYGON, CURVEPOLYGON, MULTIPOLYGON or GEOMETRYCOLLECTION", "the input",
+                            "POLYGON, CURVEPOLYGON, MULTIPOLYGON and GEOMETRYCOLLECTION are");
+      polygons.push_back(read_polygon(keyword));
+    }
+    end_text(keyword == "MULTIPOLYGON" || keyword == "GEOMETRYCOLLECTION" ? "the " + keyword : std::string("the polygon"));
+    return polygons;
+  }
+
+private:
+  // Past a byte-order mark and white space; where the text starts.
+  std::size_t start_text()
+  {
     skip_space();
     if(at_end()) throw Invalid_input("WKT: the text is empty");
-    const std::size_t start = m_pos;
-    const std::string keyword = read_word();
-    const char* expected = m_curves ? "POLYGON or CURVEPOLYGON" : "POLYGON";
+    return m_pos;
+  }
+
+  void end_text(const std::string& what)
+  {
+    skip_space();
+    if(!at_end()) fail(m_pos, "unexpected text after " + what + ": '" + word_at(m_pos) + "'");
+  }
+
+  // `keyword`, at `start`, is a polygon's: else the error says what `what` is and what is read
+  // (`accepted`, or this reader's polygons).
+  void check_polygon_keyword(const std::string& keyword, std::size_t start, const char* expected,
+                             const std::string& what = "the input", const char* accepted = nullptr)
+  {
     if(keyword.empty()) fail_expected(expected, start);
     if(keyword != "POLYGON" && keyword != "CURVEPOLYGON")
-      fail(start, "the input is a " + keyword + "; only " + (m_curves ? "POLYGON and CURVEPOLYGON are" : "POLYGON is") + " read");
+      fail(start, what + " is a " + keyword + "; only " +
+                    (accepted ? accepted : m_curves ? "POLYGON and CURVEPOLYGON are" : "POLYGON is") + " read");
     if(keyword == "CURVEPOLYGON" && !m_curves)
       fail(start, "the input is a CURVEPOLYGON; read it with read_curve_polygon_WKT_text()");
-    const bool curved = keyword == "CURVEPOLYGON";
+  }
+
+  // A polygon's rings after its keyword: ( EMPTY | '(' ring {',' ring} ')' ); in a
+  // MULTIPOLYGON, where no keyword comes first, without EMPTY.
+  Curve_polygon_2<K> read_polygon(const std::string& keyword, bool may_say_empty = true)
+  {
     skip_space();
     const std::size_t after_keyword = m_pos;
-    if(read_word() == "EMPTY") fail(after_keyword, "the " + keyword + " is empty");
+    if(may_say_empty && read_word() == "EMPTY") fail(after_keyword, "the " + keyword + " is empty");
     m_pos = after_keyword;
     expect('(', "'('");
     skip_space();
     if(peek() == ')') fail(m_pos, "the " + keyword + " has no rings");
     Curve_polygon_2<K> polygon;
-    do polygon.rings.push_back(read_ring(polygon.rings.size(), curved));
+    do polygon.rings.push_back(read_ring(polygon.rings.size(), keyword == "CURVEPOLYGON"));
     while(accept(','));
     expect(')', "',' or ')'");
-    skip_space();
-    if(!at_end()) fail(m_pos, "unexpected text after the polygon: '" + word_at(m_pos) + "'");
     return polygon;
   }
 
-private:
   Ring read_ring(std::size_t r, bool curved)
   {
     Ring ring;
