@@ -6,7 +6,9 @@ EXAMPLES ?= $(wildcard examples/data/*.wkt)
 SIZE ?= 0.25
 
 FUZZ_SECONDS ?= 60
-SANITIZE_FLAGS = -O1 -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all -fno-omit-frame-pointer
+# Without UBSan's vptr check: CGAL 5.5's Arrangement_2 casts its DCEL faces to the derived Face
+# type it never constructs (Arrangement_2_iterators.h), which that check stops at.
+SANITIZE_FLAGS = -O1 -fsanitize=address,undefined,float-cast-overflow -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer
 
 .PHONY: all deps build demo test doc benchmark fuzz sanitize clean
 

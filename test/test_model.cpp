@@ -90,6 +90,24 @@ TEST(Model, LetterECutIntoRectanglesIsTheLetterMesh)
   expect_conforming(model, 2 * 60, 2 * 12 + 6 * 2 + 4 * 2 + 6 * 2); // the E is 60 long
 }
 
+// Each polygon is validated before the arrangement takes its rings: the error names it.
+TEST(Model, ABadPolygonIsNamed)
+{
+  const auto error = [](const std::vector<Polygon_with_holes>& parts) {
+    Mesh sm;
+    try {
+      S2::submap_model_2(parts, sm, SP::element_size(1));
+    } catch(const S2::Invalid_input& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(error({rectangle(0, 0, 2, 2), Polygon_with_holes(polygon({{9, 9}, {9, 9}, {9, 9}}))}),
+            "polygon 1: outer boundary has 1 distinct vertices; a polygon needs at least 3");
+  EXPECT_EQ(error({rectangle(0, 0, 2, 2), Polygon_with_holes(polygon({{2, 0}, {4, 0}, {2, 2}, {4, 2}}))}),
+            "polygon 1: self-intersection: outer boundary edge 1 (4, 0)-(2, 2) crosses outer boundary edge 3 (4, 2)-(2, 0) at (3, 1)");
+}
+
 TEST(Model, OverlappingPolygonsAreRefused)
 {
   const std::vector<Polygon_with_holes> parts{rectangle(0, 0, 2, 2), rectangle(1, 1, 3, 3)};

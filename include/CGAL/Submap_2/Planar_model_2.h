@@ -63,6 +63,7 @@ struct Planar_model_2
 /// A polygon that lies inside another without being one of its holes is cut out of it, as
 /// Gmsh's `BooleanFragments` do. A model curve is a maximal chain of edges whose inner vertices
 /// have two edges and the same faces on both sides.
+/// \pre every polygon passed `validate_polygon()` (`submap_model_2()` checks them first).
 /// \throws Invalid_input if two input polygons overlap (a face inside both), naming them, or if
 ///         a polygon has fewer than 3 vertices.
 template <class K, class PolygonRange>
@@ -83,7 +84,7 @@ Planar_model_2<K> build_planar_model(const PolygonRange& polygons)
     const auto add_ring = [&](auto ring, bool outer) {
       if(ring.size() < 3)
         throw Invalid_input("polygon " + std::to_string(index) + " has a ring of " + std::to_string(ring.size()) + " vertices");
-      if((ring.orientation() == CGAL::COUNTERCLOCKWISE) != outer) ring.reverse_orientation();
+      if((ring.area() > 0) != outer) ring.reverse_orientation();
       for(std::size_t i = 0; i < ring.size(); ++i) {
         const auto p = to_exact(ring[i]), q = to_exact(ring[(i + 1) % ring.size()]);
         if(p == q) continue;

@@ -167,6 +167,16 @@ Submap_model_result_2<internal::Range_kernel<PolygonRange>> submap_model_2(const
                         "on: not taken for a model");
   const internal::Deadline_scope deadline(parameters.time_limit);
   Submap_model_result_2<K> r;
+  std::size_t index = 0;
+  for(const auto& p : polygons) { // each a valid face, before the arrangement takes its rings
+    try {
+      std::vector<std::string> warnings;
+      validate_polygon(p, warnings, np);
+    } catch(const Invalid_input& e) {
+      throw Invalid_input("polygon " + std::to_string(index) + ": " + e.what());
+    }
+    ++index;
+  }
   r.model = build_planar_model<K>(polygons);
   if(r.model.faces.empty()) throw Invalid_input("the model has no face to mesh");
   const auto name = [&](std::size_t f) { return "face " + std::to_string(f) + " (polygon " + std::to_string(r.model.faces[f].region) + ")"; };
