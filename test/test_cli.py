@@ -126,6 +126,15 @@ cases = {
     "broken": ("POLYGON ((0 0, 1 0, 1 1", 2, "error: WKT, line 1, column 24: expected ',' or ')', got the end of the text"),
     "hole_crossing": ("POLYGON ((0 0, 10 0, 10 10, 0 10, 0 0), (8 4, 12 4, 12 6, 8 6, 8 4))", 2, "error: hole 1 is not strictly inside the outer boundary"),
     "triangle": ("POLYGON ((0 0, 6 0, 3 5, 0 0))", 3, "error: corner assignment (optimal): the admissible types"),
+    # Models: each polygon named.
+    "model_overlap": ("MULTIPOLYGON (((0 0, 2 0, 2 2, 0 2, 0 0)), ((1 1, 3 1, 3 3, 1 3, 1 1)))", 2,
+                      "error: polygons 0 and 1 overlap; a model's polygons may share edges, not area"),
+    "model_degenerate": ("MULTIPOLYGON (((0 0, 2 0, 2 2, 0 2, 0 0)), ((9 9, 9 9, 9 9, 9 9)))", 2,
+                         "error: polygon 1: outer boundary has 1 distinct vertices"),
+    "model_triangle": ("MULTIPOLYGON (((0 0, 2 0, 2 2, 0 2, 0 0)), ((2 0, 5 1, 2 2, 2 0)))", 3,
+                       "error: face 1 (polygon 1): corner assignment (optimal): the admissible types"),
+    "model_arcs": ("GEOMETRYCOLLECTION (POLYGON ((0 0, 2 0, 2 2, 0 2, 0 0)), CURVEPOLYGON (CIRCULARSTRING (5 0, 7 0, 5 0)))", 3,
+                   "error: polygon 1 of the model has circular arcs; models are meshed from polygons only so far"),
 }
 for name, (text, code, message) in cases.items():
     rc, so, se = run(wkt(name, text), "--size", "0.5", "--output", out("x.off"), "--report", out("x.json"))
@@ -133,6 +142,10 @@ for name, (text, code, message) in cases.items():
     rep = json.load(open(out("x.json")))
     check(name + " error report", rep["status"] == "error" and rep["exit_code"] == code, rep)
     check(name + " leaves no mesh", not os.path.exists(out("x.off")), "")
+rc, so, se = run(wkt("model", "MULTIPOLYGON (((0 0, 2 0, 2 2, 0 2, 0 0)), ((2 0, 4 0, 4 2, 2 2, 2 0)))"), "--size", "0.5",
+                 "--output", out("m.off"), "--svg", out("m.svg"))
+check("--svg with a model", rc == 2 and se.startswith("error: --svg draws one face; a model's picture is not written yet")
+      and not os.path.exists(out("m.off")), se)
 rc, so, se = run(wkt("dup", "POLYGON ((0 0, 2 0, 2 0, 2 1, 0 1, 0 0))"), "--size", "0.5", "--output", out("d.off"))
 check("repeated vertex warning", rc == 0 and "warning: outer boundary: vertex 2 repeats vertex 1 (2, 0); merged" in se, se)
 
