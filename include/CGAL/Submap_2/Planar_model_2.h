@@ -34,7 +34,8 @@ struct Planar_model_2
   /// An edge of the arrangement, from `source` to `target` (indices into `vertices`).
   struct Edge
   {
-    std::size_t source = 0, target = 0;
+    std::size_t source = 0; ///< the vertex it starts at (the lexicographically smaller end)
+    std::size_t target = 0; ///< the vertex it ends at
     std::vector<std::size_t> faces; ///< the meshed faces on its sides: one or two
     std::size_t curve = 0;          ///< the model curve it is part of
   };
