@@ -4,6 +4,8 @@ BUILD ?= build
 JOBS ?= 2
 EXAMPLES ?= $(wildcard examples/data/*.wkt)
 SIZE ?= 0.25
+MODELS ?= $(wildcard examples/data/models/*.wkt)
+MODEL_SIZE ?= 0.125
 
 FUZZ_SECONDS ?= 60
 # Without UBSan's vptr check: CGAL 5.5's Arrangement_2 casts its DCEL faces to the derived Face
@@ -23,7 +25,8 @@ $(BUILD)/CMakeCache.txt:
 build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
-# Each bundled example: OUT.off (mesh), OUT.vtk (ParaView), OUT.msh (Gmsh), OUT.svg (picture), OUT.json (report).
+# Each bundled example: OUT.off (mesh), OUT.vtk (ParaView), OUT.msh (Gmsh), OUT.svg (picture), OUT.json (report);
+# each bundled model (examples/data/models/): OUT.msh, OUT.vtk and OUT.json.
 demo: build
 	@mkdir -p out
 	@for f in $(EXAMPLES); do \
@@ -32,6 +35,12 @@ demo: build
 	  $(BUILD)/bin/submap $$f --size $(SIZE) --output $$n.vtk --quiet && \
 	  $(BUILD)/bin/submap $$f --size $(SIZE) --output $$n.msh --quiet && \
 	  echo "== $$f -> $$n.{off,vtk,msh,svg,json}" && python3 scripts/summarize_report.py $$n.json || exit 1; \
+	done
+	@for f in $(MODELS); do \
+	  n=out/$$(basename $$f .wkt); \
+	  $(BUILD)/bin/submap $$f --size $(MODEL_SIZE) --output $$n.msh --report $$n.json && \
+	  $(BUILD)/bin/submap $$f --size $(MODEL_SIZE) --output $$n.vtk --quiet && \
+	  echo "== $$f -> $$n.{msh,vtk,json} (a model: one conforming mesh)" || exit 1; \
 	done
 
 test: build

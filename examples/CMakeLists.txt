@@ -1,6 +1,7 @@
 # The examples read data/ relative to where they run: a copy sits beside the binaries.
 file(COPY data DESTINATION ${CMAKE_CURRENT_BINARY_DIR})
-foreach(example mesh_polygon compare_classifiers surface_mesh_properties polyhedron_with_maps o_grid_flange lug_from_boolean_operations)
+foreach(example mesh_polygon compare_classifiers surface_mesh_properties polyhedron_with_maps o_grid_flange lug_from_boolean_operations
+                mesh_model)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE Submap_2)
   set_target_properties(${example} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
