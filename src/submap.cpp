@@ -231,7 +231,8 @@ void mesh_model(const Options& o, const std::vector<S2::Curve_polygon_2<K>>& fac
   auto start = std::chrono::steady_clock::now();
   CGAL::Surface_mesh<K::Point_3> sm;
   const auto r = S2::submap_model_2(polygons, sm, np);
-  io_seconds.emplace_back("mesh_model", since(start));
+  const double meshing = since(start);
+  io_seconds.emplace_back("mesh_model", meshing);
   for(std::size_t f = 0; f < r.faces.size(); ++f)
     for(const auto& w : r.faces[f].warnings) std::cerr << "warning: face " << f << ": " << w << "\n";
   start = std::chrono::steady_clock::now();
@@ -245,7 +246,7 @@ void mesh_model(const Options& o, const std::vector<S2::Curve_polygon_2<K>>& fac
               r.model.number_of_curves);
   std::printf("  %zu nodes, %zu quads, one interval program (max relative deviation %.3f)\n", std::size_t(sm.number_of_vertices()),
               std::size_t(sm.number_of_faces()), r.intervals.max_relative_deviation);
-  std::printf("  meshed in %.3f s; wrote %s\n", io_seconds[io_seconds.size() - 2].second, o.output.c_str());
+  std::printf("  meshed in %.3f s; wrote %s\n", meshing, o.output.c_str());
 }
 
 // Options that take a value, for reading a command line that does not parse.
@@ -294,8 +295,7 @@ int fail(submap::Output_files& files, std::ostream* report, const std::string& m
 
 void print_summary(const Options& o, const S2::Submap_result_2<K>& r)
 {
-  int count[4] = {0, 0, 0, 0};
-  for(const auto& v : r.boundary.vertices) ++count[v.type + 2];
+  const auto count = S2::internal::vertex_type_counts(r.boundary);
   std::printf("%s: %zu vertices (END %d, SIDE %d, CORNER %d, REVERSAL %d), max angle deviation %.2f deg\n",
               o.input.c_str(), r.boundary.vertices.size(), count[3], count[2], count[1], count[0], r.corners.max_deviation_deg);
   std::printf("  %zu sides, %d boundary intervals, %zu nodes, %zu quads, scaled Jacobian min %.3f mean %.3f\n",

@@ -8,24 +8,15 @@ import os
 import subprocess
 import sys
 import tempfile
+from script_checks import check, finish
 
 BIN, DATA = sys.argv[1], sys.argv[2]
 TMP = tempfile.mkdtemp()
-failures = []
-passed = 0
 
 
 def run(*args, stdin=None):
     p = subprocess.run([BIN, *args], capture_output=True, text=True, timeout=120)
     return p.returncode, p.stdout, p.stderr
-
-
-def check(name, condition, detail=""):
-    global passed
-    if condition:
-        passed += 1
-    else:
-        failures.append(f"{name}: {detail}")
 
 
 def wkt(name, text):
@@ -172,7 +163,4 @@ for args, message in usage:
     rc, so, se = run(*args)
     check(" ".join(args[1:]), rc == 2 and se.startswith(message), f"rc={rc} {se}")
 
-print(f"{passed} passed, {len(failures)} failed")
-for f in failures:
-    print("FAIL", f)
-sys.exit(1 if failures else 0)
+finish()

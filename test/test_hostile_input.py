@@ -21,22 +21,13 @@ sys.path.insert(0, DATA)
 from check_mesh import check  # noqa: E402  (the copied independent checker)
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from moved_check import check_moved  # noqa: E402
+from script_checks import check as check_that, finish  # noqa: E402
 
-failures = []
-passed = 0
 
 
 def run(*args, timeout=120):
     p = subprocess.run([BIN, *map(str, args)], capture_output=True, timeout=timeout)
     return p.returncode, p.stdout.decode("utf-8", "replace"), p.stderr.decode("utf-8", "replace")
-
-
-def check_that(name, condition, detail=""):
-    global passed
-    if condition:
-        passed += 1
-    else:
-        failures.append(f"{name}: {detail}")
 
 
 def path(name):
@@ -259,7 +250,4 @@ rc, so, se = run(write("fine_circle.wkt", "POLYGON (" + ring([(1000 * math.cos(2
 check_that("fine circle warns", rc == 0 and "warning: the mesh has 250000 quads where the size asks for about 1257: its 2000 "
            "boundary vertices are all nodes, so their spacing sets the mesh's: simplify the boundary for a coarser mesh" in se, se[:300])
 
-print(f"{passed} passed, {len(failures)} failed")
-for f in failures:
-    print("FAIL", f)
-sys.exit(1 if failures else 0)
+finish()

@@ -14,19 +14,10 @@ import tempfile
 
 import gmsh
 import meshio
+from script_checks import check, finish
 
 BIN, DATA = sys.argv[1], sys.argv[2]
 TMP = tempfile.mkdtemp()
-failures = []
-passed = 0
-
-
-def check(name, condition, detail=""):
-    global passed
-    if condition:
-        passed += 1
-    else:
-        failures.append(f"{name}: {detail}")
 
 
 SIZES = {c["name"]: c["size"] for c in json.load(open(os.path.join(DATA, "index.json")))}
@@ -143,7 +134,4 @@ for case, (text, size, regions, curves, quads, nodes_expected) in MODELS.items()
 
 gmsh.finalize()
 
-print(f"{passed} checks passed, {len(failures)} failed")
-for f in failures:
-    print("FAIL", f)
-sys.exit(1 if failures else 0)
+finish()

@@ -21,15 +21,27 @@ Curve_polygon read(const std::string& wkt)
   return p;
 }
 
-std::string error(const std::string& wkt)
+std::vector<Curve_polygon> read_all(const std::string& wkt)
+{
+  std::vector<Curve_polygon> out;
+  S2::IO::read_curve_polygons_WKT_text(wkt, out);
+  return out;
+}
+
+// The message with which `read_text` rejects `wkt`.
+template <class Read>
+std::string error_of(Read read_text, const std::string& wkt)
 {
   try {
-    read(wkt);
+    read_text(wkt);
   } catch(const S2::Invalid_input& e) {
     return e.what();
   }
   return "no error";
 }
+
+std::string error(const std::string& wkt) { return error_of(read, wkt); }
+std::string all_error(const std::string& wkt) { return error_of(read_all, wkt); }
 
 std::vector<bool> arc_flags(const S2::Curve_ring_2<K>& ring)
 {
@@ -339,27 +351,6 @@ TEST(ReadCurveWKT, FilesAreBounded)
   }
   EXPECT_EQ(S2::internal::read_text_file(path, 4096).size(), 2048u + 30u);
 }
-
-namespace {
-
-std::vector<S2::Curve_polygon_2<K>> read_all(const std::string& wkt)
-{
-  std::vector<S2::Curve_polygon_2<K>> out;
-  S2::IO::read_curve_polygons_WKT_text(wkt, out);
-  return out;
-}
-
-std::string all_error(const std::string& wkt)
-{
-  try {
-    read_all(wkt);
-  } catch(const S2::Invalid_input& e) {
-    return e.what();
-  }
-  return "no error";
-}
-
-} // namespace
 
 // The faces of a model: a MULTIPOLYGON's polygons, a GEOMETRYCOLLECTION's members, in order; one
 // POLYGON is a model of one face.

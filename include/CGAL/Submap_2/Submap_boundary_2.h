@@ -186,6 +186,19 @@ struct Submap_boundary_2
   }
 };
 
+namespace internal {
+
+// The number of vertices of each type, by alpha + 2: REVERSAL, CORNER, SIDE, END.
+template <class K>
+std::array<int, 4> vertex_type_counts(const Submap_boundary_2<K>& b)
+{
+  std::array<int, 4> count{{0, 0, 0, 0}};
+  for(const auto& v : b.vertices) ++count[std::size_t(v.type + 2)];
+  return count;
+}
+
+} // namespace internal
+
 } // namespace Submap_2
 } // namespace CGAL
 

@@ -435,6 +435,24 @@ std::vector<std::array<double, 2>> estimate_origins(const Submap_boundary_2<K>& 
 // Relative deviation of n intervals from the goal g.
 inline double relative_deviation(int n, double g) { return std::abs(n - g) / g; }
 
+// Every edge's length, and no count fixed yet.
+template <class K, class Traits>
+void measure_edges(Submap_boundary_2<K>& b, const Traits& traits)
+{
+  for(std::size_t e = 0; e < b.edges.size(); ++e) {
+    auto& edge = b.edges[e];
+    edge.length = std::sqrt(CGAL::to_double(traits.compute_squared_distance_2_object()(b.vertices[e].point, b.vertices[b.next(e)].point)));
+    edge.user_fixed = false;
+  }
+}
+
+// Every edge's goal at element size `size`: its length in elements, at least 1.
+template <class K>
+void set_goals(Submap_boundary_2<K>& b, double size)
+{
+  for(auto& edge : b.edges) edge.goal = std::max(1.0, quantize(edge.length / size, goal_quantum));
+}
+
 // The faces of one interval program and the count variable of each of their edges: a face
 // alone, with a variable per edge, or the faces of a model, whose shared edges share one.
 template <class K>
@@ -446,11 +464,12 @@ struct Interval_system
   std::vector<std::vector<Embedding_constraint>> constraints; // per face
   std::vector<std::vector<std::array<double, 2>>> estimate;   // per face: where its holes go
 
-  explicit Interval_system(Submap_boundary_2<K>& boundary) : faces{&boundary}, constraints(1), estimate(1)
+  explicit Interval_system(Submap_boundary_2<K>& boundary) : faces{&boundary}, variable(1), constraints(1), estimate(1)
   {
-    for(std::size_t e = 0; e < boundary.edges.size(); ++e) edge_of.emplace_back(0, e);
-    variable.emplace_back(edge_of.size());
-    for(std::size_t e = 0; e < boundary.edges.size(); ++e) variable[0][e] = e;
+    for(std::size_t e = 0; e < boundary.edges.size(); ++e) {
+      edge_of.emplace_back(0, e);
+      variable[0].push_back(e);
+    }
   }
   Interval_system() = default;
   std::size_t number_of_variables() const { return edge_of.size(); }
@@ -623,13 +642,36 @@ double smallest_feasible_deviation(Interval_system<K>& system, double disjunctiv
 }
 
 // The counts of least largest, then least total, relative deviation that meet every face's
-// constraints: false if none do.
-template <class MIPTraits, class K>
-bool solve_minimax(Interval_system<K>& system, double disjunctive_seconds, Interval_assignment_report& report)
+// constraints: false if none do. `disjunctive_seconds()` gives each of the two searches the time
+// the disjunctive program has left (0: the LP-tight program).
+template <class MIPTraits, class K, class Budget>
+bool solve_minimax(Interval_system<K>& system, Budget disjunctive_seconds, Interval_assignment_report& report)
 {
-  const double z = smallest_feasible_deviation<MIPTraits>(system, disjunctive_seconds, report);
+  const double z = smallest_feasible_deviation<MIPTraits>(system, disjunctive_seconds(), report);
   std::vector<int> lo, hi;
-  return z >= 0 && bounds_at(system, z, lo, hi) && solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_seconds, true, report);
+  return z >= 0 && bounds_at(system, z, lo, hi) && solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_seconds(), true, report);
+}
+
+// One check of the embedding at `ik`, adding the constraints it violates through `add` (which
+// returns how many were new). The separations look at vertices against edges, and a disjunctive
+// solution may meet a constraint by another alternative than the one found violated: once
+// nothing new applies, the whole polygon is checked exactly, so that the fill never meets an
+// overlap let through here; then the edges that touch where it overlaps are parted, or, if none
+// is left to part, what faces across the exterior is kept apart (only then: an embedding may
+// well bring such parts nearer than the drawing has them, and each such separation taken
+// "across" can leave the LP-tight program with no solution, a serif H among the real outlines).
+// Returns whether constraints were added; throws Not_submappable, with `where` first, for an
+// overlap that no constraint parts.
+template <class K, class Traits, class Add>
+bool add_violated_constraints(const Submap_boundary_2<K>& b, const std::vector<std::array<int, 2>>& ik, const Traits& traits, Add add,
+                              const std::string& where, const std::string& when = "")
+{
+  if(add(find_overlaps(b, ik, b.period, traits)) > 0) return true;
+  const auto at = embedding_overlap(b, ik, b.period);
+  if(!at) return false;
+  if(add(edges_touching_near(b, ik, *at)) > 0 || add(find_overlaps(b, ik, b.period, traits, Edge_side::EXTERIOR)) > 0) return true;
+  throw Not_submappable(where + ": the logical polygon overlaps itself near (i,k) = (" + std::to_string((*at)[0]) + ", " +
+                        std::to_string((*at)[1]) + ")" + when + ", where no separation of a vertex from an edge applies");
 }
 
 // The stage, with the options resolved and the traits given.
@@ -640,12 +682,7 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
   Interval_assignment_report report;
   const std::size_t n = boundary.edges.size();
 
-  for(std::size_t e = 0; e < n; ++e) {
-    auto& edge = boundary.edges[e];
-    edge.length = std::sqrt(CGAL::to_double(traits.compute_squared_distance_2_object()(boundary.vertices[e].point,
-                                                                                       boundary.vertices[boundary.next(e)].point)));
-    edge.user_fixed = false;
-  }
+  measure_edges(boundary, traits);
   for(const auto& [where, count] : parameters.fixed_intervals) {
     bool found = false;
     for(std::size_t e = 0; e < n; ++e) {
@@ -672,7 +709,7 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
   std::vector<Embedding_constraint>& constraints = system.constraints[0];
   std::vector<std::array<double, 2>>& estimate = system.estimate[0];
   const auto at_size = [&](double size) {
-    for(auto& edge : boundary.edges) edge.goal = std::max(1.0, quantize(edge.length / size, goal_quantum));
+    set_goals(boundary, size);
     estimate = estimate_origins(boundary, size, traits);
   };
   at_size(parameters.element_size);
@@ -697,27 +734,12 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
       return left;
     };
     for(report.rounds = 1; report.rounds <= parameters.max_embedding_rounds; ++report.rounds) {
-      if(!solve_minimax<MIPTraits>(system, budget(), report))
+      if(!solve_minimax<MIPTraits>(system, budget, report))
         throw Not_submappable("interval assignment is infeasible: no positive interval counts make opposite sides "
                               "match" + std::string(constraints.empty() ? "" : " without the logical polygon overlapping itself") +
                               (parameters.fixed_intervals.empty() ? "" : " with the fixed intervals"));
       const auto ik = logical_coordinates(boundary);
-      if(add(find_overlaps(boundary, ik, boundary.period, traits)) > 0) continue;
-      // The separations look at vertices against edges, and a disjunctive solution may meet a
-      // constraint by another alternative than the one found violated: once nothing new applies,
-      // check the whole polygon exactly, so that the fill never meets an overlap let through
-      // here; then part the edges that touch where it overlaps, or, if none is left to part,
-      // keep apart what faces across the exterior (only then: an embedding may well bring such
-      // parts nearer than the drawing has them, and each such separation taken "across" can
-      // leave the LP-tight program with no solution, a serif H among the real outlines).
-      if(const auto at = embedding_overlap(boundary, ik, boundary.period)) {
-        if(add(edges_touching_near(boundary, ik, *at)) > 0 ||
-           add(find_overlaps(boundary, ik, boundary.period, traits, Edge_side::EXTERIOR)) > 0)
-          continue;
-        throw Not_submappable("interval assignment: the logical polygon overlaps itself near (i,k) = (" +
-                              std::to_string((*at)[0]) + ", " + std::to_string((*at)[1]) +
-                              "), where no separation of a vertex from an edge applies");
-      }
+      if(add_violated_constraints(boundary, ik, traits, add, "interval assignment")) continue;
       for(std::size_t e = 0; e < n; ++e) boundary.edges[e].logical_source = ik[e];
       report.status = disjunctive ? Interval_status::OPTIMAL_CHOSEN_BY_PROGRAM : Interval_status::OPTIMAL;
       report.max_relative_deviation = 0; // of this solve alone: a finer size's may come first

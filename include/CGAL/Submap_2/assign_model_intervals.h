@@ -26,23 +26,18 @@ Interval_assignment_report assign_model_intervals(Interval_system<K>& system, co
   Interval_assignment_report report;
   for(std::size_t f = 0; f < system.faces.size(); ++f) {
     Submap_boundary_2<K>& b = *system.faces[f];
-    for(std::size_t e = 0; e < b.edges.size(); ++e) {
-      auto& edge = b.edges[e];
-      edge.length = std::sqrt(CGAL::to_double(traits.compute_squared_distance_2_object()(b.vertices[e].point, b.vertices[b.next(e)].point)));
-      edge.goal = std::max(1.0, quantize(edge.length / parameters.element_size, goal_quantum));
-      edge.user_fixed = false;
-    }
+    measure_edges(b, traits);
+    set_goals(b, parameters.element_size);
     system.estimate[f] = estimate_origins(b, parameters.element_size, traits);
   }
   for(report.rounds = 1; report.rounds <= parameters.max_embedding_rounds; ++report.rounds) {
-    if(!solve_minimax<MIPTraits>(system, 0, report))
+    if(!solve_minimax<MIPTraits>(system, [] { return 0.0; }, report))
       throw Not_submappable("model interval assignment is infeasible: no positive interval counts make opposite sides of every "
                             "face match" + std::string(report.embedding_constraints == 0 ? "" : " without a face's logical polygon overlapping itself"));
     std::size_t added = 0;
+    std::vector<std::vector<std::array<int, 2>>> ik(system.faces.size());
     for(std::size_t f = 0; f < system.faces.size(); ++f) {
-      const Submap_boundary_2<K>& b = *system.faces[f];
       auto& constraints = system.constraints[f];
-      const auto ik = logical_coordinates(b);
       const auto add = [&](const std::vector<Embedding_constraint>& found) {
         std::size_t fresh = 0;
         for(const auto& c : found)
@@ -51,19 +46,13 @@ Interval_assignment_report assign_model_intervals(Interval_system<K>& system, co
         added += fresh;
         return fresh;
       };
-      if(add(find_overlaps(b, ik, b.period, traits)) > 0) continue;
-      if(const auto at = embedding_overlap(b, ik, b.period)) {
-        if(add(edges_touching_near(b, ik, *at)) > 0 || add(find_overlaps(b, ik, b.period, traits, Edge_side::EXTERIOR)) > 0) continue;
-        throw Not_submappable(face_name(f) + ": the logical polygon overlaps itself near (i,k) = (" + std::to_string((*at)[0]) + ", " +
-                              std::to_string((*at)[1]) + ") at the model's interval counts, where no separation of a vertex from an edge applies");
-      }
+      ik[f] = logical_coordinates(*system.faces[f]);
+      add_violated_constraints(*system.faces[f], ik[f], traits, add, face_name(f), " at the model's interval counts");
     }
     if(added > 0) continue;
     report.status = Interval_status::OPTIMAL;
-    for(auto* b : system.faces) {
-      const auto ik = logical_coordinates(*b);
-      for(std::size_t e = 0; e < b->edges.size(); ++e) b->edges[e].logical_source = ik[e];
-    }
+    for(std::size_t f = 0; f < system.faces.size(); ++f)
+      for(std::size_t e = 0; e < system.faces[f]->edges.size(); ++e) system.faces[f]->edges[e].logical_source = ik[f][e];
     for(std::size_t x = 0; x < system.number_of_variables(); ++x) {
       const auto& edge = system.edge(x);
       report.max_relative_deviation = std::max(report.max_relative_deviation, relative_deviation(edge.intervals, edge.goal));

@@ -87,23 +87,25 @@ void merge_face_meshes(const Submap_model_result_2<K>& r, const std::vector<std:
     const auto& mesh = r.faces[f].mesh;
     const auto& face = r.model.faces[f];
     std::vector<V> vertex(mesh.number_of_nodes(), SM::null_vertex());
-    std::vector<std::pair<std::uint32_t, std::size_t>> on_edges; // (node, boundary edge it starts)
-    for(std::size_t l = 0; l < b.number_of_loops(); ++l) {
-      std::size_t s = 0;
-      for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e)
-        for(int j = 0; j < b.edges[e].intervals; ++j, ++s) {
-          const std::uint32_t node = mesh.boundary_loops[l][s];
-          on_edges.emplace_back(node, e);
-          const Model_edge_of& m = edge_of[f][e];
-          std::array<std::size_t, 3> key{{2, 0, 0}};
-          if(j == 0 && !b.vertices[e].is_virtual) key = {{0, face.vertex[l][b.vertices[e].input_index], 0}};
-          else if(j > 0 && m.whole) key = {{1, m.edge, std::size_t(m.forward ? j : b.edges[e].intervals - j)}};
-          if(key[0] == 2) continue; // on this face alone
-          const auto [it, added] = shared.emplace(key, SM::null_vertex());
-          if(added) it->second = sm.add_vertex(Point_3(mesh.points[node].x(), mesh.points[node].y(), 0));
-          vertex[node] = it->second;
-        }
-    }
+    // Every boundary node: its loop, its place in it, the boundary edge it starts and its index there.
+    const auto for_each_boundary_node = [&](auto visit) {
+      for(std::size_t l = 0; l < b.number_of_loops(); ++l) {
+        std::size_t s = 0;
+        for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e)
+          for(int j = 0; j < b.edges[e].intervals; ++j, ++s) visit(l, s, e, j);
+      }
+    };
+    for_each_boundary_node([&](std::size_t l, std::size_t s, std::size_t e, int j) {
+      const std::uint32_t node = mesh.boundary_loops[l][s];
+      const Model_edge_of& m = edge_of[f][e];
+      std::array<std::size_t, 3> key;
+      if(j == 0 && !b.vertices[e].is_virtual) key = {{0, face.vertex[l][b.vertices[e].input_index], 0}};
+      else if(j > 0 && m.whole) key = {{1, m.edge, std::size_t(m.forward ? j : b.edges[e].intervals - j)}};
+      else return; // on this face alone
+      const auto [it, added] = shared.emplace(key, SM::null_vertex());
+      if(added) it->second = sm.add_vertex(Point_3(mesh.points[node].x(), mesh.points[node].y(), 0));
+      vertex[node] = it->second;
+    });
     for(std::size_t n = 0; n < vertex.size(); ++n)
       if(vertex[n] == SM::null_vertex()) vertex[n] = sm.add_vertex(Point_3(mesh.points[n].x(), mesh.points[n].y(), 0));
     for(const auto& q : mesh.quads) {
@@ -113,16 +115,12 @@ void merge_face_meshes(const Submap_model_result_2<K>& r, const std::vector<std:
                               " does not fit the quads of the faces before it (the model's mesh would not conform)");
       region[g] = face.region;
     }
-    // Border edges on their model curves, read off the loops: node s to node s + 1.
-    for(std::size_t l = 0; l < b.number_of_loops(); ++l) {
+    // Border edges on their model curves: node s to node s + 1 lies on the edge node s starts.
+    for_each_boundary_node([&](std::size_t l, std::size_t s, std::size_t e, int) {
       const auto& loop = mesh.boundary_loops[l];
-      std::size_t first = 0;
-      for(std::size_t k = 0; k < l; ++k) first += mesh.boundary_loops[k].size();
-      for(std::size_t s = 0; s < loop.size(); ++s) {
-        const auto h = sm.halfedge(vertex[loop[s]], vertex[loop[(s + 1) % loop.size()]]);
-        if(h != SM::null_halfedge()) curve[sm.edge(h)] = r.model.edges[edge_of[f][on_edges[first + s].second].edge].curve;
-      }
-    }
+      const auto h = sm.halfedge(vertex[loop[s]], vertex[loop[(s + 1) % loop.size()]]);
+      if(h != SM::null_halfedge()) curve[sm.edge(h)] = r.model.edges[edge_of[f][e].edge].curve;
+    });
   }
   // The mesh conforms where the model's faces meet: no border edge on a curve two faces share.
   std::vector<bool> shared_curve(r.model.number_of_curves, false);

@@ -126,6 +126,10 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
   CGAL_precondition(!sm.has_garbage());
   const bool binary = CGAL::parameters::choose_parameter(Submap_2::internal::lookup(np, CGAL::internal_np::use_binary_mode), false);
   const std::size_t nv = sm.number_of_vertices();
+  const auto xyz = [&](V v) {
+    const auto& p = sm.point(v);
+    return std::array<double, 3>{{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}};
+  };
 
   // Region of every quad, curve of every edge.
   std::vector<std::size_t> region(sm.number_of_faces(), 0);
@@ -162,8 +166,7 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
     if(edges_of.size() == 1 && edges_of.begin()->second == 2) {
       entity[v] = {{1, long(edges_of.begin()->first) + 1}};
     } else if(!edges_of.empty()) {
-      const auto& p = sm.point(v);
-      point_position.push_back({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}});
+      point_position.push_back(xyz(v));
       entity[v] = {{0, long(point_position.size())}};
       for(const auto& c : edges_of) curve_points[c.first].insert(long(point_position.size()));
     }
@@ -173,8 +176,7 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
   const std::array<double, 6> empty_box{{inf, inf, inf, -inf, -inf, -inf}};
   std::vector<std::array<double, 6>> curve_box(n_curves, empty_box), region_box(n_regions, empty_box);
   const auto grow = [&](std::array<double, 6>& box, V v) {
-    const auto& p = sm.point(v);
-    const double x[3] = {CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())};
+    const auto x = xyz(v);
     for(int i = 0; i < 3; ++i) { box[i] = std::min(box[i], x[i]); box[3 + i] = std::max(box[3 + i], x[i]); }
   };
   std::vector<std::set<long>> region_curves(n_regions);
@@ -217,24 +219,20 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
     for(double x : point_position[p]) s.real(x);
     s.count(0); s.line();
   }
-  for(std::size_t c = 0; c < n_curves; ++c) {
-    if(lines[c].empty()) continue;
-    s.tag(long(c) + 1);
-    for(double x : curve_box[c]) s.real(x);
-    s.count(1); s.tag(long(c) + 1);
-    s.count(curve_points[c].size());
-    for(long p : curve_points[c]) s.tag(p);
+  // A curve or surface entity: its tag, box, its one physical group (the same tag) and the
+  // entities that bound it.
+  const auto entity_line = [&](std::size_t i, const std::array<double, 6>& box, const std::set<long>& bounding) {
+    s.tag(long(i) + 1);
+    for(double x : box) s.real(x);
+    s.count(1); s.tag(long(i) + 1);
+    s.count(bounding.size());
+    for(long b : bounding) s.tag(b);
     s.line();
-  }
-  for(std::size_t r = 0; r < n_regions; ++r) {
-    if(quads[r].empty()) continue;
-    s.tag(long(r) + 1);
-    for(double x : region_box[r]) s.real(x);
-    s.count(1); s.tag(long(r) + 1);
-    s.count(region_curves[r].size());
-    for(long c : region_curves[r]) s.tag(c);
-    s.line();
-  }
+  };
+  for(std::size_t c = 0; c < n_curves; ++c)
+    if(!lines[c].empty()) entity_line(c, curve_box[c], curve_points[c]);
+  for(std::size_t r = 0; r < n_regions; ++r)
+    if(!quads[r].empty()) entity_line(r, region_box[r], region_curves[r]);
   s.end_section();
   out << "$EndEntities\n$Nodes\n";
   // Nodes by entity: points, then curves, then surfaces, each in vertex order.
@@ -245,17 +243,16 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
     s.tag(where[0]); s.tag(where[1]); s.tag(0); s.count(vs.size()); s.line();
     for(V v : vs) { s.count(std::size_t(v) + 1); s.line(); }
     for(V v : vs) {
-      const auto& p = sm.point(v);
-      s.real(CGAL::to_double(p.x())); s.real(CGAL::to_double(p.y())); s.real(CGAL::to_double(p.z())); s.line();
+      for(double x : xyz(v)) s.real(x);
+      s.line();
     }
   }
   s.end_section();
   out << "$EndNodes\n$Elements\n";
-  std::size_t n_blocks = 0, n_lines = 0;
-  for(const auto& l : lines) { n_blocks += !l.empty(); n_lines += l.size(); }
-  for(const auto& q : quads) n_blocks += !q.empty();
+  std::size_t n_lines = 0;
+  for(const auto& l : lines) n_lines += l.size();
   const std::size_t n_elements = n_lines + sm.number_of_faces();
-  s.count(n_blocks); s.count(n_elements); s.count(n_elements == 0 ? 0 : 1); s.count(n_elements); s.line();
+  s.count(used(lines) + used(quads)); s.count(n_elements); s.count(n_elements == 0 ? 0 : 1); s.count(n_elements); s.line();
   std::size_t element = 0;
   for(std::size_t c = 0; c < n_curves; ++c) {
     if(lines[c].empty()) continue;

@@ -35,8 +35,7 @@ void write_model_report_JSON(std::ostream& out, const Submap_model_result_2<K>& 
       << ",\n  \"regions\": " << regions << ",\n  \"curves\": " << r.model.number_of_curves << ",\n  \"face_reports\": [";
   for(std::size_t f = 0; f < r.faces.size(); ++f) {
     const auto& x = r.faces[f];
-    int count[4] = {0, 0, 0, 0};
-    for(const auto& v : x.boundary.vertices) ++count[v.type + 2];
+    const auto count = Submap_2::internal::vertex_type_counts(x.boundary);
     meshing += x.meshing_seconds();
     out << (f ? "," : "") << "\n    {\"face\": " << f << ", \"region\": " << r.model.faces[f].region << ", \"vertices\": " << x.boundary.vertices.size()
         << ", \"END\": " << count[3] << ", \"SIDE\": " << count[2] << ", \"CORNER\": " << count[1] << ", \"REVERSAL\": " << count[0]
