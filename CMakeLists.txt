@@ -19,6 +19,7 @@ find_package(GLPK REQUIRED)
 include(CGAL_GLPK_support)
 find_package(Eigen3 3.3 REQUIRED)
 include(CGAL_Eigen3_support)
+find_package(Threads REQUIRED) # a model's faces are meshed in parallel
 
 # The project's programs, and with them every header they instantiate, build clean at these.
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -30,12 +31,24 @@ add_library(Submap_2 INTERFACE)
 add_library(Submap_2::Submap_2 ALIAS Submap_2)
 target_include_directories(Submap_2 INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>)
-target_link_libraries(Submap_2 INTERFACE CGAL::CGAL CGAL::GLPK_support CGAL::Eigen3_support)
+target_link_libraries(Submap_2 INTERFACE CGAL::CGAL CGAL::GLPK_support CGAL::Eigen3_support Threads::Threads)
 target_compile_features(Submap_2 INTERFACE cxx_std_17)
+
+# Exodus II output (IO/write_Exodus.h) for the programs that include it: Debian's
+# libexodusii-dev, the SEACAS C library.
+find_path(EXODUSII_INCLUDE_DIR exodusII.h)
+find_library(EXODUSII_LIBRARY exoIIv2c)
+if(NOT EXODUSII_INCLUDE_DIR OR NOT EXODUSII_LIBRARY)
+  message(FATAL_ERROR "Exodus II not found: install libexodusii-dev (scripts/install-deps.sh)")
+endif()
+add_library(Submap_2_Exodus INTERFACE)
+add_library(Submap_2::Exodus ALIAS Submap_2_Exodus)
+target_include_directories(Submap_2_Exodus INTERFACE ${EXODUSII_INCLUDE_DIR})
+target_link_libraries(Submap_2_Exodus INTERFACE Submap_2 ${EXODUSII_LIBRARY})
 
 # The command-line tool.
 add_executable(submap src/submap.cpp src/output_files.cpp)
-target_link_libraries(submap PRIVATE Submap_2)
+target_link_libraries(submap PRIVATE Submap_2 Submap_2_Exodus)
 
 if(SUBMAP_2_BUILD_EXAMPLES)
   add_subdirectory(examples)
@@ -55,7 +68,7 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS Submap_2 EXPORT Submap_2Targets)
+install(TARGETS Submap_2 Submap_2_Exodus EXPORT Submap_2Targets)
 install(TARGETS submap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT Submap_2Targets NAMESPACE Submap_2:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Submap_2)
 configure_package_config_file(cmake/Submap_2Config.cmake.in ${CMAKE_BINARY_DIR}/Submap_2Config.cmake

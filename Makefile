@@ -40,8 +40,14 @@ demo: build
 	  n=out/$$(basename $$f .wkt); \
 	  $(BUILD)/bin/submap $$f --size $(MODEL_SIZE) --output $$n.msh --report $$n.json && \
 	  $(BUILD)/bin/submap $$f --size $(MODEL_SIZE) --output $$n.vtk --quiet && \
-	  echo "== $$f -> $$n.{msh,vtk,json} (a model: one conforming mesh)" || exit 1; \
+	  $(BUILD)/bin/submap $$f --size $(MODEL_SIZE) --output $${n}_extruded.msh --extrude 0.5 --layers 4 --quiet && \
+	  $(BUILD)/bin/submap $$f --size $(MODEL_SIZE) --output $${n}_extruded.vtk --extrude 0.5 --layers 4 --quiet && \
+	  echo "== $$f -> $$n.{msh,vtk,json} (a model: one conforming mesh), $${n}_extruded.{msh,vtk} (hexahedra)" || exit 1; \
 	done
+	@python3 scripts/motor_lamination.py out/motor_lamination.wkt && \
+	  $(BUILD)/bin/submap out/motor_lamination.wkt --size 0.5 --output out/motor_lamination.msh --report out/motor_lamination.json && \
+	  $(BUILD)/bin/submap out/motor_lamination.wkt --size 0.5 --output out/motor_lamination_extruded.vtk --extrude 20 --layers 10 --quiet && \
+	  echo "== scripts/motor_lamination.py -> out/motor_lamination.{wkt,msh,json}, out/motor_lamination_extruded.vtk (hexahedra)"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -221,18 +221,6 @@ void BM_smooth_mesh_E_1M(benchmark::State& state)
   smooth(state, S2::fill_interior(nodes), size);
 }
 
-// A regular n-gon of radius r about (cx, cy), counter-clockwise or (a hole) clockwise.
-Polygon ngon(std::size_t n, double cx, double cy, double r, bool clockwise)
-{
-  Polygon p;
-  for(std::size_t i = 0; i < n; ++i) {
-    const double phi = 2 * CGAL_PI * i / n;
-    p.push_back(Point(cx + r * std::cos(phi), cy + r * std::sin(phi)));
-  }
-  if(clockwise) p.reverse_orientation();
-  return p;
-}
-
 // The corner stage on a strip with `holes` round holes (12-gons) in a row: logical holes, and an
 // O-grid around each of the 8 largest holes, each a corner program of its own.
 void BM_assign_corners_plate_with_holes(benchmark::State& state)

@@ -63,6 +63,18 @@ inline Polygon jittered_ngon(std::size_t n)
   return p;
 }
 
+/// A regular n-gon of radius r about (cx, cy), counter-clockwise or (a hole) clockwise.
+inline Polygon ngon(std::size_t n, double cx, double cy, double r, bool clockwise)
+{
+  Polygon p;
+  for(std::size_t i = 0; i < n; ++i) {
+    const double phi = 2 * CGAL_PI * i / n;
+    p.push_back(Point(cx + r * std::cos(phi), cy + r * std::sin(phi)));
+  }
+  if(clockwise) p.reverse_orientation();
+  return p;
+}
+
 /// A comb: a base bar of height 1 under `teeth` rectangular teeth of width 1, height 3 and
 /// gap 1. It has `4 * teeth` vertices, all of 90 or 270 degrees, hence `4 * teeth` sides.
 inline Polygon comb(std::size_t teeth)

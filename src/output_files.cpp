@@ -137,6 +137,13 @@ std::ofstream& Output_files::add(const std::string& option, const std::string& p
   return m_outputs.back()->stream;
 }
 
+const std::string& Output_files::temporary_of(const std::string& option) const
+{
+  for(const auto& o : m_outputs)
+    if(o->option == option) return o->temporary;
+  throw Output_error(option + ": no such output");
+}
+
 void Output_files::commit(const std::vector<std::string>& options)
 {
   for(const auto& o : m_outputs) {

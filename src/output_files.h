@@ -32,6 +32,9 @@ public:
   // \throws Output_error if the path is a directory or another non-regular file, is the input,
   //         is the target of an earlier output, or its folder cannot take a new file.
   std::ofstream& add(const std::string& option, const std::string& path);
+  // The temporary file of the output `option`, for a writer that takes a path (netCDF's, for
+  // Exodus II) in place of the stream, which must then stay unwritten.
+  const std::string& temporary_of(const std::string& option) const;
   // Flushes and renames the temporary files of the outputs whose options are in `options`
   // (all when empty) over their targets. \throws Output_error if one cannot be written.
   void commit(const std::vector<std::string>& options = {});

@@ -5,11 +5,13 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Submap_2.h>
 #include <CGAL/Submap_2/IO/read_curve_WKT.h>
+#include <CGAL/Submap_2/IO/write_Exodus.h>
 #include <CGAL/Submap_2/IO/write_MSH.h>
 #include <CGAL/Submap_2/IO/write_model_report.h>
 #include <CGAL/Submap_2/IO/write_SVG.h>
 #include <CGAL/Submap_2/IO/write_VTK.h>
 #include <CGAL/Submap_2/IO/write_report.h>
+#include <CGAL/Submap_2/sweep_mesh.h>
 
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/OBJ.h>
@@ -34,12 +36,13 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 namespace S2 = CGAL::Submap_2;
 
 const char* usage =
-  "usage: submap INPUT.wkt --size H --output OUT.{off,obj,ply,vtk,msh} [--binary] [--report R.json] [--svg P.svg]\n"
+  "usage: submap INPUT.wkt --size H --output OUT.{off,obj,ply,vtk,msh,exo} [--binary] [--report R.json] [--svg P.svg]\n"
   "              [--classifier optimal|angle|restricted] [--embedding auto|holes|o-grid] [--eps DEG]\n"
   "              [--vertex-type N=END|SIDE|CORNER|REVERSAL]...\n"
   "              [--intervals N=COUNT]... [--no-templates] [--no-smooth] [--smoothing-iterations N]\n"
   "              [--corner-attempts N] [--composite-tolerance D] [--time-limit SECONDS]\n"
-  "              [--memory-limit BYTES[K|M|G]] [--quiet]\n"
+  "              [--memory-limit BYTES[K|M|G]] [--threads N] [--quiet]\n"
+  "              [--extrude H | --revolve x|y DEG] [--layers N]   (hexahedra, to .msh, .vtk or .exo)\n"
   "  N is a vertex index of the outer ring as written in the input (0-based), or RING:INDEX.\n"
   "  exit 0: mesh written; 2: bad input or usage; 3: valid input that cannot be submapped.\n";
 
@@ -50,6 +53,12 @@ struct Options
   std::string input, output, report, svg;
   bool quiet = false;
   bool binary = false; // a binary .msh
+  // A sweep of the quads into hexahedra: along z by `height`, or by `angle` degrees about an
+  // axis, in `layers` layers (0: from the size).
+  enum class Sweep { NONE, EXTRUDE, REVOLVE } sweep = Sweep::NONE;
+  double height = 0, angle = 0;
+  S2::Revolve_axis axis = S2::Revolve_axis::Y;
+  int layers = 0;
   // What the flags set, over the defaults of the named parameters' table; handed to the
   // library as named parameters by as_named_parameters().
   S2::internal::Options parameters;
@@ -136,6 +145,7 @@ Options parse(int argc, char** argv)
     else if(a == "--smoothing-iterations") o.parameters.number_of_iterations = parse_count(a, value(), 0);
     else if(a == "--corner-attempts") o.parameters.corner_attempts = parse_count(a, value(), 1);
     else if(a == "--memory-limit") o.parameters.memory_limit = parse_bytes(a, value());
+    else if(a == "--threads") o.parameters.number_of_threads = parse_count(a, value(), 0);
     else if(a == "--composite-tolerance") {
       o.parameters.composite_tolerance = parse_number(a, value());
       if(!(o.parameters.composite_tolerance >= 0) || !std::isfinite(o.parameters.composite_tolerance))
@@ -147,6 +157,22 @@ Options parse(int argc, char** argv)
         throw Usage_error("--time-limit needs a positive number of seconds (inf for none), got '" + std::string(argv[i]) + "'");
     }
     else if(a == "--quiet" || a == "-q") o.quiet = true;
+    else if(a == "--extrude" || a == "--revolve") {
+      if(o.sweep != Options::Sweep::NONE) throw Usage_error("one sweep a run: --extrude and --revolve were both given, or one twice");
+      if(a == "--extrude") {
+        o.sweep = Options::Sweep::EXTRUDE;
+        o.height = parse_number(a, value());
+        if(!std::isfinite(o.height) || o.height == 0) throw Usage_error("--extrude needs a finite nonzero height, got '" + std::string(argv[i]) + "'");
+      } else {
+        o.sweep = Options::Sweep::REVOLVE;
+        const std::string axis = value();
+        if(axis != "x" && axis != "y") throw Usage_error("--revolve needs the axis x or y, then the angle in degrees; got '" + axis + "'");
+        o.axis = axis == "x" ? S2::Revolve_axis::X : S2::Revolve_axis::Y;
+        o.angle = parse_number(a, value());
+        if(!(o.angle > 0 && o.angle <= 360)) throw Usage_error("--revolve needs an angle in (0, 360] degrees, got '" + std::string(argv[i]) + "'");
+      }
+    }
+    else if(a == "--layers") o.layers = parse_count(a, value(), 1);
     else if(a == "--classifier") {
       const std::string c = value();
       if(c == "optimal") o.parameters.classifier = S2::Corner_classifier::OPTIMAL;
@@ -179,16 +205,48 @@ Options parse(int argc, char** argv)
   if(!size_given) throw Usage_error("--size is required");
   if(o.output.empty()) throw Usage_error("--output is required");
   const std::string e = extension(o.output);
-  if(e != "off" && e != "obj" && e != "ply" && e != "vtk" && e != "msh")
-    throw Usage_error("--output must end in .off, .obj, .ply, .vtk or .msh, got '" + o.output + "'");
+  if(e != "off" && e != "obj" && e != "ply" && e != "vtk" && e != "msh" && e != "exo" && e != "e")
+    throw Usage_error("--output must end in .off, .obj, .ply, .vtk, .msh or .exo, got '" + o.output + "'");
   if(o.binary && e != "msh") throw Usage_error("--binary is for a .msh output, got '" + o.output + "'");
+  if(o.layers > 0 && o.sweep == Options::Sweep::NONE) throw Usage_error("--layers is for a sweep: give --extrude or --revolve");
+  if(o.sweep != Options::Sweep::NONE && e != "msh" && e != "vtk" && e != "exo" && e != "e")
+    throw Usage_error("a sweep's hexahedra are written as .msh, .vtk or .exo, got '" + o.output + "'");
   return o;
 }
 
-// The mesh in the format of the output's extension; a .msh with the physical names `names`.
-bool write_mesh(std::ostream& out, const Options& o, const CGAL::Surface_mesh<K::Point_3>& sm, const S2::IO::MSH_names& names)
+// The hexahedra of the sweep the options ask for. Without --layers, a layer is about one
+// element size thick: along z for an extrusion, along the arc of the node farthest from the
+// axis for a revolution.
+S2::Hex_mesh_3 sweep(const Options& o, const CGAL::Surface_mesh<K::Point_3>& sm)
+{
+  const double h = o.parameters.element_size;
+  if(o.sweep == Options::Sweep::EXTRUDE)
+    return S2::extrude_mesh(sm, o.height, o.layers > 0 ? o.layers : int(std::max(1.0, std::min(1e6, std::round(std::abs(o.height) / h)))));
+  double radius = 0;
+  for(auto v : sm.vertices()) radius = std::max(radius, std::abs(o.axis == S2::Revolve_axis::Y ? sm.point(v).x() : sm.point(v).y()));
+  const double arc = radius * o.angle * 3.14159265358979323846 / 180;
+  const int least = o.angle == 360 ? 3 : 1;
+  return S2::revolve_mesh(sm, o.axis, o.angle, o.layers > 0 ? o.layers : int(std::max<double>(least, std::min(1e6, std::round(arc / h)))));
+}
+
+// Whether the output is Exodus II, which is written to a path (`path`), not to the stream.
+bool is_exodus(const std::string& output) { return extension(output) == "exo" || extension(output) == "e"; }
+
+// The mesh in the format of the output's extension, to `out` or, for Exodus, to `path`; a .msh
+// and a .exo with the physical names `names`. With a sweep, its hexahedra, whose number goes to
+// `hexes`.
+bool write_mesh(std::ostream& out, const std::string& path, const Options& o, const CGAL::Surface_mesh<K::Point_3>& sm,
+                const S2::IO::MSH_names& names, std::size_t& hexes)
 {
   const std::string e = extension(o.output);
+  if(o.sweep != Options::Sweep::NONE) {
+    const S2::Hex_mesh_3 swept = sweep(o, sm);
+    hexes = swept.number_of_hexes();
+    return e == "vtk" ? S2::IO::write_VTK_legacy(out, swept)
+         : is_exodus(o.output) ? S2::IO::write_Exodus(path, swept, names)
+                               : S2::IO::write_MSH(out, swept, names, CGAL::parameters::use_binary_mode(o.binary));
+  }
+  if(is_exodus(o.output)) return S2::IO::write_Exodus(path, sm, names);
   const auto precision = CGAL::parameters::stream_precision(17);
   return e == "vtk" ? S2::IO::write_VTK_legacy(out, sm)
        : e == "msh" ? S2::IO::write_MSH(out, sm, names, CGAL::parameters::use_binary_mode(o.binary))
@@ -219,6 +277,7 @@ double since(std::chrono::steady_clock::time_point t)
 // polygon ("polygon N" in a .msh) and a curve per model curve.
 template <class NamedParameters>
 void mesh_model(const Options& o, const std::vector<S2::Curve_polygon_2<K>>& faces, const NamedParameters& np, std::ostream& mesh_out,
+                const std::string& mesh_path,
                 std::ostream* report_out, std::vector<std::pair<std::string, double>>& io_seconds)
 {
   std::vector<CGAL::Polygon_with_holes_2<K>> polygons;
@@ -238,7 +297,8 @@ void mesh_model(const Options& o, const std::vector<S2::Curve_polygon_2<K>>& fac
   start = std::chrono::steady_clock::now();
   S2::IO::MSH_names names;
   for(std::size_t i = 0; i < polygons.size(); ++i) names.regions.push_back("polygon " + std::to_string(i));
-  if(!write_mesh(mesh_out, o, sm, names) || !mesh_out.flush()) throw S2::Invalid_input("cannot write '" + o.output + "'");
+  std::size_t hexes = 0;
+  if(!write_mesh(mesh_out, mesh_path, o, sm, names, hexes) || !mesh_out.flush()) throw S2::Invalid_input("cannot write '" + o.output + "'");
   io_seconds.emplace_back("write", since(start));
   if(report_out) S2::IO::write_model_report_JSON(*report_out, r, sm, io_seconds, np);
   if(o.quiet) return;
@@ -246,6 +306,7 @@ void mesh_model(const Options& o, const std::vector<S2::Curve_polygon_2<K>>& fac
               r.model.number_of_curves);
   std::printf("  %zu nodes, %zu quads, one interval program (max relative deviation %.3f)\n", std::size_t(sm.number_of_vertices()),
               std::size_t(sm.number_of_faces()), r.intervals.max_relative_deviation);
+  if(hexes > 0) std::printf("  swept into %zu hexahedra\n", hexes);
   std::printf("  meshed in %.3f s; wrote %s\n", meshing, o.output.c_str());
 }
 
@@ -253,7 +314,7 @@ void mesh_model(const Options& o, const std::vector<S2::Curve_polygon_2<K>>& fac
 bool takes_value(const std::string& a)
 {
   for(const char* f : {"--size", "--output", "-o", "--report", "--svg", "--eps", "--smoothing-iterations",
-                       "--corner-attempts", "--composite-tolerance", "--time-limit", "--memory-limit", "--classifier", "--embedding", "--vertex-type", "--intervals"})
+                       "--corner-attempts", "--composite-tolerance", "--time-limit", "--memory-limit", "--threads", "--extrude", "--layers", "--classifier", "--embedding", "--vertex-type", "--intervals"})
     if(a == f) return true;
   return false;
 }
@@ -265,7 +326,8 @@ std::pair<std::string, std::string> input_and_report(int argc, char** argv)
   std::string input, report;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if(takes_value(a) && i + 1 < argc) { if(a == "--report") report = argv[i + 1]; ++i; }
+    if(a == "--revolve") i += 2; // its axis and angle
+    else if(takes_value(a) && i + 1 < argc) { if(a == "--report") report = argv[i + 1]; ++i; }
     else if(input.empty() && !a.empty() && a[0] != '-') input = a;
   }
   return {input, report};
@@ -293,7 +355,7 @@ int fail(submap::Output_files& files, std::ostream* report, const std::string& m
   return code;
 }
 
-void print_summary(const Options& o, const S2::Submap_result_2<K>& r)
+void print_summary(const Options& o, const S2::Submap_result_2<K>& r, std::size_t hexes)
 {
   const auto count = S2::internal::vertex_type_counts(r.boundary);
   std::printf("%s: %zu vertices (END %d, SIDE %d, CORNER %d, REVERSAL %d), max angle deviation %.2f deg\n",
@@ -304,6 +366,7 @@ void print_summary(const Options& o, const S2::Submap_result_2<K>& r)
   if(r.boundary.embedding == S2::Map_embedding::O_GRID)
     std::printf("  O-grid, %d intervals around hole %zu%s\n", r.boundary.period, r.boundary.o_grid_hole,
                 r.corners.alternative.empty() ? "" : (" (other embedding: " + r.corners.alternative + ")").c_str());
+  if(hexes > 0) std::printf("  swept into %zu hexahedra\n", hexes);
   std::printf("  meshed in %.3f s; wrote %s\n", r.meshing_seconds(), o.output.c_str());
 }
 
@@ -341,6 +404,7 @@ int main(int argc, char** argv)
     // be written fails before the meshing work, and nothing is replaced unless the run succeeds.
     if(!o.report.empty()) report_out = &files.add("--report", o.report);
     std::ostream& mesh_out = files.add("--output", o.output);
+    const std::string& mesh_path = files.temporary_of("--output");
     std::ostream* svg_out = o.svg.empty() ? nullptr : &files.add("--svg", o.svg);
 
     std::vector<std::pair<std::string, double>> io_seconds;
@@ -354,7 +418,7 @@ int main(int argc, char** argv)
     const auto np = as_named_parameters(o.parameters);
     if(faces.size() > 1) {
       if(svg_out) throw S2::Invalid_input("--svg draws one face; a model's picture is not written yet");
-      mesh_model(o, faces, np, mesh_out, report_out, io_seconds);
+      mesh_model(o, faces, np, mesh_out, mesh_path, report_out, io_seconds);
       files.commit();
       return 0;
     }
@@ -368,8 +432,11 @@ int main(int argc, char** argv)
     io_seconds.emplace_back("surface_mesh", since(start));
 
     start = std::chrono::steady_clock::now();
-    const S2::IO::MSH_names names = extension(o.output) == "msh" ? face_names(o, r, sm) : S2::IO::MSH_names();
-    if(!write_mesh(mesh_out, o, sm, names) || !mesh_out.flush()) throw S2::Invalid_input("cannot write '" + o.output + "'");
+    // A sweep's sides are the boundary loops, as the curves of a .msh and the side sets of a .exo are.
+    const bool curves = extension(o.output) == "msh" || is_exodus(o.output) || o.sweep != Options::Sweep::NONE;
+    const S2::IO::MSH_names names = curves ? face_names(o, r, sm) : S2::IO::MSH_names();
+    std::size_t hexes = 0;
+    if(!write_mesh(mesh_out, mesh_path, o, sm, names, hexes) || !mesh_out.flush()) throw S2::Invalid_input("cannot write '" + o.output + "'");
     if(svg_out) {
       const std::string title = o.input.substr(o.input.find_last_of('/') + 1);
       if(!S2::IO::write_SVG(*svg_out, r.boundary, r.mesh, title) || !svg_out->flush())
@@ -378,7 +445,7 @@ int main(int argc, char** argv)
     io_seconds.emplace_back("write", since(start));
     if(report_out) S2::IO::write_report_JSON(*report_out, r, io_seconds, np);
     files.commit();
-    if(!o.quiet) print_summary(o, r);
+    if(!o.quiet) print_summary(o, r, hexes);
     return 0;
   } catch(const submap::Output_error& e) {
     return fail(files, nullptr, e.what(), 2);

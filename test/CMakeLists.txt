@@ -16,8 +16,9 @@ add_executable(submap_tests
   test_read_curve_WKT.cpp
   test_limits.cpp
   test_realize.cpp
-  test_model.cpp)
-target_link_libraries(submap_tests PRIVATE Submap_2 GTest::gtest GTest::gtest_main)
+  test_model.cpp
+  test_sweep.cpp)
+target_link_libraries(submap_tests PRIVATE Submap_2 Submap_2_Exodus GTest::gtest GTest::gtest_main)
 target_precompile_headers(submap_tests PRIVATE test_support.h)
 target_compile_definitions(submap_tests PRIVATE SUBMAP_TEST_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 include(GoogleTest)

@@ -5,6 +5,7 @@
 #include <CGAL/Submap_2/IO/write_MSH.h>
 #include <CGAL/Submap_2/submap_model_2.h>
 
+#include <atomic>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -162,4 +163,63 @@ TEST(Model, SharedEdgeCountIsChosenForBothFaces)
   EXPECT_EQ(counts(r.faces[1]), (std::vector<int>{8, 6, 8, 6}));
   EXPECT_NEAR(r.intervals.max_relative_deviation, 0.25, 1e-12); // 6 for a goal of 8
   expect_conforming(sm, 2 * 8 + 2 * 8 + 6 + 6, 2 * 1.65 + 4);
+}
+
+// A model's faces are meshed on threads: the mesh is the same, point for point and quad for
+// quad, on one thread or several. Cells with octagonal inclusions, so that the faces have holes
+// and templates.
+TEST(Model, SameMeshOnAnyNumberOfThreads)
+{
+  std::vector<Polygon_with_holes> parts;
+  for(int i = 0; i < 3; ++i)
+    for(int j = 0; j < 2; ++j) {
+      std::vector<std::pair<double, double>> octagon;
+      for(int k = 0; k < 8; ++k) octagon.emplace_back(i + 0.5 + 0.25 * std::cos(k * M_PI / 4), j + 0.5 + 0.25 * std::sin(k * M_PI / 4));
+      Polygon_with_holes cell = rectangle(i, j, i + 1, j + 1);
+      CGAL::Polygon_2<K> hole = polygon(octagon);
+      hole.reverse_orientation();
+      cell.add_hole(hole);
+      parts.push_back(cell);
+      parts.push_back(Polygon_with_holes(polygon(octagon)));
+    }
+  std::vector<Mesh> meshes(3);
+  const std::vector<int> threads{1, 2, 5};
+  for(std::size_t t = 0; t < threads.size(); ++t) {
+    const auto r = S2::submap_model_2(parts, meshes[t], SP::element_size(0.1).number_of_threads(threads[t]));
+    EXPECT_EQ(r.faces.size(), 12u);
+  }
+  for(std::size_t t = 1; t < threads.size(); ++t) {
+    ASSERT_EQ(meshes[t].number_of_vertices(), meshes[0].number_of_vertices());
+    ASSERT_EQ(meshes[t].number_of_faces(), meshes[0].number_of_faces());
+    bool same = true;
+    for(auto v : meshes[0].vertices()) same = same && meshes[t].point(v) == meshes[0].point(v);
+    for(auto f : meshes[0].faces())
+      same = same && std::equal(meshes[0].vertices_around_face(meshes[0].halfedge(f)).begin(),
+                                meshes[0].vertices_around_face(meshes[0].halfedge(f)).end(),
+                                meshes[t].vertices_around_face(meshes[t].halfedge(f)).begin());
+    EXPECT_TRUE(same) << threads[t] << " threads";
+  }
+  expect_conforming(meshes[0], 2 * (30 + 20), 6.0);
+}
+
+// The tasks of parallel_for(): each index once, on any number of threads, and of those that
+// throw the smallest index's error, as a loop would have thrown it; every thread ends with the
+// hook that frees what a library kept for it.
+TEST(Model, ParallelTasksRunOnceAndReportTheFirstError)
+{
+  for(unsigned threads : {1u, 2u, 7u}) {
+    std::vector<std::atomic<int>> runs(50);
+    std::atomic<unsigned> ended{0};
+    S2::internal::parallel_for(runs.size(), threads, [&](std::size_t i) { ++runs[i]; }, [&] { ++ended; });
+    EXPECT_TRUE(std::all_of(runs.begin(), runs.end(), [](const std::atomic<int>& n) { return n == 1; })) << threads;
+    EXPECT_EQ(ended, threads);
+    try {
+      S2::internal::parallel_for(50, threads, [&](std::size_t i) {
+        if(i == 17 || i == 30) throw S2::Not_submappable("task " + std::to_string(i));
+      }, [] {});
+      ADD_FAILURE() << "no error";
+    } catch(const S2::Not_submappable& e) {
+      EXPECT_STREQ(e.what(), "task 17");
+    }
+  }
 }

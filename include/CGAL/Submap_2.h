@@ -127,6 +127,8 @@ inline void check_parameters(const Options& p)
     throw Invalid_input("the time limit must be a positive number of seconds, got " + shortest_text(p.time_limit));
   if(!(p.memory_limit >= 0) || !std::isfinite(p.memory_limit))
     throw Invalid_input("the memory limit must be a finite number of bytes (0: the machine's), got " + shortest_text(p.memory_limit));
+  if(p.number_of_threads < 0)
+    throw Invalid_input("the number of threads must be at least 0 (0: one per core), got " + std::to_string(p.number_of_threads));
   if(!(p.composite_tolerance >= 0) || !std::isfinite(p.composite_tolerance))
     throw Invalid_input("the composite tolerance must be a finite distance, at least 0 (0: off), got " + shortest_text(p.composite_tolerance));
 }

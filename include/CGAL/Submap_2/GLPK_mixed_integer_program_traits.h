@@ -37,7 +37,8 @@ enum class Program_status {
 ///   no solution when `glp_intopt()` ends normally on a program whose relaxation is feasible but
 ///   that has no integer solution (`glp_mip_status()` is then `GLP_NOFEAS`); here `solve()`
 ///   returns `true` only for an optimal solution;
-/// - GLPK prints nothing.
+/// - GLPK prints nothing;
+/// - `release_thread_resources()` frees GLPK's environment of a thread that is about to end.
 template <class FT = double>
 class GLPK_mixed_integer_program_traits : public CGAL::Mixed_integer_program_traits<FT>
 {
@@ -47,6 +48,11 @@ public:
   using Variable = typename Base::Variable;                   ///< as in `MixedIntegerProgramTraits`
   using Linear_constraint = typename Base::Linear_constraint; ///< as in `MixedIntegerProgramTraits`
   using Linear_objective = typename Base::Linear_objective;   ///< as in `MixedIntegerProgramTraits`
+
+  /// Frees what GLPK keeps for the calling thread (its environment, made at the thread's first
+  /// program). `submap_model_2()` calls it before each thread it started ends; on a thread that
+  /// made no program it does nothing.
+  static void release_thread_resources() { glp_free_env(); }
 
   /// Limits every later `solve()` to `seconds` (infinity, the default: no limit).
   void set_time_limit(double seconds) { m_time_limit = seconds; }

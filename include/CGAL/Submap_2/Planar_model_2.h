@@ -78,8 +78,14 @@ Planar_model_2<K> build_planar_model(const PolygonRange& polygons)
 
   // Each input edge carries 2 * polygon + (1 if it runs left to right): with every ring turned
   // so that its polygon is on its left, the face left of an arrangement halfedge that runs the
-  // way of an input edge is inside that edge's polygon.
-  std::vector<typename Traits::Curve_2> curves;
+  // way of an input edge is inside that edge's polygon. An edge two polygons share is one
+  // segment with both their data: the sweep then has half the segments of a tiled model.
+  using Segment_key = std::pair<typename EK::Point_2, typename EK::Point_2>; // left to right
+  const auto less_key = [](const Segment_key& a, const Segment_key& b) {
+    const auto c = CGAL::compare_xy(a.first, b.first);
+    return c != CGAL::EQUAL ? c == CGAL::SMALLER : CGAL::compare_xy(a.second, b.second) == CGAL::SMALLER;
+  };
+  std::map<Segment_key, typename Traits::Data_container, decltype(less_key)> segments(less_key);
   std::size_t index = 0;
   for(const auto& pwh : polygons) {
     const auto add_ring = [&](auto ring, bool outer) {
@@ -88,14 +94,18 @@ Planar_model_2<K> build_planar_model(const PolygonRange& polygons)
       if((ring.area() > 0) != outer) ring.reverse_orientation();
       for(std::size_t i = 0; i < ring.size(); ++i) {
         const auto p = to_exact(ring[i]), q = to_exact(ring[(i + 1) % ring.size()]);
-        if(p == q) continue;
-        curves.emplace_back(typename EK::Segment_2(p, q), 2 * index + (CGAL::compare_xy(p, q) == CGAL::SMALLER ? 1 : 0));
+        const auto c = CGAL::compare_xy(p, q);
+        if(c == CGAL::EQUAL) continue;
+        segments[c == CGAL::SMALLER ? Segment_key(p, q) : Segment_key(q, p)].insert(2 * index + (c == CGAL::SMALLER ? 1 : 0));
       }
     };
     add_ring(pwh.outer_boundary(), true);
     for(auto h = pwh.holes_begin(); h != pwh.holes_end(); ++h) add_ring(*h, false);
     ++index;
   }
+  std::vector<typename Traits::X_monotone_curve_2> curves;
+  curves.reserve(segments.size());
+  for(const auto& [ends, data] : segments) curves.emplace_back(typename EK::Segment_2(ends.first, ends.second), data);
   Arrangement arrangement;
   CGAL::insert(arrangement, curves.begin(), curves.end());
 

@@ -463,6 +463,9 @@ struct Interval_system
   std::vector<std::pair<std::size_t, std::size_t>> edge_of;  // per variable, a (face, edge) of it
   std::vector<std::vector<Embedding_constraint>> constraints; // per face
   std::vector<std::vector<std::array<double, 2>>> estimate;   // per face: where its holes go
+  // No counts that meet the faces' constraints deviate less than this (a model's: the largest
+  // optimum of a face alone whose embedding needed no constraint); solve_minimax() tries it first.
+  std::optional<double> lower_bound;
 
   explicit Interval_system(Submap_boundary_2<K>& boundary) : faces{&boundary}, variable(1), constraints(1), estimate(1)
   {
@@ -637,6 +640,8 @@ double smallest_feasible_deviation(Interval_system<K>& system, double disjunctiv
   const auto feasible = [&](double z) {
     return bounds_at(system, z, lo, hi) && solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_seconds, false, report);
   };
+  if(system.lower_bound) // none below it can be met (solve_minimax() tried the bound itself)
+    candidates.erase(candidates.begin(), std::lower_bound(candidates.begin(), candidates.end(), *system.lower_bound * (1 - 1e-9)));
   if(!feasible(candidates.back())) return -1;
   return least_feasible(candidates, feasible);
 }
@@ -647,8 +652,13 @@ double smallest_feasible_deviation(Interval_system<K>& system, double disjunctiv
 template <class MIPTraits, class K, class Budget>
 bool solve_minimax(Interval_system<K>& system, Budget disjunctive_seconds, Interval_assignment_report& report)
 {
-  const double z = smallest_feasible_deviation<MIPTraits>(system, disjunctive_seconds(), report);
   std::vector<int> lo, hi;
+  // A lower bound that counts can meet is the least deviation: then one solve, of the total,
+  // does both criteria. Where a model's faces agree on their own counts, it is met.
+  if(system.lower_bound && bounds_at(system, *system.lower_bound, lo, hi) &&
+     solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_seconds(), true, report))
+    return true;
+  const double z = smallest_feasible_deviation<MIPTraits>(system, disjunctive_seconds(), report);
   return z >= 0 && bounds_at(system, z, lo, hi) && solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_seconds(), true, report);
 }
 

@@ -5,8 +5,10 @@
 #define CGAL_SUBMAP_2_ASSIGN_MODEL_INTERVALS_H
 
 #include <CGAL/Submap_2/assign_intervals.h>
+#include <CGAL/Submap_2/internal/parallel_for.h>
 
 #include <algorithm>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -19,37 +21,41 @@ namespace internal {
 // polygon checked exactly after every solve, its overlaps added as that face's constraints,
 // until no face overlaps. Only the LP-tight rounds: a model whose face needs the finer-size or
 // disjunctive search of a face alone is refused, naming the face (`face_name(f)`).
+// The per-face work around the solves (goals, hole estimates, the embedding checks) runs on
+// `threads` threads, each face's results at its index (`parallel_for()`).
 template <class MIPTraits, class K, class Traits, class FaceName>
 Interval_assignment_report assign_model_intervals(Interval_system<K>& system, const Options& parameters, const Traits& traits,
-                                                  FaceName face_name)
+                                                  FaceName face_name, unsigned threads)
 {
   Interval_assignment_report report;
-  for(std::size_t f = 0; f < system.faces.size(); ++f) {
+  const auto for_each_face = [&](auto task) { parallel_for(system.faces.size(), threads, task, [] {}); };
+  for_each_face([&](std::size_t f) {
     Submap_boundary_2<K>& b = *system.faces[f];
     measure_edges(b, traits);
     set_goals(b, parameters.element_size);
     system.estimate[f] = estimate_origins(b, parameters.element_size, traits);
-  }
+  });
   for(report.rounds = 1; report.rounds <= parameters.max_embedding_rounds; ++report.rounds) {
     if(!solve_minimax<MIPTraits>(system, [] { return 0.0; }, report))
       throw Not_submappable("model interval assignment is infeasible: no positive interval counts make opposite sides of every "
                             "face match" + std::string(report.embedding_constraints == 0 ? "" : " without a face's logical polygon overlapping itself"));
-    std::size_t added = 0;
     std::vector<std::vector<std::array<int, 2>>> ik(system.faces.size());
-    for(std::size_t f = 0; f < system.faces.size(); ++f) {
+    std::vector<std::size_t> added(system.faces.size(), 0);
+    for_each_face([&](std::size_t f) {
       auto& constraints = system.constraints[f];
       const auto add = [&](const std::vector<Embedding_constraint>& found) {
         std::size_t fresh = 0;
         for(const auto& c : found)
           if(std::find(constraints.begin(), constraints.end(), c) == constraints.end()) { constraints.push_back(c); ++fresh; }
-        report.embedding_constraints += int(fresh);
-        added += fresh;
+        added[f] += fresh;
         return fresh;
       };
       ik[f] = logical_coordinates(*system.faces[f]);
       add_violated_constraints(*system.faces[f], ik[f], traits, add, face_name(f), " at the model's interval counts");
-    }
-    if(added > 0) continue;
+    });
+    const std::size_t fresh = std::accumulate(added.begin(), added.end(), std::size_t(0));
+    report.embedding_constraints += int(fresh);
+    if(fresh > 0) continue;
     report.status = Interval_status::OPTIMAL;
     for(std::size_t f = 0; f < system.faces.size(); ++f)
       for(std::size_t e = 0; e < system.faces[f]->edges.size(); ++e) system.faces[f]->edges[e].logical_source = ik[f][e];

@@ -7,6 +7,7 @@
 #include <CGAL/Submap_2/Planar_model_2.h>
 #include <CGAL/Submap_2/assign_model_intervals.h>
 #include <CGAL/Submap_2/IO/write_MSH.h>
+#include <CGAL/Submap_2/internal/parallel_for.h>
 
 #include <CGAL/Surface_mesh.h>
 
@@ -33,6 +34,7 @@ struct Submap_model_result_2
   Interval_assignment_report intervals;     ///< the one interval program of all faces
   std::vector<int> curve_intervals;         ///< per model curve: its number of intervals
   std::vector<double> curve_length;         ///< per model curve: its length
+  std::vector<std::pair<std::string, double>> seconds; ///< the model's stages, wall-clock: planar model, faces alone, program, faces at the counts, merge
 };
 
 namespace internal {
@@ -69,6 +71,18 @@ std::vector<Model_edge_of> model_edges_of(const Submap_boundary_2<K>& b, const t
   return of;
 }
 
+// Frees what the solver keeps for a thread, where it has a way to (`release_thread_resources()`).
+template <class MIPTraits, class = void>
+struct has_thread_resources : std::false_type {};
+template <class MIPTraits>
+struct has_thread_resources<MIPTraits, std::void_t<decltype(MIPTraits::release_thread_resources())>> : std::true_type {};
+
+template <class MIPTraits>
+void release_solver_thread()
+{
+  if constexpr(has_thread_resources<MIPTraits>::value) MIPTraits::release_thread_resources();
+}
+
 // The faces' meshes as one `Surface_mesh`: a node on a model vertex or inside a model edge is
 // one vertex however many faces have it, found by what it is (the vertex; the edge and the
 // node's index from the edge's source), not by where it is.
@@ -81,7 +95,13 @@ void merge_face_meshes(const Submap_model_result_2<K>& r, const std::vector<std:
   sm.clear();
   auto region = sm.template add_property_map<typename SM::Face_index, std::size_t>("f:region", 0).first;
   auto curve = sm.template add_property_map<typename SM::Edge_index, std::size_t>("e:curve", IO::no_curve).first;
-  std::map<std::array<std::size_t, 3>, V> shared; // {0, vertex, 0} or {1, edge, index}
+  // The vertex of each model vertex, and of each node inside a model edge by its index from
+  // the edge's source (index 0 unused), made by the first face that has it.
+  std::vector<V> at_vertex(r.model.vertices.size(), SM::null_vertex());
+  std::vector<std::vector<V>> on_edge(r.model.edges.size());
+  std::size_t nodes = 0, quads = 0; // at most, before the shared nodes are merged
+  for(const auto& x : r.faces) nodes += x.mesh.number_of_nodes(), quads += x.mesh.number_of_quads();
+  sm.reserve(typename SM::size_type(nodes), typename SM::size_type(nodes + quads), typename SM::size_type(quads)); // edges: V + F - 1 a face
   for(std::size_t f = 0; f < r.faces.size(); ++f) {
     const auto& b = r.faces[f].boundary;
     const auto& mesh = r.faces[f].mesh;
@@ -98,13 +118,15 @@ void merge_face_meshes(const Submap_model_result_2<K>& r, const std::vector<std:
     for_each_boundary_node([&](std::size_t l, std::size_t s, std::size_t e, int j) {
       const std::uint32_t node = mesh.boundary_loops[l][s];
       const Model_edge_of& m = edge_of[f][e];
-      std::array<std::size_t, 3> key;
-      if(j == 0 && !b.vertices[e].is_virtual) key = {{0, face.vertex[l][b.vertices[e].input_index], 0}};
-      else if(j > 0 && m.whole) key = {{1, m.edge, std::size_t(m.forward ? j : b.edges[e].intervals - j)}};
-      else return; // on this face alone
-      const auto [it, added] = shared.emplace(key, SM::null_vertex());
-      if(added) it->second = sm.add_vertex(Point_3(mesh.points[node].x(), mesh.points[node].y(), 0));
-      vertex[node] = it->second;
+      V* shared = nullptr;
+      if(j == 0 && !b.vertices[e].is_virtual) shared = &at_vertex[face.vertex[l][b.vertices[e].input_index]];
+      else if(j > 0 && m.whole) {
+        auto& inside = on_edge[m.edge];
+        inside.resize(std::size_t(b.edges[e].intervals), SM::null_vertex()); // the same count from every face
+        shared = &inside[std::size_t(m.forward ? j : b.edges[e].intervals - j)];
+      } else return; // on this face alone
+      if(*shared == SM::null_vertex()) *shared = sm.add_vertex(Point_3(mesh.points[node].x(), mesh.points[node].y(), 0));
+      vertex[node] = *shared;
     });
     for(std::size_t n = 0; n < vertex.size(); ++n)
       if(vertex[n] == SM::null_vertex()) vertex[n] = sm.add_vertex(Point_3(mesh.points[n].x(), mesh.points[n].y(), 0));
@@ -144,7 +166,7 @@ void merge_face_meshes(const Submap_model_result_2<K>& r, const std::vector<std:
 /// edge map `"e:curve"` (`std::size_t`: the model curve of each edge on one, `IO::no_curve`
 /// elsewhere), which `IO::write_MSH()` writes as physical groups.
 ///
-/// \submap_named_parameters{element_size epsilon classifier embedding use_feature_templates feature_templates do_smooth number_of_iterations smoothing_tolerance max_embedding_rounds corner_attempts time_limit memory_limit geom_traits}
+/// \submap_named_parameters{element_size epsilon classifier embedding use_feature_templates feature_templates do_smooth number_of_iterations smoothing_tolerance max_embedding_rounds corner_attempts time_limit memory_limit number_of_threads geom_traits}
 /// \throws Invalid_input for a bad polygon, overlapping polygons, or a parameter that names a
 ///         vertex of a single face (fixed types and intervals, marked features) or drops
 ///         vertices (`composite_tolerance`); Not_submappable naming the face that cannot be
@@ -175,18 +197,31 @@ Submap_model_result_2<internal::Range_kernel<PolygonRange>> submap_model_2(const
     }
     ++index;
   }
-  r.model = build_planar_model<K>(polygons);
+  internal::Stage_timer time(r.seconds);
+  r.model = time("planar_model", [&] { return build_planar_model<K>(polygons); });
   if(r.model.faces.empty()) throw Invalid_input("the model has no face to mesh");
   const auto name = [&](std::size_t f) { return "face " + std::to_string(f) + " (polygon " + std::to_string(r.model.faces[f].region) + ")"; };
-  for(std::size_t f = 0; f < r.model.faces.size(); ++f) {
-    try {
-      r.faces.push_back(submap_2<MIPTraits>(r.model.faces[f].polygon, np));
-    } catch(const Not_submappable& e) {
-      throw Not_submappable(name(f) + ": " + e.what());
-    } catch(const Invalid_input& e) {
-      throw Invalid_input(name(f) + ": " + e.what());
-    }
-  }
+  // Each face on a thread, under the model's deadline with a clock of its own (the late corner
+  // attempts of submap_with_retries() count from the face's start): a face's mesh does not
+  // depend on the faces before it or on the number of threads.
+  const internal::Deadline& model_deadline = *internal::Deadline::current();
+  const unsigned threads = internal::threads_to_use(parameters.number_of_threads);
+  const auto for_each_face = [&](auto mesh_face) {
+    internal::parallel_for(r.model.faces.size(), threads, [&](std::size_t f) {
+      const internal::Deadline_scope face_deadline(model_deadline);
+      try {
+        mesh_face(f);
+      } catch(const Time_limit_reached& e) {
+        throw Time_limit_reached(name(f) + ": " + e.what());
+      } catch(const Not_submappable& e) {
+        throw Not_submappable(name(f) + ": " + e.what());
+      } catch(const Invalid_input& e) {
+        throw Invalid_input(name(f) + ": " + e.what());
+      }
+    }, [] { internal::release_solver_thread<MIPTraits>(); });
+  };
+  r.faces.resize(r.model.faces.size());
+  time("faces_alone", [&] { for_each_face([&](std::size_t f) { r.faces[f] = submap_2<MIPTraits>(r.model.faces[f].polygon, np); }); });
   // One variable per model edge that is all of a boundary edge; an input edge that a virtual
   // vertex splits keeps its own counts, and may not be shared.
   std::vector<std::vector<internal::Model_edge_of>> edge_of;
@@ -212,24 +247,39 @@ Submap_model_result_2<internal::Range_kernel<PolygonRange>> submap_model_2(const
       system.variable[f][e] = m.whole ? it->second : system.edge_of.size() - 1;
     }
   }
-  const auto traits = internal::geom_traits<K>(np);
-  r.intervals = internal::assign_model_intervals<MIPTraits>(system, parameters, traits, name);
+  // Each face's own counts, kept if the model's are the same; and a bound on the model's
+  // deviation: a face alone whose program needed no embedding constraint had the least
+  // deviation of any counts that match its sides, and the model's counts must match them too.
+  std::vector<std::vector<int>> own_counts(r.faces.size());
+  system.lower_bound = 0.0;
   for(std::size_t f = 0; f < r.faces.size(); ++f) {
-    auto& face = r.faces[f];
-    face.intervals = r.intervals;
-    // A refinement of the face's own counts is not one of the model's.
-    face.warnings.erase(std::remove_if(face.warnings.begin(), face.warnings.end(), [](const std::string& w) {
-                          return w.rfind("the fill at the assigned interval counts folded", 0) == 0;
-                        }), face.warnings.end());
-    std::vector<std::pair<std::string, double>> seconds;
-    internal::check_size_before_fill(face.boundary, parameters);
-    internal::mesh_at_counts(face, parameters, seconds);
-    face.seconds.insert(face.seconds.end(), seconds.begin(), seconds.end());
-    if(!face.check.valid())
-      throw Not_submappable(name(f) + ": the structured mesh at the model's interval counts failed the self-check (" +
-                            face.check.failures() + ")");
+    for(const auto& e : r.faces[f].boundary.edges) own_counts[f].push_back(e.intervals);
+    const auto& alone = r.faces[f].intervals;
+    if(alone.status == Interval_status::OPTIMAL && alone.embedding_constraints == 0 && alone.refinement == 1)
+      system.lower_bound = std::max(*system.lower_bound, alone.max_relative_deviation);
   }
-  internal::merge_face_meshes(r, edge_of, sm);
+  const auto traits = internal::geom_traits<K>(np);
+  r.intervals = time("model_intervals", [&] { return internal::assign_model_intervals<MIPTraits>(system, parameters, traits, name, threads); });
+  time("faces_at_counts", [&] {
+    for_each_face([&](std::size_t f) {
+      auto& face = r.faces[f];
+      face.intervals = r.intervals;
+      // A refinement of the face's own counts is not one of the model's.
+      face.warnings.erase(std::remove_if(face.warnings.begin(), face.warnings.end(), [](const std::string& w) {
+                            return w.rfind("the fill at the assigned interval counts folded", 0) == 0;
+                          }), face.warnings.end());
+      const bool same_counts = std::equal(own_counts[f].begin(), own_counts[f].end(), face.boundary.edges.begin(), face.boundary.edges.end(),
+                                          [](int n, const Boundary_edge_2& e) { return n == e.intervals; });
+      if(same_counts) return; // its own mesh, which passed the self-check, is the one at these counts
+      std::vector<std::pair<std::string, double>> seconds;
+      internal::check_size_before_fill(face.boundary, parameters);
+      internal::mesh_at_counts(face, parameters, seconds);
+      face.seconds.insert(face.seconds.end(), seconds.begin(), seconds.end());
+      if(!face.check.valid())
+        throw Not_submappable("the structured mesh at the model's interval counts failed the self-check (" + face.check.failures() + ")");
+    });
+  });
+  time("merge", [&] { internal::merge_face_meshes(r, edge_of, sm); });
   r.curve_intervals.assign(r.model.number_of_curves, 0);
   r.curve_length.assign(r.model.number_of_curves, 0);
   const auto curve = sm.template property_map<typename CGAL::Surface_mesh<Point_3>::Edge_index, std::size_t>("e:curve").first;

@@ -3,6 +3,7 @@
 #ifndef CGAL_SUBMAP_2_IO_WRITE_MSH_H
 #define CGAL_SUBMAP_2_IO_WRITE_MSH_H
 
+#include <CGAL/Submap_2/Hex_mesh_3.h>
 #include <CGAL/Submap_2/Named_function_parameters.h>
 #include <CGAL/Submap_2/Quad_mesh_2.h>
 
@@ -64,6 +65,12 @@ inline std::string msh_quoted(std::string name)
   return '"' + name + '"';
 }
 
+// The name of region or curve `i`: as `given` names it, else "<kind> i".
+inline std::string physical_name(const std::vector<std::string>& given, const char* kind, std::size_t i)
+{
+  return i < given.size() && !given[i].empty() ? given[i] : std::string(kind) + " " + std::to_string(i);
+}
+
 } // namespace internal
 
 namespace IO {
@@ -77,6 +84,22 @@ struct MSH_names
   std::vector<std::string> regions; ///< the name of each region, by index
   std::vector<std::string> curves;  ///< the name of each curve, by index
 };
+
+} // namespace IO
+
+namespace internal {
+
+// The name of a swept surface: its curve's, or its region's with " source" or " target", as
+// Cubit names the ends of a sweep.
+inline std::string surface_name(const IO::MSH_names& names, const Sweep_surface& s)
+{
+  return s.kind == Sweep_surface::SIDE ? physical_name(names.curves, "curve", s.index)
+                                       : physical_name(names.regions, "region", s.index) + (s.kind == Sweep_surface::SOURCE ? " source" : " target");
+}
+
+} // namespace internal
+
+namespace IO {
 
 /// \ingroup PkgSubmap2IO
 /// The value of the `"e:curve"` map on an edge that is on no curve.
@@ -196,9 +219,7 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
     quads[region[f]].push_back(f);
     for(V v : CGAL::vertices_around_face(sm.halfedge(f), sm)) grow(region_box[region[f]], v);
   }
-  const auto name = [](const std::vector<std::string>& given, const char* kind, std::size_t i) {
-    return i < given.size() && !given[i].empty() ? given[i] : std::string(kind) + " " + std::to_string(i);
-  };
+  const auto name = Submap_2::internal::physical_name;
 
   Submap_2::internal::MSH_stream s(out, binary);
   out << "$MeshFormat\n4.1 " << (binary ? 1 : 0) << " 8\n";
@@ -265,6 +286,109 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
     for(F f : quads[r]) {
       s.count(++element);
       for(V v : CGAL::vertices_around_face(sm.halfedge(f), sm)) s.count(std::size_t(v) + 1);
+      s.line();
+    }
+  }
+  s.end_section();
+  out << "$EndElements\n";
+  return static_cast<bool>(out);
+}
+
+/// \ingroup PkgSubmap2IO
+/// Writes a swept hexahedral mesh (`extrude_mesh()`, `revolve_mesh()`) as a Gmsh MSH 4.1 file,
+/// ASCII or binary (`CGAL::parameters::use_binary_mode`).
+/// - Each region is a volume entity and a physical volume (tag r + 1, named as `names.regions`
+///   names the region), with its hexahedra (element type 5).
+/// - Each surface is a surface entity and a physical surface with its quads (type 3): SIDE c
+///   named after curve c, SOURCE r and TARGET r after region r with " source" and " target", as
+///   Cubit names a sweep's ends. Their tags follow that order: sides, then each region's source
+///   and target.
+/// - Every node is on the volume of the lowest region around it.
+/// \returns `false` if the stream failed.
+template <class NamedParameters = parameters::Default_named_parameters>
+bool write_MSH(std::ostream& out, const Hex_mesh_3& h, const MSH_names& names = {}, const NamedParameters& np = parameters::default_values())
+{
+  const bool binary = CGAL::parameters::choose_parameter(Submap_2::internal::lookup(np, CGAL::internal_np::use_binary_mode), false);
+  const auto name = Submap_2::internal::physical_name;
+  // The elements of every entity, and the surfaces in tag order.
+  std::map<Sweep_surface, std::vector<std::size_t>> surface_quads;
+  for(std::size_t q = 0; q < h.quads.size(); ++q) surface_quads[h.quad_surface[q]].push_back(q);
+  std::vector<std::vector<std::size_t>> region_hexes(h.number_of_regions);
+  for(std::size_t c = 0; c < h.hexes.size(); ++c) region_hexes[h.hex_region[c]].push_back(c);
+  std::vector<long> node_volume(h.points.size(), 0);
+  for(std::size_t c = 0; c < h.hexes.size(); ++c)
+    for(std::uint32_t v : h.hexes[c])
+      if(node_volume[v] == 0 || node_volume[v] > long(h.hex_region[c]) + 1) node_volume[v] = long(h.hex_region[c]) + 1;
+  const double inf = std::numeric_limits<double>::infinity();
+  const auto box_of = [&](const auto& elements, const auto& nodes_of) {
+    std::array<double, 6> box{{inf, inf, inf, -inf, -inf, -inf}};
+    for(std::size_t e : elements)
+      for(std::uint32_t v : nodes_of(e))
+        for(int i = 0; i < 3; ++i) box[i] = std::min(box[i], h.points[v][i]), box[3 + i] = std::max(box[3 + i], h.points[v][i]);
+    return box;
+  };
+  const auto quad_nodes = [&](std::size_t q) { return h.quads[q]; };
+  const auto hex_nodes = [&](std::size_t c) { return h.hexes[c]; };
+  std::size_t volumes = 0;
+  for(const auto& r : region_hexes) volumes += !r.empty();
+
+  Submap_2::internal::MSH_stream s(out, binary);
+  out << "$MeshFormat\n4.1 " << (binary ? 1 : 0) << " 8\n";
+  if(binary) { const int one = 1; out.write(reinterpret_cast<const char*>(&one), sizeof one); out << '\n'; }
+  out << "$EndMeshFormat\n$PhysicalNames\n" << surface_quads.size() + volumes << '\n';
+  long tag = 0;
+  for(const auto& [surface, quads] : surface_quads) out << "2 " << ++tag << ' ' << Submap_2::internal::msh_quoted(Submap_2::internal::surface_name(names, surface)) << '\n';
+  for(std::size_t r = 0; r < h.number_of_regions; ++r)
+    if(!region_hexes[r].empty()) out << "3 " << r + 1 << ' ' << Submap_2::internal::msh_quoted(name(names.regions, "region", r)) << '\n';
+  out << "$EndPhysicalNames\n$Entities\n";
+  s.count(0); s.count(0); s.count(surface_quads.size()); s.count(volumes); s.line();
+  // An entity: its tag, box, its one physical group (the same tag), and no bounding entities.
+  const auto entity_line = [&](long t, const std::array<double, 6>& box) {
+    s.tag(t);
+    for(double x : box) s.real(x);
+    s.count(1); s.tag(t); s.count(0); s.line();
+  };
+  tag = 0;
+  for(const auto& [surface, quads] : surface_quads) entity_line(++tag, box_of(quads, quad_nodes));
+  for(std::size_t r = 0; r < h.number_of_regions; ++r)
+    if(!region_hexes[r].empty()) entity_line(long(r) + 1, box_of(region_hexes[r], hex_nodes));
+  s.end_section();
+  out << "$EndEntities\n$Nodes\n";
+  std::vector<std::vector<std::size_t>> blocks(h.number_of_regions + 1);
+  for(std::size_t v = 0; v < h.points.size(); ++v) blocks[std::size_t(node_volume[v])].push_back(v);
+  const std::size_t nv = h.points.size();
+  std::size_t used_blocks = 0;
+  for(std::size_t r = 1; r < blocks.size(); ++r) used_blocks += !blocks[r].empty();
+  s.count(used_blocks); s.count(nv); s.count(nv == 0 ? 0 : 1); s.count(nv); s.line();
+  for(std::size_t r = 1; r < blocks.size(); ++r) { // a node in no hexahedron is not written: a sweep makes none
+    if(blocks[r].empty()) continue;
+    s.tag(3); s.tag(long(r)); s.tag(0); s.count(blocks[r].size()); s.line();
+    for(std::size_t v : blocks[r]) { s.count(v + 1); s.line(); }
+    for(std::size_t v : blocks[r]) {
+      for(double x : h.points[v]) s.real(x);
+      s.line();
+    }
+  }
+  s.end_section();
+  out << "$EndNodes\n$Elements\n";
+  const std::size_t n_elements = h.quads.size() + h.hexes.size();
+  s.count(surface_quads.size() + volumes); s.count(n_elements); s.count(n_elements == 0 ? 0 : 1); s.count(n_elements); s.line();
+  std::size_t element = 0;
+  tag = 0;
+  for(const auto& [surface, quads] : surface_quads) {
+    s.tag(2); s.tag(++tag); s.tag(3); s.count(quads.size()); s.line();
+    for(std::size_t q : quads) {
+      s.count(++element);
+      for(std::uint32_t v : h.quads[q]) s.count(std::size_t(v) + 1);
+      s.line();
+    }
+  }
+  for(std::size_t r = 0; r < h.number_of_regions; ++r) {
+    if(region_hexes[r].empty()) continue;
+    s.tag(3); s.tag(long(r) + 1); s.tag(5); s.count(region_hexes[r].size()); s.line();
+    for(std::size_t c : region_hexes[r]) {
+      s.count(++element);
+      for(std::uint32_t v : h.hexes[c]) s.count(std::size_t(v) + 1);
       s.line();
     }
   }

@@ -3,6 +3,7 @@
 #ifndef CGAL_SUBMAP_2_IO_WRITE_VTK_H
 #define CGAL_SUBMAP_2_IO_WRITE_VTK_H
 
+#include <CGAL/Submap_2/Hex_mesh_3.h>
 #include <CGAL/Submap_2/Vertex_type.h>
 #include <CGAL/Submap_2/internal/quad_geometry.h>
 
@@ -18,7 +19,8 @@ namespace IO {
 /// \ingroup PkgSubmap2IO
 /// Writes a quad `Surface_mesh` as a legacy ASCII VTK unstructured grid (VTK_QUAD cells), with
 /// the point data `vertex_type` (alpha; 2 for interior nodes) and `logical_ik`, when the mesh has
-/// the maps of `build_surface_mesh()`, and the cell data `scaled_jacobian`.
+/// the maps of `build_surface_mesh()`, and the cell data `scaled_jacobian`, and `region` where
+/// the mesh has the face map `"f:region"` (a model's, `submap_model_2()`).
 /// \returns `false` if the stream failed.
 template <class Point_3>
 bool write_VTK_legacy(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm)
@@ -66,6 +68,33 @@ bool write_VTK_legacy(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm)
   }
   out << "CELL_DATA " << sm.number_of_faces() << "\nSCALARS scaled_jacobian double 1\nLOOKUP_TABLE default\n";
   for(double s : sj) out << s << '\n';
+  if(const auto [region, has_region] = sm.template property_map<typename SM::Face_index, std::size_t>("f:region"); has_region) {
+    out << "SCALARS region int 1\nLOOKUP_TABLE default\n";
+    for(auto f : sm.faces()) out << region[f] << '\n';
+  }
+  return static_cast<bool>(out);
+}
+
+/// \ingroup PkgSubmap2IO
+/// Writes a swept hexahedral mesh (`extrude_mesh()`, `revolve_mesh()`) as a legacy ASCII VTK
+/// unstructured grid of `VTK_HEXAHEDRON` cells, with the cell data `region`.
+/// \returns `false` if the stream failed.
+inline bool write_VTK_legacy(std::ostream& out, const Hex_mesh_3& h)
+{
+  out.precision(17);
+  out << "# vtk DataFile Version 3.0\nSubmap_2 swept hexahedral mesh\nASCII\nDATASET UNSTRUCTURED_GRID\n";
+  out << "POINTS " << h.points.size() << " double\n";
+  for(const auto& p : h.points) out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
+  out << "CELLS " << h.hexes.size() << ' ' << 9 * h.hexes.size() << '\n';
+  for(const auto& c : h.hexes) {
+    out << 8;
+    for(std::uint32_t v : c) out << ' ' << v;
+    out << '\n';
+  }
+  out << "CELL_TYPES " << h.hexes.size() << '\n';
+  for(std::size_t c = 0; c < h.hexes.size(); ++c) out << "12\n";
+  out << "CELL_DATA " << h.hexes.size() << "\nSCALARS region int 1\nLOOKUP_TABLE default\n";
+  for(std::size_t r : h.hex_region) out << r << '\n';
   return static_cast<bool>(out);
 }
 

@@ -20,8 +20,10 @@ namespace IO {
 /// faces, regions and curves, then per face its region, vertices, corner types, largest angle
 /// deviation, quads, scaled Jacobian and stage times, per curve its length, goal and
 /// intervals, the interval program's status, and the merged mesh's nodes and quads.
-/// `"seconds"` has `"faces_total"`, the sum of the faces' own stage times, then `extra_seconds`
-/// (the CLI's: reading, the whole model's meshing, the merge, writing).
+/// `"threads"` is the number the faces were meshed on. `"seconds"` has `"faces_total"`, the sum
+/// of the faces' own stage times (on all threads), then the wall-clock time of each of the
+/// model's stages (`Submap_model_result_2::seconds`), then `extra_seconds` (the CLI's: reading,
+/// the whole model's meshing, writing).
 template <class K, class Point_3, class NamedParameters = parameters::Default_named_parameters>
 void write_model_report_JSON(std::ostream& out, const Submap_model_result_2<K>& r, const CGAL::Surface_mesh<Point_3>& sm,
                              const std::vector<std::pair<std::string, double>>& extra_seconds = {},
@@ -53,8 +55,9 @@ void write_model_report_JSON(std::ostream& out, const Submap_model_result_2<K>& 
   out << "\n  ],\n  \"intervals\": {\"status\": " << json_string(status_text(r.intervals)) << ", \"solver_calls\": " << r.intervals.solver_calls
       << ", \"rounds\": " << r.intervals.rounds << ", \"embedding_constraints\": " << r.intervals.embedding_constraints
       << ", \"max_relative_deviation\": " << json_number(r.intervals.max_relative_deviation) << ", \"seconds\": " << json_number(r.intervals.seconds)
-      << "},\n  \"nodes\": " << sm.number_of_vertices() << ",\n  \"quads\": " << sm.number_of_faces() << ",\n  \"seconds\": {";
+      << "},\n  \"threads\": " << Submap_2::internal::threads_to_use(p.number_of_threads) << ",\n  \"nodes\": " << sm.number_of_vertices() << ",\n  \"quads\": " << sm.number_of_faces() << ",\n  \"seconds\": {";
   out << "\"faces_total\": " << json_number(meshing);
+  for(const auto& [stage, s] : r.seconds) out << ", " << json_string(stage) << ": " << json_number(s);
   for(const auto& [stage, s] : extra_seconds) out << ", " << json_string(stage) << ": " << json_number(s);
   out << "}\n}\n";
 }

@@ -45,6 +45,13 @@ public:
     if(m_previous && m_previous->end < m_deadline.end) m_deadline = *m_previous;
     Deadline::current() = &m_deadline;
   }
+  // A run on another thread under `outer`, the deadline of the thread that started it: the
+  // same end and limit, and its own start.
+  explicit Deadline_scope(const Deadline& outer) : m_deadline(outer), m_previous(Deadline::current())
+  {
+    m_deadline.start = std::chrono::steady_clock::now();
+    Deadline::current() = &m_deadline;
+  }
   ~Deadline_scope() { Deadline::current() = m_previous; }
   Deadline_scope(const Deadline_scope&) = delete;
   Deadline_scope& operator=(const Deadline_scope&) = delete;

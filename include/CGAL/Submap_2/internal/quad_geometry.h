@@ -18,11 +18,18 @@ namespace internal {
 // or degenerate.
 inline double scaled_jacobian(const std::array<double, 4>& x, const std::array<double, 4>& y)
 {
+  // Each side's length once: corner c's two sides are side c (to c + 1) and side c - 1. The
+  // smoothing calls this for every move it tries, twice over four quads.
+  std::array<double, 4> length;
+  for(int c = 0; c < 4; ++c) {
+    const double dx = x[(c + 1) % 4] - x[c], dy = y[(c + 1) % 4] - y[c];
+    length[c] = std::sqrt(dx * dx + dy * dy);
+  }
   double worst = 1.0;
   for(int c = 0; c < 4; ++c) {
     const int n = (c + 1) % 4, p = (c + 3) % 4;
     const double ax = x[n] - x[c], ay = y[n] - y[c], bx = x[p] - x[c], by = y[p] - y[c];
-    const double la = std::sqrt(ax * ax + ay * ay), lb = std::sqrt(bx * bx + by * by);
+    const double la = length[c], lb = length[p];
     const double j = la > 0 && lb > 0 ? (ax * by - ay * bx) / (la * lb) : -1.0;
     worst = std::min(worst, j);
   }
