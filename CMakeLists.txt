@@ -46,9 +46,20 @@ add_library(Submap_2::Exodus ALIAS Submap_2_Exodus)
 target_include_directories(Submap_2_Exodus INTERFACE ${EXODUSII_INCLUDE_DIR})
 target_link_libraries(Submap_2_Exodus INTERFACE Submap_2 ${EXODUSII_LIBRARY})
 
+# DXF input (IO/read_DXF.h) for the programs that include it: Debian's libdxflib-dev, QCAD's reader.
+find_path(DXFLIB_INCLUDE_DIR dxflib/dl_dxf.h)
+find_library(DXFLIB_LIBRARY dxflib)
+if(NOT DXFLIB_INCLUDE_DIR OR NOT DXFLIB_LIBRARY)
+  message(FATAL_ERROR "dxflib not found: install libdxflib-dev (scripts/install-deps.sh)")
+endif()
+add_library(Submap_2_DXF INTERFACE)
+add_library(Submap_2::DXF ALIAS Submap_2_DXF)
+target_include_directories(Submap_2_DXF INTERFACE ${DXFLIB_INCLUDE_DIR})
+target_link_libraries(Submap_2_DXF INTERFACE Submap_2 ${DXFLIB_LIBRARY})
+
 # The command-line tool.
 add_executable(submap src/submap.cpp src/output_files.cpp)
-target_link_libraries(submap PRIVATE Submap_2 Submap_2_Exodus)
+target_link_libraries(submap PRIVATE Submap_2 Submap_2_Exodus Submap_2_DXF)
 
 if(SUBMAP_2_BUILD_EXAMPLES)
   add_subdirectory(examples)
@@ -68,7 +79,7 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS Submap_2 Submap_2_Exodus EXPORT Submap_2Targets)
+install(TARGETS Submap_2 Submap_2_Exodus Submap_2_DXF EXPORT Submap_2Targets)
 install(TARGETS submap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT Submap_2Targets NAMESPACE Submap_2:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/Submap_2)
 configure_package_config_file(cmake/Submap_2Config.cmake.in ${CMAKE_BINARY_DIR}/Submap_2Config.cmake

@@ -66,12 +66,14 @@ fuzz:
 	@bash scripts/install-deps.sh fuzz
 	CXX=clang++-14 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=Release -DSUBMAP_2_BUILD_FUZZERS=ON \
 	  -DSUBMAP_2_BUILD_TESTS=OFF -DSUBMAP_2_BUILD_BENCHMARKS=OFF -DSUBMAP_2_BUILD_EXAMPLES=OFF >/dev/null
-	cmake --build build-fuzz -j $(JOBS) --target fuzz_read_wkt fuzz_submap
+	cmake --build build-fuzz -j $(JOBS) --target fuzz_read_wkt fuzz_read_dxf fuzz_submap
 	@mkdir -p build-fuzz/findings
-	@for h in fuzz_read_wkt fuzz_submap; do \
-	  mkdir -p build-fuzz/corpus/$$h && cp test/corpus/*.wkt test/fuzz/regressions/* build-fuzz/corpus/$$h/ 2>/dev/null; \
+	@for h in fuzz_read_wkt fuzz_read_dxf fuzz_submap; do \
+	  seeds="test/corpus/*.wkt"; dict=test/fuzz/wkt.dict; \
+	  if [ $$h = fuzz_read_dxf ]; then seeds="test/fuzz/dxf/*.dxf"; dict=test/fuzz/dxf.dict; fi; \
+	  mkdir -p build-fuzz/corpus/$$h && cp $$seeds test/fuzz/regressions/* build-fuzz/corpus/$$h/ 2>/dev/null; \
 	  echo "== $$h, $(FUZZ_SECONDS) s"; \
-	  build-fuzz/bin/$$h build-fuzz/corpus/$$h -dict=test/fuzz/wkt.dict -max_total_time=$(FUZZ_SECONDS) \
+	  build-fuzz/bin/$$h build-fuzz/corpus/$$h -dict=$$dict -max_total_time=$(FUZZ_SECONDS) \
 	    -timeout=30 -rss_limit_mb=4096 -print_final_stats=1 -artifact_prefix=build-fuzz/findings/ 2>&1 \
 	    | grep -E "^(stat::number_of_executed_units|stat::peak_rss_mb|==.*ERROR|SUMMARY|artifact_prefix|Test unit written)"; \
 	  test $${PIPESTATUS[0]} -eq 0 || exit 1; \

@@ -4,7 +4,7 @@
 # (make fuzz); `install-deps.sh doc` installs only Doxygen (make doc).
 set -euo pipefail
 packages=(cmake make g++ libcgal-dev libglpk-dev libeigen3-dev libboost-dev libgmp-dev libmpfr-dev
-          libgtest-dev libgmock-dev libbenchmark-dev libexodusii-dev python3 python3-gmsh python3-meshio python3-netcdf4)
+          libgtest-dev libgmock-dev libbenchmark-dev libexodusii-dev libdxflib-dev python3 python3-ezdxf python3-gmsh python3-meshio python3-netcdf4)
 if [ "${1:-}" = fuzz ]; then packages+=(clang-14 libfuzzer-14-dev libclang-rt-14-dev); fi
 if [ "${1:-}" = doc ]; then packages=(doxygen); fi
 missing=()

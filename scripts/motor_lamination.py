@@ -1,26 +1,29 @@
 #!/usr/bin/env python3
 """A motor lamination as a model: a stator with open slots, the air gap, and a rotor with
 surface-mounted magnets round its iron and a shaft hole, written as WKT (a GEOMETRYCOLLECTION of
-polygons that share edges), as Gmsh's own example machines are drawn.
+polygons that share edges) or as a DXF drawing (each ring a closed LWPOLYLINE on its region's
+layer, written with ezdxf: run it with Debian's /usr/bin/python3), as Gmsh's own example machines
+are drawn.
 
 Every circle is a polyline whose vertices the faces that share it take from one list, all at
-the bore's angles, so the shared curves match exactly. The faces, by region (polygon index):
-  0               the stator iron: its outer circle, and a hole that runs along the bore and round
+the bore's angles, so the shared curves match exactly. The faces, by polygon index in the WKT, with their DXF layer:
+  0               (stator) the stator iron: its outer circle, and a hole that runs along the bore and round
                   every slot;
-  1 .. S          the slots: each a quadrilateral opening onto the bore;
-  S + 1           the air gap: an annulus between the bore (with the slots' mouths) and the rotor;
-  S + 2           the rotor iron: an annulus round the shaft (the shaft is a hole of the model);
-  S + 3 ..        for each pole, its magnet and then the spacer to the next pole: sectors of the
+  1 .. S          (slot) the slots: each a quadrilateral opening onto the bore;
+  S + 1           (air_gap) the air gap: an annulus between the bore (with the slots' mouths) and the rotor;
+  S + 2           (rotor) the rotor iron: an annulus round the shaft (the shaft is a hole of the model);
+  S + 3 ..        (magnet, spacer) for each pole, its magnet and then the spacer to the next pole: sectors of the
                   ring between the rotor iron and the air gap.
 
-usage: motor_lamination.py OUT.wkt [--slots 24] [--poles 8] [--points-per-slot 4]
+usage: motor_lamination.py OUT.{wkt,dxf} [--slots 24] [--poles 8] [--points-per-slot 4]
 """
 import argparse
 import math
 
 
 def polar(r, t):
-    return (r * math.cos(t), r * math.sin(t))
+    """A point, rounded to the 12 digits the WKT is written with: the DXF has the same points."""
+    return (float(f"{r * math.cos(t):.12g}"), float(f"{r * math.sin(t):.12g}"))
 
 
 def ring_text(points):
@@ -69,12 +72,27 @@ def lamination(slots=24, poles=8, points_per_slot=4, outer=60.0, bore=36.0, slot
         for first, last in ((p * per_pole, p * per_pole + magnet_points), (p * per_pole + magnet_points, (p + 1) * per_pole)):
             idx = [j % n for j in range(first, last + 1)]
             sectors.append([iron_points[j] for j in idx] + [rotor_points[j] for j in reversed(idx)])
-    members = [polygon_text(stator_outer, stator_hole[::-1])]
-    members += [polygon_text(p) for p in slot_polygons]
-    members.append(polygon_text(bore_points, rotor_points[::-1]))
-    members.append(polygon_text(iron_points, shaft_points[::-1]))
-    members += [polygon_text(p) for p in sectors]
-    return "GEOMETRYCOLLECTION (" + ", ".join(members) + ")\n"
+    faces = [("stator", [stator_outer, stator_hole[::-1]])]
+    faces += [("slot", [p]) for p in slot_polygons]
+    faces.append(("air_gap", [bore_points, rotor_points[::-1]]))
+    faces.append(("rotor", [iron_points, shaft_points[::-1]]))
+    faces += [("magnet" if k % 2 == 0 else "spacer", [p]) for k, p in enumerate(sectors)]
+    return faces
+
+
+def wkt_text(faces):
+    return "GEOMETRYCOLLECTION (" + ", ".join(polygon_text(*rings) for _, rings in faces) + ")\n"
+
+
+def write_dxf(faces, path):
+    import ezdxf
+    doc = ezdxf.new("R2010")
+    for layer, rings in faces:
+        if layer not in doc.layers:
+            doc.layers.add(layer)
+        for ring in rings:
+            doc.modelspace().add_lwpolyline(ring, format="xy", close=True, dxfattribs={"layer": layer})
+    doc.saveas(path)
 
 
 def main():
@@ -84,8 +102,12 @@ def main():
     parser.add_argument("--poles", type=int, default=8)
     parser.add_argument("--points-per-slot", type=int, default=4)
     args = parser.parse_args()
-    with open(args.output, "w") as f:
-        f.write(lamination(args.slots, args.poles, args.points_per_slot))
+    faces = lamination(args.slots, args.poles, args.points_per_slot)
+    if args.output.endswith(".dxf"):
+        write_dxf(faces, args.output)
+    else:
+        with open(args.output, "w") as f:
+            f.write(wkt_text(faces))
 
 
 if __name__ == "__main__":

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// submap: the command-line mesher. WKT (POLYGON, or CURVEPOLYGON with circular arcs) in; OFF,
-// OBJ, PLY or legacy VTK out; SVG and JSON beside.
+// submap: the command-line mesher. WKT (POLYGON, CURVEPOLYGON with circular arcs, or a collection
+// of them: a model) or a DXF drawing in; OFF, OBJ, PLY, legacy VTK, Gmsh MSH or Exodus II out;
+// SVG and JSON beside.
 // Usage and exit codes: doc/cli.md.
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Submap_2.h>
+#include <CGAL/Submap_2/IO/read_DXF.h>
 #include <CGAL/Submap_2/IO/read_curve_WKT.h>
 #include <CGAL/Submap_2/IO/write_Exodus.h>
 #include <CGAL/Submap_2/IO/write_MSH.h>
@@ -36,7 +38,7 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 namespace S2 = CGAL::Submap_2;
 
 const char* usage =
-  "usage: submap INPUT.wkt --size H --output OUT.{off,obj,ply,vtk,msh,exo} [--binary] [--report R.json] [--svg P.svg]\n"
+  "usage: submap INPUT.{wkt,dxf} --size H --output OUT.{off,obj,ply,vtk,msh,exo} [--binary] [--report R.json] [--svg P.svg]\n"
   "              [--classifier optimal|angle|restricted] [--embedding auto|holes|o-grid] [--eps DEG]\n"
   "              [--vertex-type N=END|SIDE|CORNER|REVERSAL]...\n"
   "              [--intervals N=COUNT]... [--no-templates] [--no-smooth] [--smoothing-iterations N]\n"
@@ -273,30 +275,66 @@ double since(std::chrono::steady_clock::time_point t)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
-// The polygons of a collection as one model (doc/models.md): one conforming mesh, a region per
-// polygon ("polygon N" in a .msh) and a curve per model curve.
+// The faces of the input, each in a region: a WKT collection's polygon N is region "polygon N";
+// a DXF face is in the region of its layer.
+struct Input_faces
+{
+  std::vector<S2::Curve_polygon_2<K>> faces;
+  std::vector<std::size_t> region;  // per face
+  std::vector<std::string> regions; // their names
+  bool layered = false;             // regions are layers
+  std::string face_name(std::size_t f) const
+  {
+    return "polygon " + std::to_string(f) + (layered ? " (layer '" + regions[region[f]] + "')" : "");
+  }
+};
+
+Input_faces read_input(const std::string& path)
+{
+  Input_faces in;
+  if(extension(path) == "dxf") {
+    S2::IO::DXF_drawing<K> drawing;
+    S2::IO::read_DXF_file(path, drawing);
+    in.faces = std::move(drawing.faces);
+    in.region = std::move(drawing.layer);
+    in.regions = std::move(drawing.layers);
+    in.layered = true;
+    return in;
+  }
+  S2::IO::read_curve_polygons_WKT_file(path, in.faces);
+  for(std::size_t f = 0; f < in.faces.size(); ++f) {
+    in.region.push_back(f);
+    in.regions.push_back("polygon " + std::to_string(f));
+  }
+  return in;
+}
+
+// The polygons of a collection or a drawing as one model (doc/models.md): one conforming mesh, a
+// region per polygon or layer and a curve per model curve.
 template <class NamedParameters>
-void mesh_model(const Options& o, const std::vector<S2::Curve_polygon_2<K>>& faces, const NamedParameters& np, std::ostream& mesh_out,
+void mesh_model(const Options& o, const Input_faces& in, const NamedParameters& np, std::ostream& mesh_out,
                 const std::string& mesh_path,
                 std::ostream* report_out, std::vector<std::pair<std::string, double>>& io_seconds)
 {
   std::vector<CGAL::Polygon_with_holes_2<K>> polygons;
-  for(std::size_t i = 0; i < faces.size(); ++i) {
-    if(faces[i].has_arcs())
-      throw S2::Not_submappable("polygon " + std::to_string(i) + " of the model has circular arcs; models are meshed from "
+  for(std::size_t i = 0; i < in.faces.size(); ++i) {
+    if(in.faces[i].has_arcs())
+      throw S2::Not_submappable(in.face_name(i) + " of the model has circular arcs; models are meshed from "
                                 "polygons only so far: give its arcs as polylines");
-    polygons.push_back(S2::polygon_with_holes(faces[i]));
+    polygons.push_back(S2::polygon_with_holes(in.faces[i]));
   }
   auto start = std::chrono::steady_clock::now();
   CGAL::Surface_mesh<K::Point_3> sm;
   const auto r = S2::submap_model_2(polygons, sm, np);
+  auto region = sm.property_map<CGAL::Surface_mesh<K::Point_3>::Face_index, std::size_t>("f:region").first;
+  for(auto f : sm.faces()) region[f] = in.region[region[f]]; // from the polygon to its region
   const double meshing = since(start);
   io_seconds.emplace_back("mesh_model", meshing);
   for(std::size_t f = 0; f < r.faces.size(); ++f)
     for(const auto& w : r.faces[f].warnings) std::cerr << "warning: face " << f << ": " << w << "\n";
   start = std::chrono::steady_clock::now();
   S2::IO::MSH_names names;
-  for(std::size_t i = 0; i < polygons.size(); ++i) names.regions.push_back("polygon " + std::to_string(i));
+  names.regions = in.regions;
   std::size_t hexes = 0;
   if(!write_mesh(mesh_out, mesh_path, o, sm, names, hexes) || !mesh_out.flush()) throw S2::Invalid_input("cannot write '" + o.output + "'");
   io_seconds.emplace_back("write", since(start));
@@ -409,20 +447,19 @@ int main(int argc, char** argv)
 
     std::vector<std::pair<std::string, double>> io_seconds;
     auto start = std::chrono::steady_clock::now();
-    // One reader for POLYGON, CURVEPOLYGON and their collections; a face without arcs is meshed
-    // as a polygon, a collection of more than one as a model.
-    std::vector<S2::Curve_polygon_2<K>> faces;
-    S2::IO::read_curve_polygons_WKT_file(o.input, faces);
+    // One reader for POLYGON, CURVEPOLYGON and their collections, one for DXF; a face without
+    // arcs is meshed as a polygon, more than one as a model.
+    const Input_faces in = read_input(o.input);
     io_seconds.emplace_back("read", since(start));
 
     const auto np = as_named_parameters(o.parameters);
-    if(faces.size() > 1) {
+    if(in.faces.size() > 1) {
       if(svg_out) throw S2::Invalid_input("--svg draws one face; a model's picture is not written yet");
-      mesh_model(o, faces, np, mesh_out, mesh_path, report_out, io_seconds);
+      mesh_model(o, in, np, mesh_out, mesh_path, report_out, io_seconds);
       files.commit();
       return 0;
     }
-    const S2::Curve_polygon_2<K>& face = faces.front();
+    const S2::Curve_polygon_2<K>& face = in.faces.front();
     const auto r = face.has_arcs() ? S2::submap_2(face, np) : S2::submap_2(S2::polygon_with_holes(face), np);
     for(const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
 

@@ -18,7 +18,7 @@ add_executable(submap_tests
   test_realize.cpp
   test_model.cpp
   test_sweep.cpp)
-target_link_libraries(submap_tests PRIVATE Submap_2 Submap_2_Exodus GTest::gtest GTest::gtest_main)
+target_link_libraries(submap_tests PRIVATE Submap_2 Submap_2_Exodus Submap_2_DXF GTest::gtest GTest::gtest_main)
 target_precompile_headers(submap_tests PRIVATE test_support.h)
 target_compile_definitions(submap_tests PRIVATE SUBMAP_TEST_CORPUS="${CMAKE_CURRENT_SOURCE_DIR}/corpus")
 include(GoogleTest)
@@ -32,6 +32,9 @@ add_test(NAME cli_contract
 # The .msh output read back by Gmsh (python3-gmsh: Debian's, under /usr/bin/python3).
 add_test(NAME msh_read_by_gmsh
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_msh.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+# DXF drawings written by ezdxf (python3-ezdxf), read back through Gmsh and meshio.
+add_test(NAME dxf_input
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_dxf.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 add_test(NAME hostile_input
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_hostile_input.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
 add_test(NAME translated_corpus
