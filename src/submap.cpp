@@ -43,7 +43,7 @@ const char* usage =
   "              [--vertex-type N=END|SIDE|CORNER|REVERSAL]...\n"
   "              [--intervals N=COUNT]... [--no-templates] [--no-smooth] [--smoothing-iterations N]\n"
   "              [--corner-attempts N] [--composite-tolerance D] [--time-limit SECONDS]\n"
-  "              [--memory-limit BYTES[K|M|G]] [--threads N] [--quiet]\n"
+  "              [--memory-limit BYTES[K|M|G]] [--threads N] [--keep-going] [--quiet]\n"
   "              [--extrude H | --revolve x|y DEG] [--layers N]   (hexahedra, to .msh, .vtk or .exo)\n"
   "  N is a vertex index of the outer ring as written in the input (0-based), or RING:INDEX.\n"
   "  exit 0: mesh written; 2: bad input or usage; 3: valid input that cannot be submapped.\n";
@@ -148,6 +148,7 @@ Options parse(int argc, char** argv)
     else if(a == "--corner-attempts") o.parameters.corner_attempts = parse_count(a, value(), 1);
     else if(a == "--memory-limit") o.parameters.memory_limit = parse_bytes(a, value());
     else if(a == "--threads") o.parameters.number_of_threads = parse_count(a, value(), 0);
+    else if(a == "--keep-going" || a == "-k") o.parameters.keep_going = true;
     else if(a == "--composite-tolerance") {
       o.parameters.composite_tolerance = parse_number(a, value());
       if(!(o.parameters.composite_tolerance >= 0) || !std::isfinite(o.parameters.composite_tolerance))
@@ -313,7 +314,7 @@ Input_faces read_input(const std::string& path)
 // region per polygon or layer and a curve per model curve.
 template <class NamedParameters>
 void mesh_model(const Options& o, const Input_faces& in, const NamedParameters& np, std::ostream& mesh_out,
-                const std::string& mesh_path,
+                const std::string& mesh_path, std::ostream* svg_out,
                 std::ostream* report_out, std::vector<std::pair<std::string, double>>& io_seconds)
 {
   std::vector<CGAL::Polygon_with_holes_2<K>> polygons;
@@ -330,18 +331,25 @@ void mesh_model(const Options& o, const Input_faces& in, const NamedParameters& 
   for(auto f : sm.faces()) region[f] = in.region[region[f]]; // from the polygon to its region
   const double meshing = since(start);
   io_seconds.emplace_back("mesh_model", meshing);
-  for(std::size_t f = 0; f < r.faces.size(); ++f)
+  std::size_t left_out = 0;
+  for(std::size_t f = 0; f < r.faces.size(); ++f) {
     for(const auto& w : r.faces[f].warnings) std::cerr << "warning: face " << f << ": " << w << "\n";
+    if(r.left_out[f].empty()) continue;
+    std::cerr << "warning: face " << f << " (" << in.face_name(r.model.faces[f].region) << ") left out (--keep-going): " << r.left_out[f] << "\n";
+    ++left_out;
+  }
   start = std::chrono::steady_clock::now();
   S2::IO::MSH_names names;
   names.regions = in.regions;
   std::size_t hexes = 0;
   if(!write_mesh(mesh_out, mesh_path, o, sm, names, hexes) || !mesh_out.flush()) throw S2::Invalid_input("cannot write '" + o.output + "'");
+  if(svg_out && (!S2::IO::write_SVG(*svg_out, sm, names, o.input.substr(o.input.find_last_of('/') + 1)) || !svg_out->flush()))
+    throw S2::Invalid_input("cannot write '" + o.svg + "'");
   io_seconds.emplace_back("write", since(start));
   if(report_out) S2::IO::write_model_report_JSON(*report_out, r, sm, io_seconds, np);
   if(o.quiet) return;
-  std::printf("%s: a model of %zu polygons, %zu faces, %zu curves\n", o.input.c_str(), polygons.size(), r.faces.size(),
-              r.model.number_of_curves);
+  std::printf("%s: a model of %zu polygons, %zu faces%s, %zu curves\n", o.input.c_str(), polygons.size(), r.faces.size(),
+              left_out ? (" (" + std::to_string(left_out) + " left out)").c_str() : "", r.model.number_of_curves);
   std::printf("  %zu nodes, %zu quads, one interval program (max relative deviation %.3f)\n", std::size_t(sm.number_of_vertices()),
               std::size_t(sm.number_of_faces()), r.intervals.max_relative_deviation);
   if(hexes > 0) std::printf("  swept into %zu hexahedra\n", hexes);
@@ -454,8 +462,7 @@ int main(int argc, char** argv)
 
     const auto np = as_named_parameters(o.parameters);
     if(in.faces.size() > 1) {
-      if(svg_out) throw S2::Invalid_input("--svg draws one face; a model's picture is not written yet");
-      mesh_model(o, in, np, mesh_out, mesh_path, report_out, io_seconds);
+      mesh_model(o, in, np, mesh_out, mesh_path, svg_out, report_out, io_seconds);
       files.commit();
       return 0;
     }

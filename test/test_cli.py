@@ -135,10 +135,20 @@ for name, (text, code, message) in cases.items():
     check(name + " leaves no mesh", not os.path.exists(out("x.off")), "")
 rc, so, se = run(wkt("model", "MULTIPOLYGON (((0 0, 2 0, 2 2, 0 2, 0 0)), ((2 0, 4 0, 4 2, 2 2, 2 0)))"), "--size", "0.5",
                  "--output", out("m.off"), "--svg", out("m.svg"))
-check("--svg with a model", rc == 2 and se.startswith("error: --svg draws one face; a model's picture is not written yet")
-      and not os.path.exists(out("m.off")), se)
+svg = open(out("m.svg")).read() if rc == 0 else ""
+check("--svg with a model: a path per region, the curves, a legend", rc == 0 and svg.count('<path fill="#') == 2
+      and ">polygon 0</text>" in svg and ">polygon 1</text>" in svg and ">32 quads</text>" in svg, se)
 rc, so, se = run(wkt("dup", "POLYGON ((0 0, 2 0, 2 0, 2 1, 0 1, 0 0))"), "--size", "0.5", "--output", out("d.off"))
 check("repeated vertex warning", rc == 0 and "warning: outer boundary: vertex 2 repeats vertex 1 (2, 0); merged" in se, se)
+
+# --keep-going: the triangle of "model_triangle" is left out, named, and the square meshed.
+rc, so, se = run(wkt("model_triangle", cases["model_triangle"][0]), "--size", "0.5", "--output", out("k.msh"), "--report", out("k.json"),
+                 "--keep-going")
+k = json.load(open(out("k.json"))) if rc == 0 else {}
+check("--keep-going", rc == 0 and k["left_out"] == 1 and k["quads"] == 16 and k["face_reports"][0]["left_out"] is None
+      and k["face_reports"][1]["left_out"].startswith("corner assignment (optimal)")
+      and se.startswith("warning: face 1 (polygon 1) left out (--keep-going): corner assignment (optimal): the admissible types")
+      and "(1 left out)" in so, f"rc={rc} {se} {so}")
 
 # Bad usage: exit 2.
 usage = [

@@ -3,8 +3,17 @@
 #include "test_support.h"
 
 #include <CGAL/Submap_2/IO/write_MSH.h>
+#include <CGAL/Submap_2/IO/write_model_report.h>
 #include <CGAL/Submap_2/submap_model_2.h>
 
+#include <CGAL/Arr_circle_segment_traits_2.h>
+#include <CGAL/Arr_segment_traits_2.h>
+#include <CGAL/Arrangement_2.h>
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+
+#include <boost/property_map/function_property_map.hpp>
+
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <set>
@@ -118,6 +127,114 @@ TEST(Model, OverlappingPolygonsAreRefused)
     FAIL() << "overlap accepted";
   } catch(const S2::Invalid_input& e) {
     EXPECT_STREQ(e.what(), "polygons 0 and 1 overlap; a model's polygons may share edges, not area");
+  }
+}
+
+// A square and, on its right edge, a triangle whose admissible types sum to at most 3: the
+// model is refused naming the triangle; with keep_going the square is meshed as it is alone,
+// the edge it shared is on the border, and the triangle's reason is kept. With every face left
+// out, the model is refused.
+TEST(Model, KeepGoingLeavesOutAFaceThatCannotBeSubmapped)
+{
+  const Polygon_with_holes triangle(polygon({{2, 0}, {5, 1}, {2, 2}}));
+  const std::vector<Polygon_with_holes> parts{rectangle(0, 0, 2, 2), triangle};
+  const std::string reason = "corner assignment (optimal): the admissible types";
+  Mesh sm;
+  try {
+    S2::submap_model_2(parts, sm, SP::element_size(0.25));
+    FAIL() << "the triangle meshed";
+  } catch(const S2::Not_submappable& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("face 1 (polygon 1): " + reason, 0), 0u) << e.what();
+  }
+  const auto r = S2::submap_model_2(parts, sm, SP::element_size(0.25).keep_going(true));
+  ASSERT_EQ(r.left_out.size(), 2u);
+  EXPECT_TRUE(r.left_out[0].empty());
+  EXPECT_EQ(r.left_out[1].rfind(reason, 0), 0u) << r.left_out[1];
+  EXPECT_EQ(sm.number_of_faces(), 64u);
+  expect_conforming(sm, 32, 4.0);
+  std::stringstream report;
+  S2::IO::write_model_report_JSON(report, r, sm);
+  EXPECT_NE(report.str().find("\"left_out\": 1,"), std::string::npos);
+  EXPECT_NE(report.str().find("\"left_out\": \"" + reason), std::string::npos);
+  try {
+    S2::submap_model_2(std::vector<Polygon_with_holes>{triangle, Polygon_with_holes(polygon({{2, 0}, {2, 2}, {-1, 1}}))}, sm,
+                       SP::element_size(0.25).keep_going(true));
+    FAIL() << "a model of no face meshed";
+  } catch(const S2::Not_submappable& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("every face of the model was left out; face 0 (polygon 0): " + reason, 0), 0u) << e.what();
+  }
+}
+
+// The plate of two squares as a CGAL::Arrangement_2 of segments over an exact kernel, each
+// face's region read off the face: the mesh of the two polygons' model; a face mapped to
+// no_region is a hole of the model; an edge with the face on both sides is refused by name.
+TEST(Model, ArrangementFacesAreTheModel)
+{
+  using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+  using Arrangement = CGAL::Arrangement_2<CGAL::Arr_segment_traits_2<EK>>;
+  const auto segments = [](std::vector<std::array<double, 4>> s) {
+    std::vector<EK::Segment_2> out;
+    for(const auto& x : s) out.emplace_back(EK::Point_2(x[0], x[1]), EK::Point_2(x[2], x[3]));
+    return out;
+  };
+  Arrangement arrangement;
+  const auto plate = segments({{0, 0, 4, 0}, {4, 0, 4, 2}, {4, 2, 0, 2}, {0, 2, 0, 0}, {2, 0, 2, 2}});
+  CGAL::insert(arrangement, plate.begin(), plate.end());
+  bool skip_right = false;
+  const auto region = boost::make_function_property_map<Arrangement::Face_const_handle>([&](Arrangement::Face_const_handle f) {
+    double x = 0;
+    int n = 0;
+    auto h = f->outer_ccb();
+    do { x += CGAL::to_double(h->source()->point().x()); ++n; } while(++h != f->outer_ccb());
+    return x / n < 2 ? std::size_t(0) : skip_right ? S2::no_region : std::size_t(1);
+  });
+  Mesh sm, expected;
+  const auto r = S2::submap_model_2(arrangement, region, sm, SP::element_size(0.25));
+  S2::submap_model_2(std::vector<Polygon_with_holes>{rectangle(0, 0, 2, 2), rectangle(2, 0, 4, 2)}, expected, SP::element_size(0.25));
+  EXPECT_EQ(r.faces.size(), 2u);
+  EXPECT_EQ(sm.number_of_faces(), expected.number_of_faces());
+  EXPECT_EQ(points(sm), points(expected));
+  expect_conforming(sm, 48, 8.0);
+  skip_right = true;
+  S2::submap_model_2(arrangement, region, sm, SP::element_size(0.25));
+  EXPECT_EQ(sm.number_of_faces(), 64u);
+  expect_conforming(sm, 32, 4.0);
+  const auto antenna = segments({{4, 0, 3, 1}}); // into the right face, ending inside it
+  CGAL::insert(arrangement, antenna.begin(), antenna.end());
+  skip_right = false;
+  try {
+    S2::submap_model_2(arrangement, region, sm, SP::element_size(0.25));
+    FAIL() << "a face with an antenna meshed";
+  } catch(const S2::Invalid_input& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("face 1 (region 1): ", 0), 0u) << e.what();
+  }
+}
+
+// An arrangement of CGAL's circle-segment traits: its straight edges mesh as segments do, and
+// an arc is refused, naming where it starts.
+TEST(Model, ArrangementOfCircleSegmentTraitsTakesNoArc)
+{
+  using EK = CGAL::Exact_predicates_exact_constructions_kernel;
+  using Traits = CGAL::Arr_circle_segment_traits_2<EK>;
+  using Arrangement = CGAL::Arrangement_2<Traits>;
+  Arrangement arrangement;
+  const std::vector<Traits::Curve_2> square{Traits::Curve_2(EK::Segment_2(EK::Point_2(0, 0), EK::Point_2(1, 0))),
+                                            Traits::Curve_2(EK::Segment_2(EK::Point_2(1, 0), EK::Point_2(1, 1))),
+                                            Traits::Curve_2(EK::Segment_2(EK::Point_2(1, 1), EK::Point_2(0, 1))),
+                                            Traits::Curve_2(EK::Segment_2(EK::Point_2(0, 1), EK::Point_2(0, 0)))};
+  CGAL::insert(arrangement, square.begin(), square.end());
+  const auto region = boost::make_function_property_map<Arrangement::Face_const_handle>([](Arrangement::Face_const_handle) { return std::size_t(0); });
+  Mesh sm;
+  S2::submap_model_2(arrangement, region, sm, SP::element_size(0.25));
+  EXPECT_EQ(sm.number_of_faces(), 16u);
+  CGAL::insert(arrangement, Traits::Curve_2(EK::Circle_2(EK::Point_2(3, 0), 1)));
+  try {
+    S2::submap_model_2(arrangement, region, sm, SP::element_size(0.25));
+    FAIL() << "an arc meshed";
+  } catch(const S2::Invalid_input& e) {
+    const std::string m = e.what(), tail = ") is a circular arc; a model's faces are polygons so far";
+    EXPECT_TRUE(m.rfind("the arrangement's edge from (", 0) == 0 && m.size() > tail.size() &&
+                m.compare(m.size() - tail.size(), tail.size(), tail) == 0) << m;
   }
 }
 

@@ -65,6 +65,7 @@ using Fixed_intervals = std::map<Loop_index, int>;
   X(own, corner_attempts, int, 20, "the corner assignments tried, best first, until one meshes; at least 1. The first 6 that do not mesh are excluded alone; past them a fill that stays folded excludes every assignment that agrees with it near the fold, and those later attempts are made only within the run's first 10 s") \
   X(own, time_limit, double, 600, "the wall-clock seconds a run may take (positive, or infinity); every MIP solve gets the time that is left, smoothing ends early with a warning, and a run with no mesh yet throws Time_limit_reached") \
   X(own, memory_limit, double, 0, "the bytes of memory a run may take, 0 for the machine's (physical memory, or a smaller cgroup or address-space limit); a run whose estimate exceeds it is refused before any large allocation") \
+  X(own, keep_going, bool, false, "with `submap_model_2()`, a face that cannot be submapped is left out of the mesh, with the reason in `Submap_model_result_2::left_out`, rather than refusing the model") \
   X(own, number_of_threads, int, 0, "the threads `submap_model_2()` meshes a model's faces on, 0 for one per core of the machine; the mesh is the same for any number") \
   X(own, composite_tolerance, double, 0, "with D > 0, a polygon's vertices on smooth runs need not be nodes: the face is also meshed with them dropped while each stays within D of the mesh's boundary, and the better worst quad is kept; 0 is off")
 

@@ -9,6 +9,8 @@
 #include <CGAL/Submap_2/IO/write_MSH.h>
 #include <CGAL/Submap_2/internal/parallel_for.h>
 
+#include <CGAL/Arrangement_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
 #include <algorithm>
@@ -35,6 +37,7 @@ struct Submap_model_result_2
   std::vector<int> curve_intervals;         ///< per model curve: its number of intervals
   std::vector<double> curve_length;         ///< per model curve: its length
   std::vector<std::pair<std::string, double>> seconds; ///< the model's stages, wall-clock: planar model, faces alone, program, faces at the counts, merge
+  std::vector<std::string> left_out;        ///< per model face: why it is not in the mesh (`keep_going`), empty if it is
 };
 
 namespace internal {
@@ -71,6 +74,13 @@ std::vector<Model_edge_of> model_edges_of(const Submap_boundary_2<K>& b, const t
   return of;
 }
 
+// Whether two faces in the mesh (not left out) have the edge.
+template <class K>
+bool is_shared(const Submap_model_result_2<K>& r, const typename Planar_model_2<K>::Edge& e)
+{
+  return std::count_if(e.faces.begin(), e.faces.end(), [&](std::size_t f) { return r.left_out[f].empty(); }) > 1;
+}
+
 // Frees what the solver keeps for a thread, where it has a way to (`release_thread_resources()`).
 template <class MIPTraits, class = void>
 struct has_thread_resources : std::false_type {};
@@ -103,6 +113,7 @@ void merge_face_meshes(const Submap_model_result_2<K>& r, const std::vector<std:
   for(const auto& x : r.faces) nodes += x.mesh.number_of_nodes(), quads += x.mesh.number_of_quads();
   sm.reserve(typename SM::size_type(nodes), typename SM::size_type(nodes + quads), typename SM::size_type(quads)); // edges: V + F - 1 a face
   for(std::size_t f = 0; f < r.faces.size(); ++f) {
+    if(!r.left_out[f].empty()) continue;
     const auto& b = r.faces[f].boundary;
     const auto& mesh = r.faces[f].mesh;
     const auto& face = r.model.faces[f];
@@ -144,13 +155,166 @@ void merge_face_meshes(const Submap_model_result_2<K>& r, const std::vector<std:
       if(h != SM::null_halfedge()) curve[sm.edge(h)] = r.model.edges[edge_of[f][e].edge].curve;
     });
   }
-  // The mesh conforms where the model's faces meet: no border edge on a curve two faces share.
+  // The mesh conforms where the model's faces meet: no border edge on a curve two meshed faces share.
   std::vector<bool> shared_curve(r.model.number_of_curves, false);
-  for(const auto& e : r.model.edges) shared_curve[e.curve] = shared_curve[e.curve] || e.faces.size() > 1;
+  for(const auto& e : r.model.edges) shared_curve[e.curve] = shared_curve[e.curve] || is_shared(r, e);
   for(auto h : sm.halfedges())
     if(sm.is_border(h) && (curve[sm.edge(h)] == IO::no_curve || shared_curve[curve[sm.edge(h)]]))
       throw Not_submappable("merging the faces' meshes: curve " + std::to_string(curve[sm.edge(h)]) +
                             ", shared by two faces, has a node of one face that the other lacks");
+}
+
+} // namespace internal
+
+namespace internal {
+
+// The options of a model: not those that name a vertex of one face, or drop vertices.
+inline void check_model_parameters(const Options& parameters)
+{
+  check_parameters(parameters);
+  if(!parameters.fixed_vertex_types.empty() || !parameters.fixed_intervals.empty() || !parameters.marked_features.empty())
+    throw Invalid_input("a model's faces are meshed with their own corners and the model's counts: fixed vertex types, "
+                        "fixed intervals and marked features name a vertex of one face, and are not taken");
+  if(parameters.composite_tolerance > 0)
+    throw Invalid_input("composite smooth runs drop vertices face by face, which two faces that share an edge may not agree "
+                        "on: not taken for a model");
+}
+
+// The stages of submap_model_2() after the planar model `r.model`: the faces alone, the one
+// program, the faces at its counts, the merge. Faces are named "face F (REGION_WORD R)".
+template <class MIPTraits, class K, class Point_3, class NamedParameters>
+void mesh_planar_model(Submap_model_result_2<K>& r, Stage_timer& time, const char* region_word, CGAL::Surface_mesh<Point_3>& sm,
+                       const NamedParameters& np, const Options& parameters)
+{
+  if(r.model.faces.empty()) throw Invalid_input("the model has no face to mesh");
+  const auto name = [&](std::size_t f) { return "face " + std::to_string(f) + " (" + region_word + " " + std::to_string(r.model.faces[f].region) + ")"; };
+  // Each face on a thread, under the model's deadline with a clock of its own (the late corner
+  // attempts of submap_with_retries() count from the face's start): a face's mesh does not
+  // depend on the faces before it or on the number of threads. A face that cannot be submapped
+  // refuses the model or, with keep_going, is left out.
+  const internal::Deadline& model_deadline = *internal::Deadline::current();
+  const unsigned threads = internal::threads_to_use(parameters.number_of_threads);
+  r.left_out.assign(r.model.faces.size(), std::string());
+  const auto leave_out = [&](std::size_t f, const std::string& why) {
+    if(!parameters.keep_going) throw Not_submappable(name(f) + ": " + why);
+    r.left_out[f] = why;
+    r.faces[f] = Submap_result_2<K>();
+  };
+  const auto for_each_face = [&](const std::vector<std::size_t>& faces, auto mesh_face) {
+    internal::parallel_for(faces.size(), threads, [&](std::size_t k) {
+      const std::size_t f = faces[k];
+      const internal::Deadline_scope face_deadline(model_deadline);
+      try {
+        mesh_face(f);
+      } catch(const Time_limit_reached& e) {
+        throw Time_limit_reached(name(f) + ": " + e.what());
+      } catch(const Not_submappable& e) {
+        leave_out(f, e.what());
+      } catch(const Invalid_input& e) {
+        throw Invalid_input(name(f) + ": " + e.what());
+      }
+    }, [] { internal::release_solver_thread<MIPTraits>(); });
+  };
+  const auto meshed_faces = [&] {
+    std::vector<std::size_t> faces;
+    for(std::size_t f = 0; f < r.left_out.size(); ++f)
+      if(r.left_out[f].empty()) faces.push_back(f);
+    return faces;
+  };
+  r.faces.resize(r.model.faces.size());
+  time("faces_alone", [&] {
+    for_each_face(meshed_faces(), [&](std::size_t f) { r.faces[f] = submap_2<MIPTraits>(r.model.faces[f].polygon, np); });
+  });
+  // The counts each face's mesh was made at: its own, until it is meshed at the model's.
+  std::vector<std::vector<int>> mesh_counts(r.faces.size());
+  for(std::size_t f : meshed_faces())
+    for(const auto& e : r.faces[f].boundary.edges) mesh_counts[f].push_back(e.intervals);
+  const auto traits = internal::geom_traits<K>(np);
+  std::vector<std::vector<internal::Model_edge_of>> edge_of(r.faces.size());
+  // One program over the faces in the mesh. A face left out at the model's counts (keep_going)
+  // changes what its neighbours share, so the program is solved again without it; the rounds'
+  // times add up.
+  std::vector<std::pair<std::string, double>> rounds;
+  internal::Stage_timer round_time(rounds);
+  for(std::vector<std::size_t> faces = meshed_faces();; faces = meshed_faces()) {
+    if(faces.empty()) throw Not_submappable("every face of the model was left out; " + name(0) + ": " + r.left_out[0]);
+    // One variable per model edge that is all of a boundary edge; an input edge that a virtual
+    // vertex splits keeps its own counts, and may not be shared.
+    internal::Interval_system<K> system;
+    std::map<std::size_t, std::size_t> variable_of_edge;
+    bool refused = false;
+    for(std::size_t k = 0; k < faces.size(); ++k) {
+      const std::size_t f = faces[k];
+      auto& b = r.faces[f].boundary;
+      edge_of[f] = internal::model_edges_of(b, r.model.faces[f]);
+      system.faces.push_back(&b);
+      system.constraints.emplace_back();
+      system.estimate.emplace_back();
+      system.variable.emplace_back(b.edges.size());
+      for(std::size_t e = 0; e < b.edges.size(); ++e) {
+        const auto& m = edge_of[f][e];
+        if(!m.whole && internal::is_shared(r, r.model.edges[m.edge])) {
+          const auto& p = r.model.vertices[r.model.edges[m.edge].source];
+          leave_out(f, "it puts a virtual vertex on an edge it shares with another face, from (" + internal::shortest_text(CGAL::to_double(p.x())) +
+                         ", " + internal::shortest_text(CGAL::to_double(p.y())) + "); split that edge at the corner, or mesh the faces apart");
+          refused = true;
+        }
+        const auto [it, added] = m.whole ? variable_of_edge.emplace(m.edge, system.edge_of.size())
+                                         : std::make_pair(variable_of_edge.end(), true);
+        if(added) system.edge_of.emplace_back(k, e);
+        system.variable[k][e] = m.whole ? it->second : system.edge_of.size() - 1;
+      }
+    }
+    if(refused) continue;
+    // A bound on the model's deviation: a face alone whose program needed no embedding
+    // constraint had the least deviation of any counts that match its sides, and the model's
+    // counts must match them too.
+    system.lower_bound = 0.0;
+    for(std::size_t f : faces) {
+      const auto& alone = r.faces[f].intervals;
+      if(alone.status == Interval_status::OPTIMAL && alone.embedding_constraints == 0 && alone.refinement == 1)
+        system.lower_bound = std::max(*system.lower_bound, alone.max_relative_deviation);
+    }
+    const auto system_name = [&](std::size_t k) { return name(faces[k]); };
+    r.intervals = round_time("model_intervals", [&] {
+      return internal::assign_model_intervals<MIPTraits>(system, parameters, traits, system_name, threads);
+    });
+    round_time("faces_at_counts", [&] {
+      for_each_face(faces, [&](std::size_t f) {
+        auto& face = r.faces[f];
+        // A refinement of the face's own counts is not one of the model's.
+        face.warnings.erase(std::remove_if(face.warnings.begin(), face.warnings.end(), [](const std::string& w) {
+                              return w.rfind("the fill at the assigned interval counts folded", 0) == 0;
+                            }), face.warnings.end());
+        const bool same_counts = std::equal(mesh_counts[f].begin(), mesh_counts[f].end(), face.boundary.edges.begin(), face.boundary.edges.end(),
+                                            [](int n, const Boundary_edge_2& e) { return n == e.intervals; });
+        if(!same_counts) { // else its mesh, which passed the self-check, is the one at these counts
+          std::vector<std::pair<std::string, double>> seconds;
+          internal::check_size_before_fill(face.boundary, parameters);
+          internal::mesh_at_counts(face, parameters, seconds);
+          face.seconds.insert(face.seconds.end(), seconds.begin(), seconds.end());
+          for(std::size_t e = 0; e < face.boundary.edges.size(); ++e) mesh_counts[f][e] = face.boundary.edges[e].intervals;
+          if(!face.check.valid())
+            throw Not_submappable("the structured mesh at the model's interval counts failed the self-check (" + face.check.failures() + ")");
+        }
+        face.intervals = r.intervals;
+      });
+    });
+    if(meshed_faces().size() == faces.size()) break;
+  }
+  for(const char* stage : {"model_intervals", "faces_at_counts"}) {
+    double seconds = 0;
+    for(const auto& [s, t] : rounds) seconds += s == stage ? t : 0;
+    r.seconds.emplace_back(stage, seconds);
+  }
+  time("merge", [&] { internal::merge_face_meshes(r, edge_of, sm); });
+  r.curve_intervals.assign(r.model.number_of_curves, 0);
+  r.curve_length.assign(r.model.number_of_curves, 0);
+  const auto curve = sm.template property_map<typename CGAL::Surface_mesh<Point_3>::Edge_index, std::size_t>("e:curve").first;
+  for(auto e : sm.edges())
+    if(curve[e] != IO::no_curve) ++r.curve_intervals[curve[e]];
+  for(const auto& e : r.model.edges)
+    r.curve_length[e.curve] += std::sqrt(CGAL::to_double(CGAL::squared_distance(r.model.vertices[e.source], r.model.vertices[e.target])));
 }
 
 } // namespace internal
@@ -166,11 +330,15 @@ void merge_face_meshes(const Submap_model_result_2<K>& r, const std::vector<std:
 /// edge map `"e:curve"` (`std::size_t`: the model curve of each edge on one, `IO::no_curve`
 /// elsewhere), which `IO::write_MSH()` writes as physical groups.
 ///
-/// \submap_named_parameters{element_size epsilon classifier embedding use_feature_templates feature_templates do_smooth number_of_iterations smoothing_tolerance max_embedding_rounds corner_attempts time_limit memory_limit number_of_threads geom_traits}
+/// \submap_named_parameters{element_size epsilon classifier embedding use_feature_templates feature_templates do_smooth number_of_iterations smoothing_tolerance max_embedding_rounds corner_attempts time_limit memory_limit keep_going number_of_threads geom_traits}
 /// \throws Invalid_input for a bad polygon, overlapping polygons, or a parameter that names a
 ///         vertex of a single face (fixed types and intervals, marked features) or drops
 ///         vertices (`composite_tolerance`); Not_submappable naming the face that cannot be
-///         meshed, or a virtual vertex that one face puts on an edge it shares.
+///         meshed, or a virtual vertex that one face puts on an edge it shares. With
+///         `keep_going`, such a face is left out of `sm` instead, its reason in
+///         `Submap_model_result_2::left_out`, and its neighbours meshed without it (the edges
+///         they shared with it are then on the border); Not_submappable only if every face is
+///         left out, or for the program over the faces that are left.
 template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class PolygonRange, class Point_3,
           class NamedParameters = parameters::Default_named_parameters>
 Submap_model_result_2<internal::Range_kernel<PolygonRange>> submap_model_2(const PolygonRange& polygons, CGAL::Surface_mesh<Point_3>& sm,
@@ -178,13 +346,7 @@ Submap_model_result_2<internal::Range_kernel<PolygonRange>> submap_model_2(const
 {
   using K = internal::Range_kernel<PolygonRange>;
   const internal::Options parameters = internal::options(np);
-  internal::check_parameters(parameters);
-  if(!parameters.fixed_vertex_types.empty() || !parameters.fixed_intervals.empty() || !parameters.marked_features.empty())
-    throw Invalid_input("a model's faces are meshed with their own corners and the model's counts: fixed vertex types, "
-                        "fixed intervals and marked features name a vertex of one face, and are not taken");
-  if(parameters.composite_tolerance > 0)
-    throw Invalid_input("composite smooth runs drop vertices face by face, which two faces that share an edge may not agree "
-                        "on: not taken for a model");
+  internal::check_model_parameters(parameters);
   const internal::Deadline_scope deadline(parameters.time_limit);
   Submap_model_result_2<K> r;
   std::size_t index = 0;
@@ -199,96 +361,48 @@ Submap_model_result_2<internal::Range_kernel<PolygonRange>> submap_model_2(const
   }
   internal::Stage_timer time(r.seconds);
   r.model = time("planar_model", [&] { return build_planar_model<K>(polygons); });
-  if(r.model.faces.empty()) throw Invalid_input("the model has no face to mesh");
-  const auto name = [&](std::size_t f) { return "face " + std::to_string(f) + " (polygon " + std::to_string(r.model.faces[f].region) + ")"; };
-  // Each face on a thread, under the model's deadline with a clock of its own (the late corner
-  // attempts of submap_with_retries() count from the face's start): a face's mesh does not
-  // depend on the faces before it or on the number of threads.
-  const internal::Deadline& model_deadline = *internal::Deadline::current();
-  const unsigned threads = internal::threads_to_use(parameters.number_of_threads);
-  const auto for_each_face = [&](auto mesh_face) {
-    internal::parallel_for(r.model.faces.size(), threads, [&](std::size_t f) {
-      const internal::Deadline_scope face_deadline(model_deadline);
-      try {
-        mesh_face(f);
-      } catch(const Time_limit_reached& e) {
-        throw Time_limit_reached(name(f) + ": " + e.what());
-      } catch(const Not_submappable& e) {
-        throw Not_submappable(name(f) + ": " + e.what());
-      } catch(const Invalid_input& e) {
-        throw Invalid_input(name(f) + ": " + e.what());
-      }
-    }, [] { internal::release_solver_thread<MIPTraits>(); });
-  };
-  r.faces.resize(r.model.faces.size());
-  time("faces_alone", [&] { for_each_face([&](std::size_t f) { r.faces[f] = submap_2<MIPTraits>(r.model.faces[f].polygon, np); }); });
-  // One variable per model edge that is all of a boundary edge; an input edge that a virtual
-  // vertex splits keeps its own counts, and may not be shared.
-  std::vector<std::vector<internal::Model_edge_of>> edge_of;
-  internal::Interval_system<K> system;
-  std::map<std::size_t, std::size_t> variable_of_edge;
-  for(std::size_t f = 0; f < r.faces.size(); ++f) {
-    auto& b = r.faces[f].boundary;
-    edge_of.push_back(internal::model_edges_of(b, r.model.faces[f]));
-    system.faces.push_back(&b);
-    system.constraints.emplace_back();
-    system.estimate.emplace_back();
-    system.variable.emplace_back(b.edges.size());
-    for(std::size_t e = 0; e < b.edges.size(); ++e) {
-      const auto& m = edge_of[f][e];
-      if(!m.whole && r.model.edges[m.edge].faces.size() > 1)
-        throw Not_submappable(name(f) + " puts a virtual vertex on an edge it shares with another face, from (" +
-                              internal::shortest_text(CGAL::to_double(r.model.vertices[r.model.edges[m.edge].source].x())) + ", " +
-                              internal::shortest_text(CGAL::to_double(r.model.vertices[r.model.edges[m.edge].source].y())) +
-                              "); split that edge at the corner, or mesh the faces apart");
-      const auto [it, added] = m.whole ? variable_of_edge.emplace(m.edge, system.edge_of.size())
-                                       : std::make_pair(variable_of_edge.end(), true);
-      if(added) system.edge_of.emplace_back(f, e);
-      system.variable[f][e] = m.whole ? it->second : system.edge_of.size() - 1;
-    }
-  }
-  // Each face's own counts, kept if the model's are the same; and a bound on the model's
-  // deviation: a face alone whose program needed no embedding constraint had the least
-  // deviation of any counts that match its sides, and the model's counts must match them too.
-  std::vector<std::vector<int>> own_counts(r.faces.size());
-  system.lower_bound = 0.0;
-  for(std::size_t f = 0; f < r.faces.size(); ++f) {
-    for(const auto& e : r.faces[f].boundary.edges) own_counts[f].push_back(e.intervals);
-    const auto& alone = r.faces[f].intervals;
-    if(alone.status == Interval_status::OPTIMAL && alone.embedding_constraints == 0 && alone.refinement == 1)
-      system.lower_bound = std::max(*system.lower_bound, alone.max_relative_deviation);
-  }
-  const auto traits = internal::geom_traits<K>(np);
-  r.intervals = time("model_intervals", [&] { return internal::assign_model_intervals<MIPTraits>(system, parameters, traits, name, threads); });
-  time("faces_at_counts", [&] {
-    for_each_face([&](std::size_t f) {
-      auto& face = r.faces[f];
-      face.intervals = r.intervals;
-      // A refinement of the face's own counts is not one of the model's.
-      face.warnings.erase(std::remove_if(face.warnings.begin(), face.warnings.end(), [](const std::string& w) {
-                            return w.rfind("the fill at the assigned interval counts folded", 0) == 0;
-                          }), face.warnings.end());
-      const bool same_counts = std::equal(own_counts[f].begin(), own_counts[f].end(), face.boundary.edges.begin(), face.boundary.edges.end(),
-                                          [](int n, const Boundary_edge_2& e) { return n == e.intervals; });
-      if(same_counts) return; // its own mesh, which passed the self-check, is the one at these counts
-      std::vector<std::pair<std::string, double>> seconds;
-      internal::check_size_before_fill(face.boundary, parameters);
-      internal::mesh_at_counts(face, parameters, seconds);
-      face.seconds.insert(face.seconds.end(), seconds.begin(), seconds.end());
-      if(!face.check.valid())
-        throw Not_submappable("the structured mesh at the model's interval counts failed the self-check (" + face.check.failures() + ")");
-    });
-  });
-  time("merge", [&] { internal::merge_face_meshes(r, edge_of, sm); });
-  r.curve_intervals.assign(r.model.number_of_curves, 0);
-  r.curve_length.assign(r.model.number_of_curves, 0);
-  const auto curve = sm.template property_map<typename CGAL::Surface_mesh<Point_3>::Edge_index, std::size_t>("e:curve").first;
-  for(auto e : sm.edges())
-    if(curve[e] != IO::no_curve) ++r.curve_intervals[curve[e]];
-  for(const auto& e : r.model.edges)
-    r.curve_length[e.curve] += std::sqrt(CGAL::to_double(CGAL::squared_distance(r.model.vertices[e.source], r.model.vertices[e.target])));
+  internal::mesh_planar_model<MIPTraits>(r, time, "polygon", sm, np, parameters);
   return r;
 }
+
+/// \ingroup PkgSubmap2Ref
+/// Meshes the faces of `arrangement`, a `CGAL::Arrangement_2` with straight edges, that `region`
+/// maps to a region (`no_region`: a hole of the model, not meshed) into one conforming mesh
+/// `sm`, as the overload on polygons does from the arrangement on (`build_planar_model()`).
+/// `"f:region"` is then each quad's region from `region`, and faces are named in errors as
+/// "face F (region R)".
+/// \tparam RegionMap a `ReadablePropertyMap` from `Arrangement_2<Traits, Dcel>::Face_const_handle`
+///         to `std::size_t`
+/// \tparam K the kernel of the faces' polygons, whose doubles the arrangement's points are
+///         rounded to
+///
+/// \submap_named_parameters{element_size epsilon classifier embedding use_feature_templates feature_templates do_smooth number_of_iterations smoothing_tolerance max_embedding_rounds corner_attempts time_limit memory_limit keep_going number_of_threads geom_traits}
+/// \throws Invalid_input for an arc, a face that is not a valid polygon with holes (an edge
+///         with the face on both sides, say), and as the overload on polygons does;
+///         Not_submappable as it does.
+template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class K = CGAL::Exact_predicates_inexact_constructions_kernel,
+          class Traits, class Dcel, class RegionMap, class Point_3, class NamedParameters = parameters::Default_named_parameters>
+Submap_model_result_2<K> submap_model_2(const CGAL::Arrangement_2<Traits, Dcel>& arrangement, const RegionMap& region,
+                                        CGAL::Surface_mesh<Point_3>& sm, const NamedParameters& np = parameters::default_values())
+{
+  const internal::Options parameters = internal::options(np);
+  internal::check_model_parameters(parameters);
+  const internal::Deadline_scope deadline(parameters.time_limit);
+  Submap_model_result_2<K> r;
+  internal::Stage_timer time(r.seconds);
+  r.model = time("planar_model", [&] { return build_planar_model<K>(arrangement, region); });
+  for(std::size_t f = 0; f < r.model.faces.size(); ++f) {
+    try {
+      std::vector<std::string> warnings;
+      validate_polygon(r.model.faces[f].polygon, warnings, np);
+    } catch(const Invalid_input& e) {
+      throw Invalid_input("face " + std::to_string(f) + " (region " + std::to_string(r.model.faces[f].region) + "): " + e.what());
+    }
+  }
+  internal::mesh_planar_model<MIPTraits>(r, time, "region", sm, np, parameters);
+  return r;
+}
+
 
 } // namespace Submap_2
 } // namespace CGAL

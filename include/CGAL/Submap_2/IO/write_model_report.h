@@ -20,6 +20,8 @@ namespace IO {
 /// faces, regions and curves, then per face its region, vertices, corner types, largest angle
 /// deviation, quads, scaled Jacobian and stage times, per curve its length, goal and
 /// intervals, the interval program's status, and the merged mesh's nodes and quads.
+/// `"left_out"` counts the faces not in the mesh (`keep_going`); such a face's report has its
+/// reason as `"left_out"` (else `null`) and no quads.
 /// `"threads"` is the number the faces were meshed on. `"seconds"` has `"faces_total"`, the sum
 /// of the faces' own stage times (on all threads), then the wall-clock time of each of the
 /// model's stages (`Submap_model_result_2::seconds`), then `extra_seconds` (the CLI's: reading,
@@ -34,7 +36,9 @@ void write_model_report_JSON(std::ostream& out, const Submap_model_result_2<K>& 
   for(const auto& f : r.model.faces) regions = std::max(regions, f.region + 1);
   double meshing = 0;
   out << "{\n  \"status\": \"ok\",\n  \"model\": true,\n  \"size\": " << json_number(p.element_size) << ",\n  \"faces\": " << r.faces.size()
-      << ",\n  \"regions\": " << regions << ",\n  \"curves\": " << r.model.number_of_curves << ",\n  \"face_reports\": [";
+      << ",\n  \"regions\": " << regions << ",\n  \"curves\": " << r.model.number_of_curves
+      << ",\n  \"left_out\": " << std::count_if(r.left_out.begin(), r.left_out.end(), [](const std::string& w) { return !w.empty(); })
+      << ",\n  \"face_reports\": [";
   for(std::size_t f = 0; f < r.faces.size(); ++f) {
     const auto& x = r.faces[f];
     const auto count = Submap_2::internal::vertex_type_counts(x.boundary);
@@ -44,7 +48,7 @@ void write_model_report_JSON(std::ostream& out, const Submap_model_result_2<K>& 
         << ", \"max_angle_deviation_deg\": " << json_number(x.corners.max_deviation_deg) << ", \"templates\": " << (x.templates_used ? "true" : "false")
         << ", \"quads\": " << x.mesh.number_of_quads() << ", \"scaled_jacobian_min\": " << json_number(x.quality.min)
         << ", \"scaled_jacobian_mean\": " << json_number(x.quality.mean) << ", \"seconds\": " << json_number(x.meshing_seconds())
-        << ", \"warnings\": [";
+        << ", \"left_out\": " << (r.left_out[f].empty() ? std::string("null") : json_string(r.left_out[f])) << ", \"warnings\": [";
     for(std::size_t w = 0; w < x.warnings.size(); ++w) out << (w ? ", " : "") << json_string(x.warnings[w]);
     out << "]}";
   }
