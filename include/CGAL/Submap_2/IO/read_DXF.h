@@ -260,15 +260,19 @@ inline std::vector<DXF_loop> DXF_loops(std::vector<DXF_run> runs, const std::vec
   // Snap: a grid of cells of the tolerance, each point compared with the 3 x 3 cells around it.
   // Cells are numbered in doubles: far from the origin neighbouring numbers may coincide, which
   // only makes a cell larger.
+  // A point read again is snapped as it was the first time, though points kept since may be as near.
   std::map<std::pair<double, double>, std::vector<std::array<double, 2>>> grid;
+  std::map<std::array<double, 2>, std::array<double, 2>> snapped;
   const auto snap = [&](std::array<double, 2>& p) {
+    const auto [known, added] = snapped.emplace(p, p);
+    if(!added) { p = known->second; return; }
     const double i = std::floor(p[0] / tolerance), j = std::floor(p[1] / tolerance);
     for(double a : {i - 1, i, i + 1})
       for(double b : {j - 1, j, j + 1}) {
         const auto it = grid.find({a, b});
         if(it == grid.end()) continue;
         for(const auto& q : it->second)
-          if(std::hypot(p[0] - q[0], p[1] - q[1]) <= tolerance) { p = q; return; }
+          if(std::hypot(p[0] - q[0], p[1] - q[1]) <= tolerance) { p = known->second = q; return; }
       }
     grid[{i, j}].push_back(p);
   };
