@@ -326,9 +326,7 @@ void mesh_model(const Options& o, const Input_faces& in, const NamedParameters& 
   }
   auto start = std::chrono::steady_clock::now();
   CGAL::Surface_mesh<K::Point_3> sm;
-  const auto r = S2::submap_model_2(polygons, sm, np);
-  auto region = sm.property_map<CGAL::Surface_mesh<K::Point_3>::Face_index, std::size_t>("f:region").first;
-  for(auto f : sm.faces()) region[f] = in.region[region[f]]; // from the polygon to its region
+  auto r = S2::submap_model_2(polygons, sm, np);
   const double meshing = since(start);
   io_seconds.emplace_back("mesh_model", meshing);
   std::size_t left_out = 0;
@@ -338,6 +336,10 @@ void mesh_model(const Options& o, const Input_faces& in, const NamedParameters& 
     std::cerr << "warning: face " << f << " (" << in.face_name(r.model.faces[f].region) << ") left out (--keep-going): " << r.left_out[f] << "\n";
     ++left_out;
   }
+  // From each polygon to its region, in the mesh and in the report.
+  auto region = sm.property_map<CGAL::Surface_mesh<K::Point_3>::Face_index, std::size_t>("f:region").first;
+  for(auto f : sm.faces()) region[f] = in.region[region[f]];
+  for(auto& face : r.model.faces) face.region = in.region[face.region];
   start = std::chrono::steady_clock::now();
   S2::IO::MSH_names names;
   names.regions = in.regions;

@@ -6,6 +6,7 @@ into the mesh of its WKT; and a drawing that cannot be read is refused with its 
 
 usage: test_dxf.py SUBMAP_BINARY CORPUS_DIR
 """
+import json
 import math
 import os
 import subprocess
@@ -118,11 +119,14 @@ motor_wkt, motor_dxf = os.path.join(TMP, "motor.wkt"), os.path.join(TMP, "motor.
 for path in (motor_wkt, motor_dxf):
     subprocess.run([sys.executable, script, path], check=True)
 meshes = {}
-for path in (motor_wkt, motor_dxf):
+for path, regions in ((motor_wkt, 43), (motor_dxf, 6)):
     out = path + ".msh"
-    p = run(path, out, "--size", "0.5")
+    p = run(path, out, "--size", "0.5", "--report", path + ".json")
     check(f"{os.path.basename(path)} exit", p.returncode == 0, p.stderr)
     if p.returncode == 0:
+        report = json.load(open(path + ".json"))
+        check(f"{os.path.basename(path)} report: {regions} regions", report["regions"] == regions
+              and max(f["region"] for f in report["face_reports"]) == regions - 1, str(report["regions"]))
         m = meshio.read(out)
         quads = [c.data for c in m.cells if c.type == "quad"]
         meshes[path] = (sorted(map(tuple, m.points.tolist())),
