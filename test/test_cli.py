@@ -149,6 +149,19 @@ check("--keep-going", rc == 0 and k["left_out"] == 1 and k["quads"] == 16 and k[
       and k["face_reports"][1]["left_out"].startswith("corner assignment (optimal)")
       and se.startswith("warning: face 1 (polygon 1) left out (--keep-going): corner assignment (optimal): the admissible types")
       and "(1 left out)" in so, f"rc={rc} {se} {so}")
+# A plate whose triangular hole needs a virtual corner on the ring it shares with the triangle
+# that fills it: refused by name, or, with --keep-going, the plate left out and the program
+# solved again over the triangle alone.
+plug = wkt("plug", "MULTIPOLYGON (((0 0, 6 0, 6 6, 0 6, 0 0), (2 2, 2 4, 4 3, 2 2)), "
+                   "((2 2, 4 3, 2 4, 2 2), (2.5 2.75, 2.5 3.25, 3 3.25, 3 2.75, 2.5 2.75)))")
+virtual = "it puts a virtual vertex on an edge it shares with another face, from (2, 2); split that edge at the corner, or mesh the faces apart"
+rc, so, se = run(plug, "--size", "0.25", "--output", out("p.msh"))
+check("virtual vertex on a shared edge", rc == 3 and se == f"error: face 0 (polygon 0): {virtual}\n", f"rc={rc} {se}")
+rc, so, se = run(plug, "--size", "0.25", "--output", out("p.msh"), "--report", out("p.json"), "--keep-going")
+p = json.load(open(out("p.json"))) if rc == 0 else {}
+check("--keep-going past a virtual vertex on a shared edge", rc == 0 and p["left_out"] == 1 and p["face_reports"][0]["left_out"] == virtual
+      and p["face_reports"][0]["quads"] == 0 and p["quads"] == p["face_reports"][1]["quads"] > 0
+      and f"warning: face 0 (polygon 0) left out (--keep-going): {virtual}\n" in se, f"rc={rc} {se}")
 
 # Bad usage: exit 2.
 usage = [

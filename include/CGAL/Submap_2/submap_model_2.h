@@ -225,10 +225,14 @@ void mesh_planar_model(Submap_model_result_2<K>& r, Stage_timer& time, const cha
   time("faces_alone", [&] {
     for_each_face(meshed_faces(), [&](std::size_t f) { r.faces[f] = submap_2<MIPTraits>(r.model.faces[f].polygon, np); });
   });
-  // The counts each face's mesh was made at: its own, until it is meshed at the model's.
+  // The counts each face's mesh was made at: its own, until it is meshed at the model's; and
+  // its own program's report, which the model's replaces.
   std::vector<std::vector<int>> mesh_counts(r.faces.size());
-  for(std::size_t f : meshed_faces())
+  std::vector<Interval_assignment_report> alone(r.faces.size());
+  for(std::size_t f : meshed_faces()) {
     for(const auto& e : r.faces[f].boundary.edges) mesh_counts[f].push_back(e.intervals);
+    alone[f] = r.faces[f].intervals;
+  }
   const auto traits = internal::geom_traits<K>(np);
   std::vector<std::vector<internal::Model_edge_of>> edge_of(r.faces.size());
   // One program over the faces in the mesh. A face left out at the model's counts (keep_going)
@@ -270,11 +274,9 @@ void mesh_planar_model(Submap_model_result_2<K>& r, Stage_timer& time, const cha
     // constraint had the least deviation of any counts that match its sides, and the model's
     // counts must match them too.
     system.lower_bound = 0.0;
-    for(std::size_t f : faces) {
-      const auto& alone = r.faces[f].intervals;
-      if(alone.status == Interval_status::OPTIMAL && alone.embedding_constraints == 0 && alone.refinement == 1)
-        system.lower_bound = std::max(*system.lower_bound, alone.max_relative_deviation);
-    }
+    for(std::size_t f : faces)
+      if(alone[f].status == Interval_status::OPTIMAL && alone[f].embedding_constraints == 0 && alone[f].refinement == 1)
+        system.lower_bound = std::max(*system.lower_bound, alone[f].max_relative_deviation);
     const auto system_name = [&](std::size_t k) { return name(faces[k]); };
     r.intervals = round_time("model_intervals", [&] {
       return internal::assign_model_intervals<MIPTraits>(system, parameters, traits, system_name, threads);
