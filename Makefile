@@ -26,7 +26,8 @@ build: deps $(BUILD)/CMakeCache.txt
 	cmake --build $(BUILD) -j $(JOBS)
 
 # Each bundled example: OUT.off (mesh), OUT.vtk (ParaView), OUT.msh (Gmsh), OUT.svg (picture), OUT.json (report);
-# each bundled model (examples/data/models/): OUT.msh, OUT.vtk and OUT.json.
+# each bundled model (examples/data/models/): OUT.msh, OUT.vtk, OUT.svg and OUT.json; the motor
+# lamination as WKT and as DXF.
 demo: build
 	@mkdir -p out
 	@for f in $(EXAMPLES); do \
@@ -38,16 +39,20 @@ demo: build
 	done
 	@for f in $(MODELS); do \
 	  n=out/$$(basename $$f .wkt); \
-	  $(BUILD)/bin/submap $$f --size $(MODEL_SIZE) --output $$n.msh --report $$n.json && \
+	  $(BUILD)/bin/submap $$f --size $(MODEL_SIZE) --output $$n.msh --report $$n.json --svg $$n.svg && \
 	  $(BUILD)/bin/submap $$f --size $(MODEL_SIZE) --output $$n.vtk --quiet && \
 	  $(BUILD)/bin/submap $$f --size $(MODEL_SIZE) --output $${n}_extruded.msh --extrude 0.5 --layers 4 --quiet && \
 	  $(BUILD)/bin/submap $$f --size $(MODEL_SIZE) --output $${n}_extruded.vtk --extrude 0.5 --layers 4 --quiet && \
-	  echo "== $$f -> $$n.{msh,vtk,json} (a model: one conforming mesh), $${n}_extruded.{msh,vtk} (hexahedra)" || exit 1; \
+	  echo "== $$f -> $$n.{msh,vtk,json,svg} (a model: one conforming mesh), $${n}_extruded.{msh,vtk} (hexahedra)" || exit 1; \
 	done
 	@python3 scripts/motor_lamination.py out/motor_lamination.wkt && \
 	  $(BUILD)/bin/submap out/motor_lamination.wkt --size 0.5 --output out/motor_lamination.msh --report out/motor_lamination.json && \
 	  $(BUILD)/bin/submap out/motor_lamination.wkt --size 0.5 --output out/motor_lamination_extruded.vtk --extrude 20 --layers 10 --quiet && \
 	  echo "== scripts/motor_lamination.py -> out/motor_lamination.{wkt,msh,json}, out/motor_lamination_extruded.vtk (hexahedra)"
+	@/usr/bin/python3 scripts/motor_lamination.py out/motor_lamination.dxf && \
+	  $(BUILD)/bin/submap out/motor_lamination.dxf --size 0.5 --output out/motor_lamination_dxf.msh --svg out/motor_lamination_dxf.svg \
+	    --report out/motor_lamination_dxf.json && \
+	  echo "== the motor as DXF (a layer per region) -> out/motor_lamination_dxf.{msh,svg,json}"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
