@@ -34,28 +34,23 @@ target_include_directories(Submap_2 INTERFACE
 target_link_libraries(Submap_2 INTERFACE CGAL::CGAL CGAL::GLPK_support CGAL::Eigen3_support Threads::Threads)
 target_compile_features(Submap_2 INTERFACE cxx_std_17)
 
-# Exodus II output (IO/write_Exodus.h) for the programs that include it: Debian's
-# libexodusii-dev, the SEACAS C library.
-find_path(EXODUSII_INCLUDE_DIR exodusII.h)
-find_library(EXODUSII_LIBRARY exoIIv2c)
-if(NOT EXODUSII_INCLUDE_DIR OR NOT EXODUSII_LIBRARY)
-  message(FATAL_ERROR "Exodus II not found: install libexodusii-dev (scripts/install-deps.sh)")
-endif()
-add_library(Submap_2_Exodus INTERFACE)
-add_library(Submap_2::Exodus ALIAS Submap_2_Exodus)
-target_include_directories(Submap_2_Exodus INTERFACE ${EXODUSII_INCLUDE_DIR})
-target_link_libraries(Submap_2_Exodus INTERFACE Submap_2 ${EXODUSII_LIBRARY})
-
-# DXF input (IO/read_DXF.h) for the programs that include it: Debian's libdxflib-dev, QCAD's reader.
-find_path(DXFLIB_INCLUDE_DIR dxflib/dl_dxf.h)
-find_library(DXFLIB_LIBRARY dxflib)
-if(NOT DXFLIB_INCLUDE_DIR OR NOT DXFLIB_LIBRARY)
-  message(FATAL_ERROR "dxflib not found: install libdxflib-dev (scripts/install-deps.sh)")
-endif()
-add_library(Submap_2_DXF INTERFACE)
-add_library(Submap_2::DXF ALIAS Submap_2_DXF)
-target_include_directories(Submap_2_DXF INTERFACE ${DXFLIB_INCLUDE_DIR})
-target_link_libraries(Submap_2_DXF INTERFACE Submap_2 ${DXFLIB_LIBRARY})
+# A Debian library that one part of the package needs, as the INTERFACE target Submap_2::PART
+# for the programs that include that part.
+function(submap_2_library part header library package)
+  find_path(SUBMAP_2_${part}_INCLUDE_DIR ${header})
+  find_library(SUBMAP_2_${part}_LIBRARY ${library})
+  if(NOT SUBMAP_2_${part}_INCLUDE_DIR OR NOT SUBMAP_2_${part}_LIBRARY)
+    message(FATAL_ERROR "${library} not found: install ${package} (scripts/install-deps.sh)")
+  endif()
+  add_library(Submap_2_${part} INTERFACE)
+  add_library(Submap_2::${part} ALIAS Submap_2_${part})
+  target_include_directories(Submap_2_${part} INTERFACE ${SUBMAP_2_${part}_INCLUDE_DIR})
+  target_link_libraries(Submap_2_${part} INTERFACE Submap_2 ${SUBMAP_2_${part}_LIBRARY})
+endfunction()
+# Exodus II output (IO/write_Exodus.h): the SEACAS C library.
+submap_2_library(Exodus exodusII.h exoIIv2c libexodusii-dev)
+# DXF input (IO/read_DXF.h): QCAD's reader.
+submap_2_library(DXF dxflib/dl_dxf.h dxflib libdxflib-dev)
 
 # The command-line tool.
 add_executable(submap src/submap.cpp src/output_files.cpp)

@@ -6,26 +6,16 @@
 #include <CGAL/Submap_2/IO/read_WKT.h>
 #include <CGAL/Submap_2/IO/read_curve_WKT.h>
 
-#include <cmath>
+#include "fuzz_checks.h"
+
 #include <cstdint>
 #include <string>
 
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 namespace S2 = CGAL::Submap_2;
 
-namespace {
-
-void require(bool condition)
-{
-  if(!condition) __builtin_trap();
-}
-
-bool in_range(const K::Point_2& p)
-{
-  return std::isfinite(p.x()) && std::isfinite(p.y()) && std::abs(p.x()) <= 1e100 && std::abs(p.y()) <= 1e100;
-}
-
-} // namespace
+using fuzz::in_range;
+using fuzz::require;
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {

@@ -7,6 +7,8 @@
 #include <CGAL/Submap_2.h>
 #include <CGAL/Submap_2/IO/read_curve_WKT.h>
 
+#include "fuzz_checks.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -15,12 +17,9 @@
 using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 namespace S2 = CGAL::Submap_2;
 
-namespace {
+using fuzz::require;
 
-void require(bool condition)
-{
-  if(!condition) __builtin_trap();
-}
+namespace {
 
 // Quads counter-clockwise at every corner (exact orientation), interior nodes in 4 quads.
 void check_result(const S2::Submap_result_2<K>& r)

@@ -102,9 +102,8 @@ Planar_model_2<K> build_planar_model(const Arrangement& arrangement, const Regio
     if(added) {
       if constexpr(internal::has_is_linear<typename Arrangement::X_monotone_curve_2>::value) {
         if(!canonical->curve().is_linear())
-          throw Invalid_input("the arrangement's edge from (" + internal::shortest_text(CGAL::to_double(canonical->source()->point().x())) + ", " +
-                              internal::shortest_text(CGAL::to_double(canonical->source()->point().y())) +
-                              ") is a circular arc; a model's faces are polygons so far");
+          throw Invalid_input("the arrangement's edge from " + internal::point_text(canonical->source()->point()) +
+                              " is a circular arc; a model's faces are polygons so far");
       }
       typename Planar_model_2<K>::Edge e;
       e.source = vertex_of(canonical);

@@ -258,9 +258,8 @@ void mesh_planar_model(Submap_model_result_2<K>& r, Stage_timer& time, const cha
       for(std::size_t e = 0; e < b.edges.size(); ++e) {
         const auto& m = edge_of[f][e];
         if(!m.whole && internal::is_shared(r, r.model.edges[m.edge])) {
-          const auto& p = r.model.vertices[r.model.edges[m.edge].source];
-          leave_out(f, "it puts a virtual vertex on an edge it shares with another face, from (" + internal::shortest_text(CGAL::to_double(p.x())) +
-                         ", " + internal::shortest_text(CGAL::to_double(p.y())) + "); split that edge at the corner, or mesh the faces apart");
+          leave_out(f, "it puts a virtual vertex on an edge it shares with another face, from " +
+                         internal::point_text(r.model.vertices[r.model.edges[m.edge].source]) + "; split that edge at the corner, or mesh the faces apart");
           refused = true;
         }
         const auto [it, added] = m.whole ? variable_of_edge.emplace(m.edge, system.edge_of.size())
