@@ -27,7 +27,7 @@ build: deps $(BUILD)/CMakeCache.txt
 
 # Each bundled example: OUT.off (mesh), OUT.vtk (ParaView), OUT.msh (Gmsh), OUT.svg (picture), OUT.json (report);
 # each bundled model (examples/data/models/): OUT.msh, OUT.vtk, OUT.svg and OUT.json; the motor
-# lamination as WKT and as DXF.
+# lamination as WKT and as DXF, with polylines and with true arcs.
 demo: build
 	@mkdir -p out
 	@for f in $(EXAMPLES); do \
@@ -53,6 +53,10 @@ demo: build
 	  $(BUILD)/bin/submap out/motor_lamination.dxf --size 0.5 --output out/motor_lamination_dxf.msh --svg out/motor_lamination_dxf.svg \
 	    --report out/motor_lamination_dxf.json && \
 	  echo "== the motor as DXF (a layer per region) -> out/motor_lamination_dxf.{msh,svg,json}"
+	@/usr/bin/python3 scripts/motor_lamination.py out/motor_lamination_arcs.dxf --arcs && \
+	  $(BUILD)/bin/submap out/motor_lamination_arcs.dxf --size 0.5 --output out/motor_lamination_arcs.msh --svg out/motor_lamination_arcs.svg \
+	    --report out/motor_lamination_arcs.json && \
+	  echo "== the motor with true arcs, as DXF -> out/motor_lamination_arcs.{msh,svg,json}"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

@@ -6,7 +6,9 @@ layer, written with ezdxf: run it with Debian's /usr/bin/python3), as Gmsh's own
 are drawn.
 
 Every circle is a polyline whose vertices the faces that share it take from one list, all at
-the bore's angles, so the shared curves match exactly. The faces, by polygon index in the WKT, with their DXF layer:
+the bore's angles, so the shared curves match exactly. With --arcs each piece of a circle between
+two of those vertices is a true circular arc instead (a CIRCULARSTRING through the point halfway
+along it, or a polyline bulge), the same arc in both faces that share it. The faces, by polygon index in the WKT, with their DXF layer:
   0               (stator) the stator iron: its outer circle, and a hole that runs along the bore and round
                   every slot;
   1 .. S          (slot) the slots: each a quadrilateral opening onto the bore;
@@ -15,24 +17,58 @@ the bore's angles, so the shared curves match exactly. The faces, by polygon ind
   S + 3 ..        (magnet, spacer) for each pole, its magnet and then the spacer to the next pole: sectors of the
                   ring between the rotor iron and the air gap.
 
-usage: motor_lamination.py OUT.{wkt,dxf} [--slots 24] [--poles 8] [--points-per-slot 4]
+usage: motor_lamination.py OUT.{wkt,dxf} [--slots 24] [--poles 8] [--points-per-slot 4] [--arcs]
 """
 import argparse
 import math
 
 
-def polar(r, t):
-    """A point, rounded to the 12 digits the WKT is written with: the DXF has the same points."""
-    return (float(f"{r * math.cos(t):.12g}"), float(f"{r * math.sin(t):.12g}"))
+class Polar(tuple):
+    """A point, rounded to the 12 digits the WKT is written with (the DXF has the same points),
+    that remembers its radius and angle: two consecutive points of a ring at one radius are the
+    ends of an arc of that circle."""
+
+    def __new__(cls, r, t):
+        self = super().__new__(cls, (float(f"{r * math.cos(t):.12g}"), float(f"{r * math.sin(t):.12g}")))
+        self.r, self.t = r, t
+        return self
 
 
-def ring_text(points):
-    closed = list(points) + [points[0]]
-    return "(" + ", ".join(f"{x:.12g} {y:.12g}" for x, y in closed) + ")"
+polar = Polar
 
 
-def polygon_text(outer, *holes):
-    return "POLYGON (" + ", ".join(ring_text(r) for r in (outer, *holes)) + ")"
+def sweep(p, q):
+    """The angle from p to q on their circle, in (-pi, pi]."""
+    d = math.fmod(q.t - p.t, 2 * math.pi)
+    return d - 2 * math.pi if d > math.pi else d + 2 * math.pi if d <= -math.pi else d
+
+
+def edges(ring, arcs):
+    """A ring's edges: (p, q, None) for a segment, (p, q, middle) for an arc."""
+    out = []
+    for i, p in enumerate(ring):
+        q = ring[(i + 1) % len(ring)]
+        out.append((p, q, polar(p.r, p.t + sweep(p, q) / 2) if arcs and p.r == q.r else None))
+    return out
+
+
+def xy(p):
+    return f"{p[0]:.12g} {p[1]:.12g}"
+
+
+def ring_text(ring, arcs):
+    """A ring as WKT: a linestring, a CIRCULARSTRING, or a COMPOUNDCURVE of runs of each."""
+    runs = []
+    for p, q, m in edges(ring, arcs):
+        if not runs or (runs[-1][0] is None) != (m is None):
+            runs.append((m, [p]))
+        runs[-1][1].extend([q] if m is None else [m, q])
+    text = [("" if m is None else "CIRCULARSTRING ") + "(" + ", ".join(map(xy, points)) + ")" for m, points in runs]
+    return text[0] if len(text) == 1 else "COMPOUNDCURVE (" + ", ".join(text) + ")"
+
+
+def polygon_text(rings, arcs):
+    return ("CURVEPOLYGON (" if arcs else "POLYGON (") + ", ".join(ring_text(r, arcs) for r in rings) + ")"
 
 
 def lamination(slots=24, poles=8, points_per_slot=4, outer=60.0, bore=36.0, slot_bottom=50.0, rotor=35.0,
@@ -80,18 +116,20 @@ def lamination(slots=24, poles=8, points_per_slot=4, outer=60.0, bore=36.0, slot
     return faces
 
 
-def wkt_text(faces):
-    return "GEOMETRYCOLLECTION (" + ", ".join(polygon_text(*rings) for _, rings in faces) + ")\n"
+def wkt_text(faces, arcs):
+    return "GEOMETRYCOLLECTION (" + ", ".join(polygon_text(rings, arcs) for _, rings in faces) + ")\n"
 
 
-def write_dxf(faces, path):
+def write_dxf(faces, path, arcs):
     import ezdxf
     doc = ezdxf.new("R2010")
     for layer, rings in faces:
         if layer not in doc.layers:
             doc.layers.add(layer)
         for ring in rings:
-            doc.modelspace().add_lwpolyline(ring, format="xy", close=True, dxfattribs={"layer": layer})
+            # An arc from a vertex is its bulge: the tangent of a quarter of its signed sweep.
+            points = [(p[0], p[1], 0.0 if m is None else math.tan(sweep(p, q) / 4)) for p, q, m in edges(ring, arcs)]
+            doc.modelspace().add_lwpolyline(points, format="xyb", close=True, dxfattribs={"layer": layer})
     doc.saveas(path)
 
 
@@ -101,13 +139,14 @@ def main():
     parser.add_argument("--slots", type=int, default=24)
     parser.add_argument("--poles", type=int, default=8)
     parser.add_argument("--points-per-slot", type=int, default=4)
+    parser.add_argument("--arcs", action="store_true", help="circles as true arcs, not polylines")
     args = parser.parse_args()
     faces = lamination(args.slots, args.poles, args.points_per_slot)
     if args.output.endswith(".dxf"):
-        write_dxf(faces, args.output)
+        write_dxf(faces, args.output, args.arcs)
     else:
         with open(args.output, "w") as f:
-            f.write(wkt_text(faces))
+            f.write(wkt_text(faces, args.arcs))
 
 
 if __name__ == "__main__":

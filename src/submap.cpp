@@ -317,16 +317,9 @@ void mesh_model(const Options& o, const Input_faces& in, const NamedParameters& 
                 const std::string& mesh_path, std::ostream* svg_out,
                 std::ostream* report_out, std::vector<std::pair<std::string, double>>& io_seconds)
 {
-  std::vector<CGAL::Polygon_with_holes_2<K>> polygons;
-  for(std::size_t i = 0; i < in.faces.size(); ++i) {
-    if(in.faces[i].has_arcs())
-      throw S2::Not_submappable(in.face_name(i) + " of the model has circular arcs; models are meshed from "
-                                "polygons only so far: give its arcs as polylines");
-    polygons.push_back(S2::polygon_with_holes(in.faces[i]));
-  }
   auto start = std::chrono::steady_clock::now();
   CGAL::Surface_mesh<K::Point_3> sm;
-  auto r = S2::submap_model_2(polygons, sm, np);
+  auto r = S2::submap_model_2(in.faces, sm, np);
   const double meshing = since(start);
   io_seconds.emplace_back("mesh_model", meshing);
   std::size_t left_out = 0;
@@ -350,7 +343,7 @@ void mesh_model(const Options& o, const Input_faces& in, const NamedParameters& 
   io_seconds.emplace_back("write", since(start));
   if(report_out) S2::IO::write_model_report_JSON(*report_out, r, sm, io_seconds, np);
   if(o.quiet) return;
-  std::printf("%s: a model of %zu polygons, %zu faces%s, %zu curves\n", o.input.c_str(), polygons.size(), r.faces.size(),
+  std::printf("%s: a model of %zu polygons, %zu faces%s, %zu curves\n", o.input.c_str(), in.faces.size(), r.faces.size(),
               left_out ? (" (" + std::to_string(left_out) + " left out)").c_str() : "", r.model.number_of_curves);
   std::printf("  %zu nodes, %zu quads, one interval program (max relative deviation %.3f)\n", std::size_t(sm.number_of_vertices()),
               std::size_t(sm.number_of_faces()), r.intervals.max_relative_deviation);

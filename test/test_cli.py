@@ -124,8 +124,8 @@ cases = {
                          "error: polygon 1: outer boundary has 1 distinct vertices"),
     "model_triangle": ("MULTIPOLYGON (((0 0, 2 0, 2 2, 0 2, 0 0)), ((2 0, 5 1, 2 2, 2 0)))", 3,
                        "error: face 1 (polygon 1): corner assignment (optimal): the admissible types"),
-    "model_arcs": ("GEOMETRYCOLLECTION (POLYGON ((0 0, 2 0, 2 2, 0 2, 0 0)), CURVEPOLYGON (CIRCULARSTRING (5 0, 7 0, 5 0)))", 3,
-                   "error: polygon 1 of the model has circular arcs; models are meshed from polygons only so far"),
+    "model_arcs_overlap": ("GEOMETRYCOLLECTION (POLYGON ((0 0, 2 0, 2 2, 0 2, 0 0)), CURVEPOLYGON (CIRCULARSTRING (1 0, 3 0, 1 0)))", 2,
+                           "error: polygons 0 and 1 overlap; a model's polygons may share edges, not area"),
 }
 for name, (text, code, message) in cases.items():
     rc, so, se = run(wkt(name, text), "--size", "0.5", "--output", out("x.off"), "--report", out("x.json"))
@@ -133,6 +133,10 @@ for name, (text, code, message) in cases.items():
     rep = json.load(open(out("x.json")))
     check(name + " error report", rep["status"] == "error" and rep["exit_code"] == code, rep)
     check(name + " leaves no mesh", not os.path.exists(out("x.off")), "")
+# A model with arcs: a square and a disk beside it that touches it at one point.
+rc, so, se = run(wkt("model_arcs", "GEOMETRYCOLLECTION (POLYGON ((0 0, 2 0, 2 2, 0 2, 0 0)), CURVEPOLYGON (CIRCULARSTRING (2 1, 4 1, 2 1)))"),
+                 "--size", "0.25", "--output", out("arcs.off"))
+check("a model with arcs meshes", rc == 0 and so.startswith(out("model_arcs.wkt") + ": a model of 2 polygons, 2 faces,"), so + se)
 rc, so, se = run(wkt("model", "MULTIPOLYGON (((0 0, 2 0, 2 2, 0 2, 0 0)), ((2 0, 4 0, 4 2, 2 2, 2 0)))"), "--size", "0.5",
                  "--output", out("m.off"), "--svg", out("m.svg"))
 svg = open(out("m.svg")).read() if rc == 0 else ""

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """DXF drawings in: drawings written with ezdxf (Debian's python3-ezdxf) and meshed by the CLI.
 Lines, arcs, circles and polylines with bulges give the same face as the curve WKT of it; a
-layer is a region, named in the .msh that Gmsh reads; the motor lamination drawn as DXF meshes
-into the mesh of its WKT; and a drawing that cannot be read is refused with its exact message.
+layer is a region, named in the .msh that Gmsh reads; circles shared by two layers' faces are
+one curve; the motor lamination drawn as DXF meshes into the mesh of its WKT, with polylines and
+with true arcs; and a drawing that cannot be read is refused with its exact message.
 
 usage: test_dxf.py SUBMAP_BINARY CORPUS_DIR
 """
@@ -145,6 +146,87 @@ if len(meshes) == 2:
         m = meshio.read(exo)
         check("motor .exo: a block per layer", len(m.cells) == 6 and sum(len(c.data) for c in m.cells) == len(qd),
               f"{len(m.cells)} blocks")
+
+# A model with arcs: a plate on layer "matrix" with two round holes that disks on layer
+# "inclusion" fill. Each circle is one curve of both faces, its nodes on the circle.
+cells = drawing("inclusions", lambda m: (m.add_lwpolyline([(0, 0), (6, 0), (6, 3), (0, 3)], close=True, dxfattribs={"layer": "matrix"}),
+                                         [m.add_circle(c, 1, dxfattribs={"layer": layer}) for c in ((1.5, 1.5), (4.5, 1.5))
+                                          for layer in ("matrix", "inclusion")]))
+out = os.path.join(TMP, "inclusions.msh")
+p = run(cells, out, "--size", "0.2")
+check("inclusions exit", p.returncode == 0, p.stderr)
+if p.returncode == 0:
+    gmsh.open(out)
+    names = sorted(gmsh.model.getPhysicalName(d, t) for d, t in gmsh.model.getPhysicalGroups(2))
+    check("inclusions: a physical surface per layer", names == ["inclusion", "matrix"], str(names))
+    m = meshio.read(out)
+    on = sum(1 for x, y, _ in m.points for cx in (1.5, 4.5) if abs(math.hypot(x - cx, y - 1.5) - 1) < 1e-12)
+    edges_seen = {}
+    for c in m.cells:
+        if c.type == "quad":
+            for q in c.data:
+                for e in zip(q, list(q[1:]) + [q[0]]):
+                    edges_seen[tuple(sorted(e))] = edges_seen.get(tuple(sorted(e)), 0) + 1
+    outside = [e for e, n in edges_seen.items() if n == 1]
+    check("inclusions: the border is the plate's outline alone", all(
+        min(abs(m.points[v][0]), abs(m.points[v][0] - 6), abs(m.points[v][1]), abs(m.points[v][1] - 3)) < 1e-12 for e in outside for v in e),
+        f"{len(outside)} border edges")
+    check("inclusions: nodes on both circles, each a multiple of 8", on > 0 and on % 16 == 0, str(on))
+
+# The motor with true arcs (--arcs: each piece of a circle an arc, a CIRCULARSTRING in the WKT and
+# a bulge in the DXF): every face of the mesh passes the checker on its own curves, and the DXF
+# meshes into the WKT's nodes (to 1e-9: the DXF's arcs are its bulges, their middle points
+# computed) and quads.
+arcs_wkt, arcs_dxf = os.path.join(TMP, "motor_arcs.wkt"), os.path.join(TMP, "motor_arcs.dxf")
+for path in (arcs_wkt, arcs_dxf):
+    subprocess.run([sys.executable, script, path, "--arcs"], check=True)
+arc_meshes = {}
+for path in (arcs_wkt, arcs_dxf):
+    p = run(path, path + ".msh", "--size", "0.5")
+    check(f"{os.path.basename(path)} exit", p.returncode == 0, p.stderr)
+    if p.returncode == 0:
+        arc_meshes[path] = meshio.read(path + ".msh")
+if arcs_wkt in arc_meshes:
+    m = arc_meshes[arcs_wkt]
+    members = text(arcs_wkt).strip()[len("GEOMETRYCOLLECTION ("):-1]
+    faces, depth, start = [], 0, 0
+    for i, ch in enumerate(members):
+        depth += {"(": 1, ")": -1}.get(ch, 0)
+        if ch == "," and depth == 0:
+            faces.append(members[start:i].strip())
+            start = i + 1
+    faces.append(members[start:].strip())
+    quads = [(c.data, d) for c, d in zip(m.cells, m.cell_data["gmsh:physical"]) if c.type == "quad"]
+    failed = []
+    for k, face in enumerate(faces):  # the physical surface of polygon k is k + 1
+        mine = [q for data, tags in quads for q, t in zip(data, tags) if t == k + 1]
+        used = sorted({v for q in mine for v in q})
+        index = {v: i for i, v in enumerate(used)}
+        off = os.path.join(TMP, f"motor_arcs_{k}.off")
+        with open(off, "w") as f:
+            f.write(f"OFF\n{len(used)} {len(mine)} 0\n" + "".join(f"{m.points[v][0]!r} {m.points[v][1]!r} 0\n" for v in used)
+                    + "".join("4 " + " ".join(str(index[v]) for v in q) + "\n" for q in mine))
+        ok, detail = valid(wkt(f"motor_arcs_{k}", face), off)
+        if not ok:
+            failed.append(f"{k}: {detail[-200:]}")
+    check(f"motor with arcs: each of its {len(faces)} faces passes the checker", len(faces) == 43 and not failed, str(failed[:3]))
+if len(arc_meshes) == 2:
+    a, b = arc_meshes[arcs_wkt], arc_meshes[arcs_dxf]
+    cell = {}
+    for j, q in enumerate(b.points):
+        cell.setdefault((round(q[0] * 1e6), round(q[1] * 1e6)), []).append(j)
+    match = []
+    for q in a.points:
+        kx, ky = round(q[0] * 1e6), round(q[1] * 1e6)
+        near = [j for dx in (-1, 0, 1) for dy in (-1, 0, 1) for j in cell.get((kx + dx, ky + dy), [])
+                if math.hypot(*(b.points[j][:2] - q[:2])) < 1e-9]
+        match.append(near[0] if len(near) == 1 else -1)
+    check("motor with arcs: each WKT node is one DXF node", len(a.points) == len(b.points) and -1 not in match
+          and len(set(match)) == len(match), f"{len(a.points)} and {len(b.points)} nodes")
+    if -1 not in match:
+        qa = sorted(tuple(sorted(match[v] for v in q)) for c in a.cells if c.type == "quad" for q in c.data)
+        qb = sorted(tuple(sorted(q)) for c in b.cells if c.type == "quad" for q in c.data)
+        check("motor with arcs: the DXF's quads are the WKT's", qa == qb, f"{len(qa)} and {len(qb)} quads")
 gmsh.finalize()
 
 # Drawings that are refused, with their messages (exit 2).

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Models: polygons that share edges, their arrangement, one interval program, one mesh.
+// Models: polygons and faces with arcs that share edges, their arrangement, one interval
+// program, one mesh.
 #include "test_support.h"
 
+#include <CGAL/Submap_2/IO/read_curve_WKT.h>
 #include <CGAL/Submap_2/IO/write_MSH.h>
 #include <CGAL/Submap_2/IO/write_model_report.h>
 #include <CGAL/Submap_2/submap_model_2.h>
@@ -210,32 +212,133 @@ TEST(Model, ArrangementFacesAreTheModel)
   }
 }
 
-// An arrangement of CGAL's circle-segment traits: its straight edges mesh as segments do, and
-// an arc is refused, naming where it starts.
-TEST(Model, ArrangementOfCircleSegmentTraitsTakesNoArc)
+std::vector<S2::Curve_polygon_2<K>> curve_polygons(const std::string& wkt)
+{
+  std::vector<S2::Curve_polygon_2<K>> faces;
+  S2::IO::read_curve_polygons_WKT_text(wkt, faces);
+  return faces;
+}
+
+// Every border or curve node of `sm` on a circle of `circles` (centre x, y, radius) lies on it.
+std::size_t nodes_on(const Mesh& sm, const std::vector<std::array<double, 3>>& circles)
+{
+  std::size_t n = 0;
+  for(auto v : sm.vertices())
+    for(const auto& c : circles)
+      n += std::abs(std::hypot(sm.point(v).x() - c[0], sm.point(v).y() - c[1]) - c[2]) < 1e-12 * c[2];
+  return n;
+}
+
+// A plate with a round hole that a disk fills: the circle is one edge of both faces (the
+// arrangement's x-monotone halves joined again), sampled once, so the disk's boundary nodes are
+// the hole's and the mesh has no border inside.
+TEST(Model, DiskInAPlateSharesItsCircle)
+{
+  const auto faces = curve_polygons("GEOMETRYCOLLECTION (CURVEPOLYGON ((0 0, 4 0, 4 4, 0 4, 0 0), "
+                                    "CIRCULARSTRING (2 1, 3 2, 2 3, 1 2, 2 1)), CURVEPOLYGON (CIRCULARSTRING (2 1, 3 2, 2 3, 1 2, 2 1)))");
+  Mesh sm;
+  const auto r = S2::submap_model_2(faces, sm, SP::element_size(0.25));
+  ASSERT_EQ(r.model.faces.size(), 2u);
+  EXPECT_TRUE(r.model.faces[0].has_arcs);
+  EXPECT_EQ(r.model.faces[1].polygon.outer_boundary().size(), 1u); // one vertex: the circle's start
+  std::size_t arcs = 0;
+  for(const auto& e : r.model.edges) {
+    if(!e.is_arc) continue;
+    ++arcs;
+    EXPECT_EQ(e.faces.size(), 2u);
+    EXPECT_EQ(e.source, e.target);
+    EXPECT_NEAR(e.sweep, 2 * CGAL_PI, 1e-12);
+    EXPECT_EQ(r.model.vertices[e.source], K::Point_2(1, 2)); // the smallest point of the circle
+  }
+  EXPECT_EQ(arcs, 1u);
+  const std::size_t circle_intervals = r.curve_intervals[r.model.edges[r.model.faces[1].edge[0][0]].curve];
+  EXPECT_EQ(circle_intervals % 8, 0u); // a whole circle's chords: a multiple of twice its four template corners
+  EXPECT_EQ(nodes_on(sm, {{2, 2, 1}}), circle_intervals);
+  // The disk's quads cover the polygon of the nodes on its circle (its chords, widened or not).
+  std::vector<std::pair<double, K::Point_3>> on_circle;
+  for(auto v : sm.vertices())
+    if(std::abs(std::hypot(sm.point(v).x() - 2, sm.point(v).y() - 2) - 1) < 1e-12)
+      on_circle.emplace_back(std::atan2(sm.point(v).y() - 2, sm.point(v).x() - 2), sm.point(v));
+  std::sort(on_circle.begin(), on_circle.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  double chords_area = 0;
+  for(std::size_t i = 0; i < on_circle.size(); ++i) {
+    const auto& p = on_circle[i].second;
+    const auto& q = on_circle[(i + 1) % on_circle.size()].second;
+    chords_area += 0.5 * (p.x() * q.y() - q.x() * p.y());
+  }
+  expect_conforming(sm, 64, 16.0);
+  const auto region = sm.property_map<Mesh::Face_index, std::size_t>("f:region").first;
+  double disk = 0;
+  for(auto f : sm.faces()) {
+    if(region[f] != 1) continue;
+    std::vector<K::Point_3> p;
+    for(auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) p.push_back(sm.point(v));
+    for(int i = 0; i < 4; ++i) disk += 0.5 * (p[i].x() * p[(i + 1) % 4].y() - p[(i + 1) % 4].x() * p[i].y());
+  }
+  EXPECT_NEAR(disk, chords_area, 1e-9);
+  // The disk alone samples its circle by the same rule: the same number of nodes on it.
+  Mesh alone;
+  S2::submap_2(faces[1], alone, SP::element_size(0.25));
+  EXPECT_EQ(nodes_on(alone, {{2, 2, 1}}), circle_intervals);
+}
+
+// A ring cut into four quarter sectors: each sector's arcs are its own, its radial edges shared;
+// each is a map with its corners where the arcs meet the radial edges, and the quarter arcs of
+// a sector share one count.
+TEST(Model, RingOfSectorsIsOneConformingMesh)
+{
+  const auto faces = curve_polygons(
+    "GEOMETRYCOLLECTION ("
+    "CURVEPOLYGON (COMPOUNDCURVE ((1 0, 2 0), CIRCULARSTRING (2 0, 1.41421356237 1.41421356237, 0 2), (0 2, 0 1), CIRCULARSTRING (0 1, 0.707106781187 0.707106781187, 1 0))), "
+    "CURVEPOLYGON (COMPOUNDCURVE ((0 1, 0 2), CIRCULARSTRING (0 2, -1.41421356237 1.41421356237, -2 0), (-2 0, -1 0), CIRCULARSTRING (-1 0, -0.707106781187 0.707106781187, 0 1))), "
+    "CURVEPOLYGON (COMPOUNDCURVE ((-1 0, -2 0), CIRCULARSTRING (-2 0, -1.41421356237 -1.41421356237, 0 -2), (0 -2, 0 -1), CIRCULARSTRING (0 -1, -0.707106781187 -0.707106781187, -1 0))), "
+    "CURVEPOLYGON (COMPOUNDCURVE ((0 -1, 0 -2), CIRCULARSTRING (0 -2, 1.41421356237 -1.41421356237, 2 0), (2 0, 1 0), CIRCULARSTRING (1 0, 0.707106781187 -0.707106781187, 0 -1))))");
+  Mesh sm;
+  const auto r = S2::submap_model_2(faces, sm, SP::element_size(0.2));
+  ASSERT_EQ(r.model.faces.size(), 4u);
+  std::size_t shared = 0;
+  for(const auto& e : r.model.edges) shared += e.faces.size() == 2;
+  EXPECT_EQ(shared, 4u); // the radial edges; an arc that ends where its circle is vertical is not split there
+  for(const auto& face : r.faces) {
+    EXPECT_EQ(face.boundary.vertices.size(), 2u + 2 * 16); // the arcs' 16 chords each, no virtual vertex
+    int ends = 0;
+    for(const auto& v : face.boundary.vertices) ends += v.vertex_type() == S2::Vertex_type::END;
+    EXPECT_EQ(ends, 4);
+  }
+  EXPECT_EQ(sm.number_of_faces(), 4u * 16 * 5);
+  EXPECT_EQ(sm.number_of_vertices(), 4u * 16 * 6);
+  EXPECT_DOUBLE_EQ(r.intervals.max_relative_deviation, 0.0);
+  EXPECT_TRUE(sm.is_valid(false));
+  int border = 0;
+  for(auto h : sm.halfedges()) border += sm.is_border(h);
+  EXPECT_EQ(border, 2 * 4 * 16); // the two circles
+}
+
+// An arrangement of CGAL's circle-segment traits: a square with a circle inside, the disk in
+// region 1, gives the mesh the curve polygons give.
+TEST(Model, ArrangementOfCircleSegmentTraitsMeshesArcs)
 {
   using EK = CGAL::Exact_predicates_exact_constructions_kernel;
   using Traits = CGAL::Arr_circle_segment_traits_2<EK>;
   using Arrangement = CGAL::Arrangement_2<Traits>;
   Arrangement arrangement;
-  const std::vector<Traits::Curve_2> square{Traits::Curve_2(EK::Segment_2(EK::Point_2(0, 0), EK::Point_2(1, 0))),
-                                            Traits::Curve_2(EK::Segment_2(EK::Point_2(1, 0), EK::Point_2(1, 1))),
-                                            Traits::Curve_2(EK::Segment_2(EK::Point_2(1, 1), EK::Point_2(0, 1))),
-                                            Traits::Curve_2(EK::Segment_2(EK::Point_2(0, 1), EK::Point_2(0, 0)))};
-  CGAL::insert(arrangement, square.begin(), square.end());
-  const auto region = boost::make_function_property_map<Arrangement::Face_const_handle>([](Arrangement::Face_const_handle) { return std::size_t(0); });
-  Mesh sm;
-  S2::submap_model_2(arrangement, region, sm, SP::element_size(0.25));
-  EXPECT_EQ(sm.number_of_faces(), 16u);
-  CGAL::insert(arrangement, Traits::Curve_2(EK::Circle_2(EK::Point_2(3, 0), 1)));
-  try {
-    S2::submap_model_2(arrangement, region, sm, SP::element_size(0.25));
-    FAIL() << "an arc meshed";
-  } catch(const S2::Invalid_input& e) {
-    const std::string m = e.what(), tail = ") is a circular arc; a model's faces are polygons so far";
-    EXPECT_TRUE(m.rfind("the arrangement's edge from (", 0) == 0 && m.size() > tail.size() &&
-                m.compare(m.size() - tail.size(), tail.size(), tail) == 0) << m;
-  }
+  std::vector<Traits::Curve_2> curves;
+  for(const auto& [a, b] : std::vector<std::pair<EK::Point_2, EK::Point_2>>{
+        {EK::Point_2(0, 0), EK::Point_2(4, 0)}, {EK::Point_2(4, 0), EK::Point_2(4, 4)}, {EK::Point_2(4, 4), EK::Point_2(0, 4)}, {EK::Point_2(0, 4), EK::Point_2(0, 0)}})
+    curves.emplace_back(EK::Segment_2(a, b));
+  curves.emplace_back(EK::Circle_2(EK::Point_2(2, 2), 1));
+  CGAL::insert(arrangement, curves.begin(), curves.end());
+  const auto region = boost::make_function_property_map<Arrangement::Face_const_handle>([](Arrangement::Face_const_handle f) {
+    return f->number_of_inner_ccbs() > 0 ? std::size_t(0) : std::size_t(1); // the plate has the circle as a hole
+  });
+  Mesh sm, expected;
+  const auto r = S2::submap_model_2(arrangement, region, sm, SP::element_size(0.25));
+  S2::submap_model_2(curve_polygons("GEOMETRYCOLLECTION (CURVEPOLYGON ((0 0, 4 0, 4 4, 0 4, 0 0), "
+                                    "CIRCULARSTRING (2 1, 3 2, 2 3, 1 2, 2 1)), CURVEPOLYGON (CIRCULARSTRING (2 1, 3 2, 2 3, 1 2, 2 1)))"),
+                     expected, SP::element_size(0.25));
+  EXPECT_EQ(r.faces.size(), 2u);
+  EXPECT_EQ(sm.number_of_faces(), expected.number_of_faces());
+  EXPECT_EQ(points(sm), points(expected));
 }
 
 // A face's hole that another polygon fills: the hole's ring is one curve of both faces, and the

@@ -169,18 +169,12 @@ void check_size_before_meshing(const Curve_polygon_2<K>& face, const Options& p)
   std::vector<double> lengths;
   double area = 0;
   for(std::size_t r = 0; r < face.rings.size(); ++r) {
-    double ring_area = 0;
-    const auto& o = face.rings[r].front().source;
-    for(const auto& s : face.rings[r]) {
-      const double ax = CGAL::to_double(s.source.x()) - CGAL::to_double(o.x()), ay = CGAL::to_double(s.source.y()) - CGAL::to_double(o.y());
-      const double bx = CGAL::to_double(s.target.x()) - CGAL::to_double(o.x()), by = CGAL::to_double(s.target.y()) - CGAL::to_double(o.y());
-      ring_area += 0.5 * (ax * by - bx * ay);
-      if(!s.is_arc) { lengths.push_back(std::hypot(bx - ax, by - ay)); continue; }
-      const Arc_geometry g = arc_geometry(s);
-      lengths.push_back(g.r * std::abs(g.sweep));
-      ring_area += std::copysign(0.5 * g.r * g.r * (std::abs(g.sweep) - std::sin(std::abs(g.sweep))), g.sweep);
-    }
-    area += r == 0 ? std::abs(ring_area) : -std::abs(ring_area);
+    for(const auto& s : face.rings[r])
+      lengths.push_back(s.is_arc ? arc_geometry(s).r * std::abs(arc_geometry(s).sweep)
+                                 : std::hypot(CGAL::to_double(s.target.x()) - CGAL::to_double(s.source.x()),
+                                              CGAL::to_double(s.target.y()) - CGAL::to_double(s.source.y())));
+    const double ring_area = std::abs(curve_ring_signed_area(face.rings[r]));
+    area += r == 0 ? ring_area : -ring_area;
   }
   check_size_before_meshing(area, lengths, p);
 }
@@ -235,9 +229,6 @@ std::string oversize_warning(const Submap_result_2<K>& r, const Options& p)
          ": its " + std::to_string(r.boundary.vertices.size()) +
          " boundary vertices are all nodes, so their spacing sets the mesh's: simplify the boundary for a coarser mesh";
 }
-
-// Curved faces: the chord angle at widened template corners.
-constexpr double widened_corner_span_deg = 30;
 
 // The worst scaled Jacobian of the quads that touch the vertices of an arc (a marked chain).
 template <class K>
@@ -742,6 +733,36 @@ void put_chords_on_circles(const Sampled_curve_polygon_2<K>& sampled, Submap_bou
   }
 }
 
+// A face whose arcs are sampled: its chords' polygon validated (Invalid_input if it is not
+// valid), and its boundary nodes put on the circles.
+template <class K, class NamedParameters>
+Submap_result_2<K> validate_sampled(const Sampled_curve_polygon_2<K>& sampled, const NamedParameters& np)
+{
+  Submap_result_2<K> validated;
+  Stage_timer time(validated.seconds);
+  validated.boundary = time("validate", [&] { return validate_polygon(sampled.polygon, validated.warnings, np); });
+  put_chords_on_circles(sampled, validated.boundary);
+  return validated;
+}
+
+// Then meshed, each arc a marked feature and each widened chord fixed to one interval.
+template <class MIPTraits, class K, class NamedParameters>
+Submap_result_2<K> submap_sampled(Submap_result_2<K> validated, const Sampled_curve_polygon_2<K>& sampled, const Options& parameters,
+                                  const NamedParameters& np)
+{
+  Options p = parameters;
+  p.marked_features.insert(p.marked_features.end(), sampled.arcs.begin(), sampled.arcs.end());
+  p.fixed_intervals.insert(sampled.chord_intervals.begin(), sampled.chord_intervals.end());
+  return submap_validated<MIPTraits>(std::move(validated), p, np);
+}
+
+// The refusal of chords that cross, at this size, where the arcs do not.
+inline Not_submappable chords_cross(double size, const Invalid_input& e)
+{
+  return Not_submappable("at element size " + std::to_string(size) + " the chords that sample the arcs do not bound a valid polygon (" +
+                         e.what() + "); a smaller size follows the arcs more closely");
+}
+
 template <class K>
 Local_frame_2<K> local_frame(const Submap_boundary_2<K>& b)
 {
@@ -835,20 +856,13 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const NamedParameter
     const bool uniform = std::none_of(spans.begin(), spans.end(), [](double d) { return d > 0; });
     Submap_result_2<K> validated;
     try {
-      internal::Stage_timer time(validated.seconds);
-      validated.boundary = time("validate", [&] { return validate_polygon(sampled.polygon, validated.warnings, np); });
-      internal::put_chords_on_circles(sampled, validated.boundary);
+      validated = internal::validate_sampled(sampled, np);
     } catch(const Invalid_input& e) {
       if(!uniform) return std::nullopt; // widened chords that cross: that treatment is out
-      throw Not_submappable("at element size " + std::to_string(parameters.element_size) +
-                            " the chords that sample the arcs do not bound a valid polygon (" + e.what() +
-                            "); a smaller size follows the arcs more closely");
+      throw internal::chords_cross(parameters.element_size, e);
     }
-    internal::Options p = parameters;
-    p.marked_features.insert(p.marked_features.end(), sampled.arcs.begin(), sampled.arcs.end());
-    p.fixed_intervals.insert(sampled.chord_intervals.begin(), sampled.chord_intervals.end());
     try {
-      auto r = internal::submap_validated<MIPTraits>(std::move(validated), p, np);
+      auto r = internal::submap_sampled<MIPTraits>(std::move(validated), sampled, parameters, np);
       r.arc_corner_spans_deg = spans;
       return r;
     } catch(const Invalid_input&) {

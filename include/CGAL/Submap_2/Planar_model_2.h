@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Submap_2 model stage 0: polygons that share edges, as the faces, edges and curves of their
-// arrangement.
+// Submap_2 model stage 0: faces that share edges (segments and circular arcs), as the faces,
+// edges and curves of their arrangement.
 #ifndef CGAL_SUBMAP_2_PLANAR_MODEL_2_H
 #define CGAL_SUBMAP_2_PLANAR_MODEL_2_H
 
+#include <CGAL/Submap_2/Curve_polygon_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
 #include <CGAL/Submap_2/internal/point_text.h>
+#include <CGAL/Submap_2/sample_arcs.h>
+#include <CGAL/Submap_2/validate_curve_polygon.h>
 
 #include <CGAL/Arr_consolidated_curve_data_traits_2.h>
 #include <CGAL/Arr_segment_traits_2.h>
@@ -18,6 +21,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <map>
 #include <set>
@@ -29,10 +33,12 @@ namespace CGAL {
 namespace Submap_2 {
 
 /// \ingroup PkgSubmap2Ref
-/// A planar model: the bounded faces of the arrangement of some polygons with holes, each the
-/// part of one input polygon that no other polygon covers, with the edges they share and the
-/// curves those edges form. A face's rings list the arrangement's vertices in order, so a
-/// vertex where another face's edge ends (a T-junction) is a vertex of both faces.
+/// A planar model: the bounded faces of the arrangement of some polygons with holes (or faces
+/// with circular arcs), each the part of one input face that no other face covers, with the
+/// edges they share and the curves those edges form. A face's rings list the arrangement's
+/// vertices in order, so a vertex where another face's edge ends (a T-junction) is a vertex of
+/// both faces. An edge is a segment or a circular arc, which may be a whole circle (`source`
+/// equals `target`).
 template <class K>
 struct Planar_model_2
 {
@@ -43,12 +49,20 @@ struct Planar_model_2
     std::size_t target = 0; ///< the vertex it ends at
     std::vector<std::size_t> faces; ///< the meshed faces on its sides: one or two
     std::size_t curve = 0;          ///< the model curve it is part of
+    bool is_arc = false;            ///< a circular arc (else a segment)
+    double center_x = 0;            ///< an arc's centre, x
+    double center_y = 0;            ///< an arc's centre, y
+    double radius = 0;              ///< an arc's radius
+    double sweep = 0;               ///< the angle an arc turns through from source to target (radians, counterclockwise positive)
   };
   /// A face to mesh, with, for edge `i` of each ring (from vertex `i` to `i+1`), the model edge
   /// it is and whether it runs the edge's way.
   struct Face
   {
-    CGAL::Polygon_with_holes_2<K> polygon; ///< outer ring counter-clockwise, holes clockwise
+    /// Outer ring counter-clockwise, holes clockwise; for a face with arcs, the ends of its
+    /// edges only (the model samples its arcs at the element size, the same for both faces).
+    CGAL::Polygon_with_holes_2<K> polygon;
+    bool has_arcs = false;                 ///< whether an edge of a ring is an arc
     std::size_t region = 0;                ///< the input polygon it is part of
     std::vector<std::vector<std::size_t>> edge;   ///< [ring][i]: the model edge
     std::vector<std::vector<bool>> forward;       ///< [ring][i]: whether it runs source to target
@@ -72,45 +86,154 @@ struct has_is_linear : std::false_type {};
 template <class Curve>
 struct has_is_linear<Curve, std::void_t<decltype(std::declval<const Curve&>().is_linear())>> : std::true_type {};
 
+// The arrangement's edges as the model's: consecutive pieces of one circle that meet where no
+// other curve passes (where the arrangement split an arc into x-monotone pieces, or where two
+// arcs continue on one circle) are one model edge, so that a face's rings have no vertex there
+// and the arc is sampled as one. Each chain runs its canonical way: a segment left to right, an
+// arc counterclockwise, a whole circle from its lexicographically smallest vertex.
+template <class Arrangement>
+struct Edge_chains
+{
+  using Halfedge = typename Arrangement::Halfedge_const_handle;
+  std::vector<std::vector<Halfedge>> chains;
+  std::map<const void*, std::pair<std::size_t, bool>> of; // halfedge -> its chain, and whether it runs the chain's way
+
+  static bool left_to_right(Halfedge h) { return h->direction() == CGAL::ARR_LEFT_TO_RIGHT; }
+  static constexpr bool may_have_arcs = has_is_linear<typename Arrangement::X_monotone_curve_2>::value;
+  static bool is_arc(Halfedge h)
+  {
+    if constexpr(may_have_arcs) return !h->curve().is_linear();
+    else return false;
+  }
+  static bool counterclockwise(Halfedge h) // an arc's halfedge
+  {
+    if constexpr(may_have_arcs) {
+      const auto& c = h->curve();
+      return (c.orientation() == CGAL::COUNTERCLOCKWISE) == (left_to_right(h) == c.is_directed_right());
+    } else return false;
+  }
+  // A vertex inside an arc: two edges, pieces of one circle.
+  static bool continues_circle(typename Arrangement::Vertex_const_handle v)
+  {
+    if(v->degree() != 2) return false;
+    const Halfedge a = v->incident_halfedges(), b = a->next()->twin();
+    if(!is_arc(a) || !is_arc(b)) return false;
+    if constexpr(may_have_arcs) {
+      const auto x = a->curve().supporting_circle(), y = b->curve().supporting_circle();
+      return x.center() == y.center() && x.squared_radius() == y.squared_radius();
+    } else return false;
+  }
+
+  explicit Edge_chains(const Arrangement& arrangement)
+  {
+    const auto add = [&](std::vector<Halfedge> chain) {
+      if(is_arc(chain.front()) ? !counterclockwise(chain.front()) : !left_to_right(chain.front())) {
+        std::reverse(chain.begin(), chain.end());
+        for(auto& h : chain) h = h->twin();
+      }
+      for(Halfedge h : chain) {
+        of[&*h] = {chains.size(), true};
+        of[&*h->twin()] = {chains.size(), false};
+      }
+      chains.push_back(std::move(chain));
+    };
+    for(auto e = arrangement.edges_begin(); e != arrangement.edges_end(); ++e)
+      for(Halfedge h : {Halfedge(e), Halfedge(e)->twin()}) {
+        if(of.count(&*h) || continues_circle(h->source())) continue;
+        std::vector<Halfedge> chain{h};
+        while(continues_circle(chain.back()->target())) chain.push_back(chain.back()->next());
+        add(chain);
+      }
+    // Whole circles that no other curve touches: from their smallest vertex.
+    const auto less_xy = arrangement.geometry_traits()->compare_xy_2_object();
+    for(auto e = arrangement.edges_begin(); e != arrangement.edges_end(); ++e) {
+      if(of.count(&*e)) continue;
+      std::vector<Halfedge> chain{Halfedge(e)};
+      while(chain.back()->target() != chain.front()->source()) chain.push_back(chain.back()->next());
+      std::size_t first = 0;
+      for(std::size_t i = 1; i < chain.size(); ++i)
+        if(less_xy(chain[i]->source()->point(), chain[first]->source()->point()) == CGAL::SMALLER) first = i;
+      std::rotate(chain.begin(), chain.begin() + long(first), chain.end());
+      if(is_arc(chain.front()) && !counterclockwise(chain.front())) { // reversed, still from the smallest vertex
+        std::reverse(chain.begin(), chain.end());
+        for(auto& h : chain) h = h->twin();
+      }
+      for(Halfedge h : chain) {
+        of[&*h] = {chains.size(), true};
+        of[&*h->twin()] = {chains.size(), false};
+      }
+      chains.push_back(std::move(chain));
+    }
+  }
+
+  // Whether `h` is the first halfedge of its chain, run its way.
+  bool starts(Halfedge h) const
+  {
+    const auto [c, along] = of.at(&*h);
+    return along ? chains[c].front() == h : chains[c].back()->twin() == h;
+  }
+
+  // An arc chain's circle and counterclockwise sweep, in doubles: each piece's from its rounded
+  // ends, at most a half turn, which decides the angle where the ends make it ambiguous.
+  template <class Edge>
+  void set_arc(Edge& e, std::size_t c) const
+  {
+    if constexpr(may_have_arcs) {
+      const auto circle = chains[c].front()->curve().supporting_circle();
+      e.is_arc = true;
+      e.center_x = CGAL::to_double(circle.center().x());
+      e.center_y = CGAL::to_double(circle.center().y());
+      e.radius = std::sqrt(CGAL::to_double(circle.squared_radius()));
+      e.sweep = 0;
+      for(Halfedge h : chains[c]) {
+        const auto& p = h->source()->point();
+        const auto& q = h->target()->point();
+        const double ux = CGAL::to_double(p.x()) - e.center_x, uy = CGAL::to_double(p.y()) - e.center_y;
+        const double vx = CGAL::to_double(q.x()) - e.center_x, vy = CGAL::to_double(q.y()) - e.center_y;
+        const double angle = std::atan2(ux * vy - uy * vx, ux * vx + uy * vy); // in [-pi, pi]
+        e.sweep += angle < -CGAL_PI / 2 ? angle + 2 * CGAL_PI : std::abs(angle);
+      }
+    }
+  }
+};
+
 } // namespace internal
 
 /// \ingroup PkgSubmap2Stages
-/// Builds the planar model of `arrangement`, a `CGAL::Arrangement_2` whose edges are straight
-/// (segment traits over any kernel, or circle-segment traits without arcs): each bounded face
+/// Builds the planar model of `arrangement`, a `CGAL::Arrangement_2` of segment traits over any
+/// kernel, or of circle-segment traits (`CGAL::Arr_circle_segment_traits_2`): each bounded face
 /// that `region` maps to a region is a face to mesh, in that region; a face it maps to
 /// `no_region` is a hole of the model. Points are rounded to `K`'s doubles. Isolated vertices
-/// are not nodes. A model curve is a maximal chain of edges whose inner vertices have two edges
-/// and the same faces on both sides.
+/// are not nodes. Pieces of one circle that meet where no other curve passes are one arc edge
+/// (the arrangement splits arcs into x-monotone pieces), whose circle and sweep are rounded to
+/// doubles once, so that both its faces sample it alike. A model curve is a maximal chain of
+/// edges whose inner vertices have two edges and the same faces on both sides.
 /// \tparam RegionMap a `ReadablePropertyMap` from `Arrangement::Face_const_handle` to `std::size_t`
-/// \throws Invalid_input for an arc, naming its ends.
 template <class K, class Arrangement, class RegionMap>
 Planar_model_2<K> build_planar_model(const Arrangement& arrangement, const RegionMap& region)
 {
   using Halfedge = typename Arrangement::Halfedge_const_handle;
   const auto point = [](const auto& p) { return typename K::Point_2(CGAL::to_double(p.x()), CGAL::to_double(p.y())); };
-  const auto left_to_right = [](Halfedge h) { return h->direction() == CGAL::ARR_LEFT_TO_RIGHT; };
+  const internal::Edge_chains<Arrangement> chains(arrangement);
   Planar_model_2<K> model;
-  std::map<const void*, std::size_t> vertex_index, edge_index;
+  std::map<const void*, std::size_t> vertex_index;
+  std::vector<std::size_t> edge_index(chains.chains.size(), no_region); // per chain: its model edge, once a face has it
   const auto vertex_of = [&](Halfedge h) {
     const auto [it, added] = vertex_index.emplace(&*h->source(), model.vertices.size());
     if(added) model.vertices.push_back(point(h->source()->point()));
     return it->second;
   };
   const auto edge_of = [&](Halfedge h) { // and whether h runs its way
-    const Halfedge canonical = left_to_right(h) ? h : h->twin();
-    const auto [it, added] = edge_index.emplace(&*canonical, model.edges.size());
-    if(added) {
-      if constexpr(internal::has_is_linear<typename Arrangement::X_monotone_curve_2>::value) {
-        if(!canonical->curve().is_linear())
-          throw Invalid_input("the arrangement's edge from " + internal::point_text(canonical->source()->point()) +
-                              " is a circular arc; a model's faces are polygons so far");
-      }
+    const auto [c, along] = chains.of.at(&*h);
+    if(edge_index[c] == no_region) {
+      edge_index[c] = model.edges.size();
       typename Planar_model_2<K>::Edge e;
-      e.source = vertex_of(canonical);
-      e.target = vertex_of(canonical->twin());
+      e.source = vertex_of(chains.chains[c].front());
+      e.target = vertex_of(chains.chains[c].back()->twin());
+      if(chains.is_arc(chains.chains[c].front())) chains.set_arc(e, c);
       model.edges.push_back(e);
     }
-    return std::make_pair(it->second, h == canonical);
+    return std::make_pair(edge_index[c], along);
   };
   for(auto f = arrangement.faces_begin(); f != arrangement.faces_end(); ++f) {
     if(f->is_unbounded() || !f->has_outer_ccb()) continue;
@@ -125,9 +248,11 @@ Planar_model_2<K> build_planar_model(const Arrangement& arrangement, const Regio
       std::vector<bool> forward;
       auto h = ccb;
       do {
+        if(!chains.starts(h)) continue; // inside an arc
         ring.push_back(point(h->source()->point()));
         vertices.push_back(vertex_of(h));
         const auto [e, along] = edge_of(h);
+        face.has_arcs = face.has_arcs || model.edges[e].is_arc;
         edges.push_back(e);
         forward.push_back(along);
         auto& sides = model.edges[e].faces;
@@ -185,25 +310,54 @@ Planar_model_2<K> build_planar_model(const Arrangement& arrangement, const Regio
   return model;
 }
 
-/// \ingroup PkgSubmap2Stages
-/// Builds the planar model of `polygons` (a range of `CGAL::Polygon_with_holes_2<K>`): every
-/// ring's edges go into one `CGAL::Arrangement_2` of segments with exact constructions, which
-/// finds the edges that polygons share, splits collinear overlaps and makes T-junctions
-/// vertices of both sides. Each bounded face inside exactly one input polygon is a face to mesh,
-/// in the region of that polygon; a face inside none is a hole of the model and is not meshed.
-/// A polygon that lies inside another without being one of its holes is cut out of it, as
-/// Gmsh's `BooleanFragments` do. A model curve is a maximal chain of edges whose inner vertices
-/// have two edges and the same faces on both sides.
-/// \pre every polygon passed `validate_polygon()` (`submap_model_2()` checks them first).
-/// \throws Invalid_input if two input polygons overlap (a face inside both), naming them, or if
-///         a polygon has fewer than 3 vertices.
+namespace internal {
+
+// The input face of each bounded face of an arrangement whose curves carry 2 * face + (1 if
+// the face is left of the curve when it runs left to right): the faces whose edges bound it
+// from inside. A face inside two is an overlap.
+template <class Arrangement>
+std::map<const void*, std::size_t> input_face_of(const Arrangement& arrangement)
+{
+  using Halfedge = typename Arrangement::Halfedge_const_handle;
+  const auto left_to_right = [](Halfedge h) { return h->direction() == CGAL::ARR_LEFT_TO_RIGHT; };
+  std::map<const void*, std::size_t> region;
+  for(auto f = arrangement.faces_begin(); f != arrangement.faces_end(); ++f) {
+    if(f->is_unbounded() || !f->has_outer_ccb()) continue;
+    std::set<std::size_t> inside;
+    const auto visit = [&](auto ccb) {
+      auto h = ccb;
+      do {
+        for(auto d = h->curve().data().begin(); d != h->curve().data().end(); ++d)
+          if(((*d % 2) == 1) == left_to_right(h)) inside.insert(*d / 2);
+      } while(++h != ccb);
+    };
+    visit(f->outer_ccb());
+    for(auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) visit(*h);
+    if(inside.size() > 1)
+      throw Invalid_input("polygons " + std::to_string(*inside.begin()) + " and " + std::to_string(*std::next(inside.begin())) +
+                          " overlap; a model's polygons may share edges, not area");
+    if(!inside.empty()) region.emplace(&*f, *inside.begin());
+  }
+  return region;
+}
+
+template <class K, class Arrangement>
+Planar_model_2<K> build_planar_model_of(const Arrangement& arrangement)
+{
+  const std::map<const void*, std::size_t> region = input_face_of(arrangement);
+  return build_planar_model<K>(arrangement, boost::make_function_property_map<typename Arrangement::Face_const_handle>(
+                                              [&](typename Arrangement::Face_const_handle f) {
+                                                const auto it = region.find(&*f);
+                                                return it == region.end() ? no_region : it->second;
+                                              }));
+}
+
 template <class K, class PolygonRange>
-Planar_model_2<K> build_planar_model(const PolygonRange& polygons)
+Planar_model_2<K> build_straight_planar_model(const PolygonRange& polygons)
 {
   using EK = CGAL::Exact_predicates_exact_constructions_kernel;
   using Traits = CGAL::Arr_consolidated_curve_data_traits_2<CGAL::Arr_segment_traits_2<EK>, std::size_t>;
   using Arrangement = CGAL::Arrangement_2<Traits>;
-  using Halfedge = typename Arrangement::Halfedge_const_handle;
   const CGAL::Cartesian_converter<K, EK> to_exact;
 
   // Each input edge carries 2 * polygon + (1 if it runs left to right): with every ring turned
@@ -239,31 +393,62 @@ Planar_model_2<K> build_planar_model(const PolygonRange& polygons)
   Arrangement arrangement;
   CGAL::insert(arrangement, curves.begin(), curves.end());
 
-  // The input polygon of each bounded face: the polygons whose edges bound it from inside.
-  const auto left_to_right = [](Halfedge h) { return h->direction() == CGAL::ARR_LEFT_TO_RIGHT; };
-  std::map<const void*, std::size_t> region; // bounded faces inside a polygon
-  for(auto f = arrangement.faces_begin(); f != arrangement.faces_end(); ++f) {
-    if(f->is_unbounded() || !f->has_outer_ccb()) continue;
-    std::set<std::size_t> inside;
-    const auto visit = [&](auto ccb) {
-      auto h = ccb;
-      do {
-        for(auto d = h->curve().data().begin(); d != h->curve().data().end(); ++d)
-          if(((*d % 2) == 1) == left_to_right(h)) inside.insert(*d / 2);
-      } while(++h != ccb);
-    };
-    visit(f->outer_ccb());
-    for(auto h = f->inner_ccbs_begin(); h != f->inner_ccbs_end(); ++h) visit(*h);
-    if(inside.size() > 1)
-      throw Invalid_input("polygons " + std::to_string(*inside.begin()) + " and " + std::to_string(*std::next(inside.begin())) +
-                          " overlap; a model's polygons may share edges, not area");
-    if(!inside.empty()) region.emplace(&*f, *inside.begin());
+  return build_planar_model_of<K>(arrangement);
+}
+
+// Faces with arcs: every ring's x-monotone pieces, exactly (as `validate_curve_polygon()` makes
+// them), into one arrangement of circle-segment traits over rationals. An edge two faces share
+// is inserted by each, and the arrangement's overlap merges their data.
+template <class K, class CurvePolygonRange>
+Planar_model_2<K> build_curved_planar_model(const CurvePolygonRange& faces)
+{
+  using Traits = CGAL::Arr_consolidated_curve_data_traits_2<Exact_circle_traits, std::size_t>;
+  std::vector<typename Traits::X_monotone_curve_2> curves;
+  std::size_t index = 0;
+  for(const Curve_polygon_2<K>& face : faces) {
+    std::vector<bool> turned; // per ring: the face is on its right
+    for(std::size_t r = 0; r < face.rings.size(); ++r) turned.push_back((curve_ring_signed_area(face.rings[r]) > 0) != (r == 0));
+    for(const Curve_piece& piece : x_monotone_pieces(face)) {
+      typename Traits::Data_container data;
+      data.insert(2 * index + (piece.curve.is_directed_right() != turned[piece.ring] ? 1 : 0));
+      curves.emplace_back(piece.curve, data);
+    }
+    ++index;
   }
-  return build_planar_model<K>(arrangement, boost::make_function_property_map<typename Arrangement::Face_const_handle>(
-                                                [&](typename Arrangement::Face_const_handle f) {
-                                                  const auto it = region.find(&*f);
-                                                  return it == region.end() ? no_region : it->second;
-                                                }));
+  CGAL::Arrangement_2<Traits> arrangement;
+  CGAL::insert(arrangement, curves.begin(), curves.end());
+  return build_planar_model_of<K>(arrangement);
+}
+
+} // namespace internal
+
+/// \ingroup PkgSubmap2Stages
+/// Builds the planar model of `polygons`, a range of `CGAL::Polygon_with_holes_2<K>` or of
+/// `Curve_polygon_2<K>`: every ring's edges go into one `CGAL::Arrangement_2` (of segments with
+/// exact constructions, or, if an edge is an arc, of circle segments over rationals), which
+/// finds the edges that polygons share, splits collinear overlaps and makes T-junctions
+/// vertices of both sides. Each bounded face inside exactly one input polygon is a face to mesh,
+/// in the region of that polygon; a face inside none is a hole of the model and is not meshed.
+/// A polygon that lies inside another without being one of its holes is cut out of it, as
+/// Gmsh's `BooleanFragments` do. A model curve is a maximal chain of edges whose inner vertices
+/// have two edges and the same faces on both sides.
+/// \pre every polygon passed `validate_polygon()` or `validate_curve_polygon()` (`submap_model_2()`
+///      checks them first).
+/// \throws Invalid_input if two input polygons overlap (a face inside both), naming them, or if
+///         a polygon has fewer than 3 vertices.
+template <class K, class PolygonRange>
+Planar_model_2<K> build_planar_model(const PolygonRange& polygons)
+{
+  using Face = std::decay_t<decltype(*std::begin(polygons))>;
+  if constexpr(std::is_same_v<Face, Curve_polygon_2<K>>) {
+    if(std::any_of(std::begin(polygons), std::end(polygons), [](const Face& f) { return f.has_arcs(); }))
+      return internal::build_curved_planar_model<K>(polygons);
+    std::vector<CGAL::Polygon_with_holes_2<K>> straight;
+    for(const Face& f : polygons) straight.push_back(polygon_with_holes(f));
+    return internal::build_straight_planar_model<K>(straight);
+  } else {
+    return internal::build_straight_planar_model<K>(polygons);
+  }
 }
 
 } // namespace Submap_2

@@ -463,6 +463,7 @@ struct Interval_system
   std::vector<std::pair<std::size_t, std::size_t>> edge_of;  // per variable, a (face, edge) of it
   std::vector<std::vector<Embedding_constraint>> constraints; // per face
   std::vector<std::vector<std::array<double, 2>>> estimate;   // per face: where its holes go
+  std::vector<std::vector<std::size_t>> one_interval;          // per face: its edges fixed to one interval (a model's widened chords)
   // No counts that meet the faces' constraints deviate less than this (a model's: the largest
   // optimum of a face alone whose embedding needed no constraint); solve_minimax() tries it first.
   std::optional<double> lower_bound;

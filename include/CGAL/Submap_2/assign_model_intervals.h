@@ -32,6 +32,10 @@ Interval_assignment_report assign_model_intervals(Interval_system<K>& system, co
   for_each_face([&](std::size_t f) {
     Submap_boundary_2<K>& b = *system.faces[f];
     measure_edges(b, traits);
+    for(std::size_t e : f < system.one_interval.size() ? system.one_interval[f] : std::vector<std::size_t>()) {
+      b.edges[e].intervals = 1;
+      b.edges[e].user_fixed = true;
+    }
     set_goals(b, parameters.element_size);
     system.estimate[f] = estimate_origins(b, parameters.element_size, traits);
   });
@@ -61,8 +65,9 @@ Interval_assignment_report assign_model_intervals(Interval_system<K>& system, co
       for(std::size_t e = 0; e < system.faces[f]->edges.size(); ++e) system.faces[f]->edges[e].logical_source = ik[f][e];
     for(std::size_t x = 0; x < system.number_of_variables(); ++x) {
       const auto& edge = system.edge(x);
-      report.max_relative_deviation = std::max(report.max_relative_deviation, relative_deviation(edge.intervals, edge.goal));
       report.total_intervals += edge.intervals;
+      if(edge.user_fixed) continue;
+      report.max_relative_deviation = std::max(report.max_relative_deviation, relative_deviation(edge.intervals, edge.goal));
     }
     return report;
   }

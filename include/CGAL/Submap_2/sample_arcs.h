@@ -80,6 +80,84 @@ Arc_geometry arc_geometry(const Curve_segment_2<K>& segment)
   return g;
 }
 
+// The chords an arc gets at element size `size` (sample_arcs()).
+inline int arc_chords(const Arc_geometry& g, double size)
+{
+  const double turn = std::abs(g.sweep);
+  const int k = g.corners;
+  const int n = std::max({2, static_cast<int>(std::lround(quantize(g.r * turn / size, goal_quantum))),
+                          static_cast<int>(std::ceil(turn / (CGAL_PI / 4)))});
+  return (n + 2 * k - 1) / (2 * k) * (2 * k);
+}
+
+// Curved faces: the chord angle at widened template corners.
+constexpr double widened_corner_span_deg = 30;
+
+// The widest span of a widened chord (radians): no wider than what keeps the chord within a
+// quarter of the size of the circle, and the chord at most twice the size (each chord is one
+// interval: longer ones would coarsen the mesh across from them).
+inline double widest_corner_span(const Arc_geometry& g, double size)
+{
+  return std::min(2 * std::acos(std::max(-1.0, 1 - 0.25 * size / g.r)), 2 * std::asin(std::min(1.0, size / g.r)));
+}
+
+// The fractions of an arc's sweep where its `n` chords meet (0 and 1 aside): uniform, or with
+// the chords on both sides of each template corner (2c-1)/(2k) widened to `corner_span_deg`
+// (0: none). `widened` gets the indices of the chords that were, two per corner.
+inline std::vector<double> arc_fractions(const Arc_geometry& g, int n, double size, double corner_span_deg,
+                                         std::vector<std::size_t>& widened)
+{
+  const int k = g.corners;
+  std::vector<double> t;
+  const double span = std::min(corner_span_deg * CGAL_PI / 180, widest_corner_span(g, size)) / std::abs(g.sweep);
+  const bool widen = corner_span_deg > 0 && span > 1.0 / n && span < 0.45 / k;
+  for(int j = 1; j < n; ++j) {
+    bool near_corner = false;
+    for(int c = 1; widen && c <= k; ++c) near_corner |= std::abs(double(j) / n - (2.0 * c - 1) / (2 * k)) < span + 0.5 / n;
+    if(!near_corner) t.push_back(double(j) / n);
+  }
+  for(int c = 1; widen && c <= k; ++c)
+    for(double d : {-span, 0.0, span}) t.push_back((2.0 * c - 1) / (2 * k) + d);
+  std::sort(t.begin(), t.end());
+  for(std::size_t j = 0; widen && j < t.size(); ++j) // the two chords at each template corner
+    for(int c = 1; c <= k; ++c)
+      if(t[j] == (2.0 * c - 1) / (2 * k)) { widened.push_back(j); widened.push_back(j + 1); }
+  return t;
+}
+
+// Whether two arcs are the opposite sides of a ring: concentric, and of equal sweep.
+inline bool concentric_equal_sweep(const Arc_geometry& x, const Arc_geometry& y)
+{
+  const double scale = std::max(x.r, y.r);
+  return std::hypot(x.cx - y.cx, x.cy - y.cy) <= relative_tie * scale && std::abs(std::abs(x.sweep) - std::abs(y.sweep)) <= relative_tie;
+}
+
+// The point of an arc at fraction `f` of its sweep.
+template <class K>
+typename K::Point_2 arc_point(const Arc_geometry& g, double f)
+{
+  const double a = g.a0 + g.sweep * f;
+  return typename K::Point_2(g.cx + g.r * std::cos(a), g.cy + g.r * std::sin(a));
+}
+
+// The signed area of a ring of segments and arcs: its chords' polygon with each arc's
+// circular segment (positive counterclockwise; a full circle counts as counterclockwise).
+template <class K>
+double curve_ring_signed_area(const Curve_ring_2<K>& ring)
+{
+  double area = 0;
+  const auto& o = ring.front().source;
+  for(const auto& s : ring) {
+    const double ax = CGAL::to_double(s.source.x()) - CGAL::to_double(o.x()), ay = CGAL::to_double(s.source.y()) - CGAL::to_double(o.y());
+    const double bx = CGAL::to_double(s.target.x()) - CGAL::to_double(o.x()), by = CGAL::to_double(s.target.y()) - CGAL::to_double(o.y());
+    area += 0.5 * (ax * by - bx * ay);
+    if(!s.is_arc) continue;
+    const Arc_geometry g = arc_geometry(s);
+    area += std::copysign(0.5 * g.r * g.r * (std::abs(g.sweep) - std::sin(std::abs(g.sweep))), g.sweep);
+  }
+  return area;
+}
+
 } // namespace internal
 
 /// \ingroup PkgSubmap2Stages
@@ -100,7 +178,6 @@ template <class K>
 Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double size,
                                        const std::vector<double>& corner_spans_deg = {})
 {
-  using Point = typename K::Point_2;
   Sampled_curve_polygon_2<K> out;
   // Every arc, in ring order, with its number of chords.
   std::vector<internal::Arc_geometry> geometry;
@@ -110,13 +187,9 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
     for(const auto& segment : face.rings[ring]) {
       if(!segment.is_arc) continue;
       const internal::Arc_geometry g = internal::arc_geometry(segment);
-      const double turn = std::abs(g.sweep);
-      const int k = g.corners;
-      const int n = std::max({2, static_cast<int>(std::lround(internal::quantize(g.r * turn / size, internal::goal_quantum))),
-                              static_cast<int>(std::ceil(turn / (CGAL_PI / 4)))});
       geometry.push_back(g);
       ring_of.push_back(ring);
-      chords.push_back((n + 2 * k - 1) / (2 * k) * (2 * k));
+      chords.push_back(internal::arc_chords(g, size));
     }
   // Arcs that a map would make opposite sides get the same chords (the most of them), since
   // each chord is one interval: concentric arcs of equal sweep (the two sides of a ring), and,
@@ -127,11 +200,7 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
   std::vector<int> shared = chords;
   for(std::size_t a = 0; a < geometry.size(); ++a)
     for(std::size_t b = 0; b < geometry.size(); ++b) {
-      const auto& x = geometry[a];
-      const auto& y = geometry[b];
-      const double scale = std::max(x.r, y.r);
-      const bool concentric = std::hypot(x.cx - y.cx, x.cy - y.cy) <= internal::relative_tie * scale &&
-                              std::abs(std::abs(x.sweep) - std::abs(y.sweep)) <= internal::relative_tie;
+      const bool concentric = internal::concentric_equal_sweep(geometry[a], geometry[b]);
       const bool circles = round_face && is_circle(ring_of[a]) && is_circle(ring_of[b]);
       if(concentric || circles) shared[a] = std::max(shared[a], chords[b]);
     }
@@ -145,35 +214,13 @@ Sampled_curve_polygon_2<K> sample_arcs(const Curve_polygon_2<K>& face, double si
       polygon.push_back(segment.source);
       if(!segment.is_arc) continue;
       const auto& g = geometry[arc];
-      const int k = g.corners;
       const int n = shared[arc];
-      // Fractions of the sweep: uniform, or with the chords on both sides of each template
-      // corner (2j-1)/(2k) widened to `corner_span_deg`.
-      std::vector<double> t;
-      // No wider than what keeps the chord within a quarter of the size of the circle, and the
-      // chord at most twice the size (each chord is one interval: longer ones would coarsen the
-      // mesh across from them).
-      const double max_span = std::min(2 * std::acos(std::max(-1.0, 1 - 0.25 * size / g.r)),
-                                       2 * std::asin(std::min(1.0, size / g.r)));
       const double corner_span_deg = arc < corner_spans_deg.size() ? corner_spans_deg[arc] : 0.0;
-      const double span = std::min(corner_span_deg * CGAL_PI / 180, max_span) / std::abs(g.sweep);
-      const bool widen = corner_span_deg > 0 && span > 1.0 / n && span < 0.45 / k;
-      out.widened.push_back(widen);
-      for(int j = 1; j < n; ++j) {
-        bool near_corner = false;
-        for(int c = 1; widen && c <= k; ++c) near_corner |= std::abs(double(j) / n - (2.0 * c - 1) / (2 * k)) < span + 0.5 / n;
-        if(!near_corner) t.push_back(double(j) / n);
-      }
-      for(int c = 1; widen && c <= k; ++c)
-        for(double d : {-span, 0.0, span}) t.push_back((2.0 * c - 1) / (2 * k) + d);
-      std::sort(t.begin(), t.end());
-      for(std::size_t j = 0; widen && j < t.size(); ++j) // the two chords at each template corner
-        for(int c = 1; c <= k; ++c)
-          if(t[j] == (2.0 * c - 1) / (2 * k)) { widened_chords.push_back(first + j); widened_chords.push_back(first + j + 1); }
-      for(double f : t) {
-        const double a = g.a0 + g.sweep * f;
-        polygon.push_back(Point(g.cx + g.r * std::cos(a), g.cy + g.r * std::sin(a)));
-      }
+      std::vector<std::size_t> wide;
+      const std::vector<double> t = internal::arc_fractions(g, n, size, corner_span_deg, wide);
+      out.widened.push_back(!wide.empty());
+      for(std::size_t j : wide) widened_chords.push_back(first + j);
+      for(double f : t) polygon.push_back(internal::arc_point<K>(g, f));
       arc_ranges.emplace_back(first, t.size() + 1);
       out.circles.push_back({ring, g.cx, g.cy, g.r});
       ++arc;

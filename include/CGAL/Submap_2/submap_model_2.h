@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Submap_2 models: many polygons that share edges, one conforming structured quad mesh.
+// Submap_2 models: many faces that share edges (segments and circular arcs), one conforming
+// structured quad mesh.
 #ifndef CGAL_SUBMAP_2_SUBMAP_MODEL_2_H
 #define CGAL_SUBMAP_2_SUBMAP_MODEL_2_H
 
 #include <CGAL/Submap_2.h>
 #include <CGAL/Submap_2/Planar_model_2.h>
 #include <CGAL/Submap_2/assign_model_intervals.h>
+#include <CGAL/Submap_2/sample_model_arcs.h>
 #include <CGAL/Submap_2/IO/write_MSH.h>
 #include <CGAL/Submap_2/internal/parallel_for.h>
 
@@ -18,6 +20,8 @@
 #include <cmath>
 #include <iterator>
 #include <map>
+#include <optional>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <string>
@@ -42,22 +46,36 @@ struct Submap_model_result_2
 
 namespace internal {
 
-// The kernel of a range of polygons with holes.
+// The kernel of a range of polygons with holes or of curved faces.
+template <class Face>
+struct Face_kernel
+{
+  using type = typename CGAL::Kernel_traits<typename Face::Polygon_2::Point_2>::Kernel;
+};
+template <class K>
+struct Face_kernel<Curve_polygon_2<K>>
+{
+  using type = K;
+};
 template <class PolygonRange>
-using Range_kernel = typename CGAL::Kernel_traits<
-  typename std::decay_t<decltype(*std::begin(std::declval<const PolygonRange&>()))>::Polygon_2::Point_2>::Kernel;
+using Range_face = std::decay_t<decltype(*std::begin(std::declval<const PolygonRange&>()))>;
+template <class PolygonRange>
+using Range_kernel = typename Face_kernel<Range_face<PolygonRange>>::type;
 
-// Where a boundary edge of a model face lies: the model edge of the input edge it is part of
-// (a virtual vertex splits an input edge), and whether it is all of that input edge.
+// Where a boundary edge of a model face lies: the model edge of the input edge (a chord of a
+// sampled arc, or a segment) it is part of (a virtual vertex splits an input edge), which of
+// the model edge's chords that is from its source, and whether it is all of that input edge.
 struct Model_edge_of
 {
   std::size_t edge = 0;
+  std::size_t chord = 0;
   bool forward = true;
   bool whole = true;
 };
 
 template <class K>
-std::vector<Model_edge_of> model_edges_of(const Submap_boundary_2<K>& b, const typename Planar_model_2<K>::Face& face)
+std::vector<Model_edge_of> model_edges_of(const Submap_boundary_2<K>& b, const typename Planar_model_2<K>::Face& face,
+                                          const Sampled_model_face_2<K>& sampled, const Model_arc_samples_2<K>& samples)
 {
   std::vector<Model_edge_of> of(b.edges.size());
   for(std::size_t l = 0; l < b.number_of_loops(); ++l)
@@ -66,12 +84,44 @@ std::vector<Model_edge_of> model_edges_of(const Submap_boundary_2<K>& b, const t
       while(b.vertices[from].is_virtual) from = b.prev(from);
       std::size_t to = b.next(e);
       while(b.vertices[to].is_virtual) to = b.next(to);
-      const std::size_t n = face.edge[l].size(), i = b.vertices[from].input_index, j = b.vertices[to].input_index;
+      const std::size_t n = sampled.ring_edge[l].size(), i = b.vertices[from].input_index, j = b.vertices[to].input_index;
       const bool along_ring = j == (i + 1) % n; // else the ring was reversed by validation: j = i - 1
-      const std::size_t ring_edge = along_ring ? i : j;
-      of[e] = {face.edge[l][ring_edge], face.forward[l][ring_edge] == along_ring, !b.vertices[e].is_virtual && !b.vertices[b.next(e)].is_virtual};
+      const std::size_t chord_start = along_ring ? i : j, ring_edge = sampled.ring_edge[l][chord_start], c = sampled.chord[l][chord_start];
+      const std::size_t edge = face.edge[l][ring_edge];
+      const bool ring_forward = face.forward[l][ring_edge];
+      of[e] = {edge, ring_forward ? c : samples.chords[edge] - 1 - c, ring_forward == along_ring,
+               !b.vertices[e].is_virtual && !b.vertices[b.next(e)].is_virtual};
     }
   return of;
+}
+
+// A model face with arcs, meshed from its sampled polygon in local coordinates, as `submap_2()`
+// meshes a curved face (with the model's sampling, not its own choice of widened chords, which
+// the face across an arc would not share).
+template <class MIPTraits, class K, class NamedParameters>
+Submap_result_2<K> submap_sampled_model_face(const Sampled_curve_polygon_2<K>& sampled, const Options& parameters, const NamedParameters& np)
+{
+  std::vector<typename K::Point_2> points(sampled.polygon.outer_boundary().begin(), sampled.polygon.outer_boundary().end());
+  for(auto h = sampled.polygon.holes_begin(); h != sampled.polygon.holes_end(); ++h) points.insert(points.end(), h->begin(), h->end());
+  const Local_frame_2<K> frame = local_frame<K>(points);
+  Sampled_curve_polygon_2<K> local = sampled;
+  const auto moved = [&](const CGAL::Polygon_2<K>& ring) {
+    CGAL::Polygon_2<K> out;
+    for(const auto& p : ring) out.push_back(frame.to_local(p));
+    return out;
+  };
+  local.polygon = CGAL::Polygon_with_holes_2<K>(moved(sampled.polygon.outer_boundary()));
+  for(auto h = sampled.polygon.holes_begin(); h != sampled.polygon.holes_end(); ++h) local.polygon.add_hole(moved(*h));
+  for(auto& c : local.circles) { c.cx -= frame.dx; c.cy -= frame.dy; }
+  Submap_result_2<K> validated;
+  try {
+    validated = validate_sampled(local, np);
+  } catch(const Invalid_input& e) {
+    throw chords_cross(parameters.element_size, e);
+  }
+  Submap_result_2<K> r = submap_sampled<MIPTraits>(std::move(validated), local, parameters, np);
+  to_input_frame(r, frame);
+  return r;
 }
 
 // Whether two faces in the mesh (not left out) have the edge.
@@ -93,11 +143,13 @@ void release_solver_thread()
   if constexpr(has_thread_resources<MIPTraits>::value) MIPTraits::release_thread_resources();
 }
 
-// The faces' meshes as one `Surface_mesh`: a node on a model vertex or inside a model edge is
-// one vertex however many faces have it, found by what it is (the vertex; the edge and the
-// node's index from the edge's source), not by where it is.
+// The faces' meshes as one `Surface_mesh`: a node on a model vertex, on an arc's sample or inside
+// a chord of a model edge is one vertex however many faces have it, found by what it is (the
+// vertex; the edge and the sample's index; the edge, the chord and the node's index from the
+// chord's start), not by where it is.
 template <class K, class Point_3>
-void merge_face_meshes(const Submap_model_result_2<K>& r, const std::vector<std::vector<Model_edge_of>>& edge_of,
+void merge_face_meshes(const Submap_model_result_2<K>& r, const std::vector<Sampled_model_face_2<K>>& sampled,
+                       const Model_arc_samples_2<K>& samples, const std::vector<std::vector<Model_edge_of>>& edge_of,
                        CGAL::Surface_mesh<Point_3>& sm)
 {
   using SM = CGAL::Surface_mesh<Point_3>;
@@ -108,7 +160,8 @@ void merge_face_meshes(const Submap_model_result_2<K>& r, const std::vector<std:
   // The vertex of each model vertex, and of each node inside a model edge by its index from
   // the edge's source (index 0 unused), made by the first face that has it.
   std::vector<V> at_vertex(r.model.vertices.size(), SM::null_vertex());
-  std::vector<std::vector<V>> on_edge(r.model.edges.size());
+  std::vector<std::vector<std::vector<V>>> on_edge(r.model.edges.size()); // [edge][chord]
+  std::vector<std::vector<V>> at_sample(r.model.edges.size()); // [edge][j]: the end of chord j - 1
   std::size_t nodes = 0, quads = 0; // at most, before the shared nodes are merged
   for(const auto& x : r.faces) nodes += x.mesh.number_of_nodes(), quads += x.mesh.number_of_quads();
   sm.reserve(typename SM::size_type(nodes), typename SM::size_type(nodes + quads), typename SM::size_type(quads)); // edges: V + F - 1 a face
@@ -130,9 +183,17 @@ void merge_face_meshes(const Submap_model_result_2<K>& r, const std::vector<std:
       const std::uint32_t node = mesh.boundary_loops[l][s];
       const Model_edge_of& m = edge_of[f][e];
       V* shared = nullptr;
-      if(j == 0 && !b.vertices[e].is_virtual) shared = &at_vertex[face.vertex[l][b.vertices[e].input_index]];
-      else if(j > 0 && m.whole) {
-        auto& inside = on_edge[m.edge];
+      if(j == 0 && !b.vertices[e].is_virtual) {
+        const std::size_t i = b.vertices[e].input_index, ring_edge = sampled[f].ring_edge[l][i], c = sampled[f].chord[l][i];
+        const std::size_t edge = face.edge[l][ring_edge], chords = samples.chords[edge];
+        if(c == 0) shared = &at_vertex[face.vertex[l][ring_edge]];
+        else {
+          at_sample[edge].resize(chords, SM::null_vertex());
+          shared = &at_sample[edge][face.forward[l][ring_edge] ? c : chords - c];
+        }
+      } else if(j > 0 && m.whole) {
+        on_edge[m.edge].resize(samples.chords[m.edge]);
+        auto& inside = on_edge[m.edge][m.chord];
         inside.resize(std::size_t(b.edges[e].intervals), SM::null_vertex()); // the same count from every face
         shared = &inside[std::size_t(m.forward ? j : b.edges[e].intervals - j)];
       } else return; // on this face alone
@@ -221,10 +282,101 @@ void mesh_planar_model(Submap_model_result_2<K>& r, Stage_timer& time, const cha
       if(r.left_out[f].empty()) faces.push_back(f);
     return faces;
   };
+  // The model's arcs sampled once, for both faces of each (a face's own sampling would depend on
+  // its other arcs), once every face with arcs passed the size check.
+  const bool has_arcs = std::any_of(r.model.faces.begin(), r.model.faces.end(), [](const auto& face) { return face.has_arcs; });
+  for(std::size_t f = 0; f < r.model.faces.size(); ++f) {
+    if(!r.model.faces[f].has_arcs) continue;
+    try {
+      internal::check_size_before_meshing(curve_polygon(r.model, f), parameters);
+    } catch(const Invalid_input& e) {
+      throw Invalid_input(name(f) + ": " + e.what());
+    }
+  }
+  Model_arc_samples_2<K> samples;
+  std::vector<Sampled_model_face_2<K>> sampled;
+  const auto sample = [&](const std::vector<bool>& widen) {
+    std::pair<Model_arc_samples_2<K>, std::vector<Sampled_model_face_2<K>>> out;
+    out.first = sample_model_arcs(r.model, parameters.element_size, widen);
+    for(std::size_t f = 0; f < r.model.faces.size(); ++f) out.second.push_back(sample_model_face(r.model, out.first, f));
+    return out;
+  };
+  std::tie(samples, sampled) = has_arcs ? time("sample_arcs", [&] { return sample({}); }) : sample({});
+  const auto mesh_alone = [&](std::size_t f, const Sampled_model_face_2<K>& face) {
+    return r.model.faces[f].has_arcs ? internal::submap_sampled_model_face<MIPTraits>(face.sampled, parameters, np)
+                                     : submap_2<MIPTraits>(r.model.faces[f].polygon, np);
+  };
   r.faces.resize(r.model.faces.size());
-  time("faces_alone", [&] {
-    for_each_face(meshed_faces(), [&](std::size_t f) { r.faces[f] = submap_2<MIPTraits>(r.model.faces[f].polygon, np); });
-  });
+  time("faces_alone", [&] { for_each_face(meshed_faces(), [&](std::size_t f) { r.faces[f] = mesh_alone(f, sampled[f]); }); });
+  // Widened chords at the arcs' template corners, as a curved face alone tries them
+  // (doc/models.md, "Arcs"): every arc that can be is widened in a second sampling and its faces
+  // meshed again; the arcs of a group (which share a count) keep their widened chords where that
+  // makes the worst quad along them, over their faces, better; and the faces with a widened arc
+  // are meshed at that choice. If one of them fails, the uniform sampling stands.
+  const auto widen_arc_corners = [&] {
+    const auto with_widenable = [&](const std::vector<bool>& widen) {
+      std::vector<std::size_t> faces;
+      for(std::size_t f : meshed_faces())
+        for(const auto& ring : r.model.faces[f].edge)
+          if(std::any_of(ring.begin(), ring.end(), [&](std::size_t e) { return widen[e]; })) { faces.push_back(f); break; }
+      return faces;
+    };
+    const auto try_meshing = [&](const std::vector<std::size_t>& faces, const std::vector<Sampled_model_face_2<K>>& at) {
+      std::vector<std::optional<Submap_result_2<K>>> out(r.model.faces.size());
+      internal::parallel_for(faces.size(), threads, [&](std::size_t k) {
+        const internal::Deadline_scope face_deadline(model_deadline);
+        try {
+          out[faces[k]] = mesh_alone(faces[k], at[faces[k]]);
+        } catch(const Submap_error&) { // this sampling does not mesh the face
+        }
+      }, [] { internal::release_solver_thread<MIPTraits>(); });
+      return out;
+    };
+    // The worst quad along model edge `e` in face `f`'s mesh `m` of sampling `at`.
+    const auto worst_along = [&](const Submap_result_2<K>& m, const Sampled_model_face_2<K>& at, std::size_t f, std::size_t e) {
+      double worst = 1;
+      const auto& face = r.model.faces[f];
+      for(std::size_t l = 0; l < face.edge.size(); ++l)
+        for(std::size_t i = 0; i < face.edge[l].size(); ++i) {
+          if(face.edge[l][i] != e) continue;
+          const auto& ring = at.ring_edge[l];
+          const std::size_t first = std::size_t(std::find(ring.begin(), ring.end(), i) - ring.begin());
+          const std::size_t last = (first + std::size_t(std::count(ring.begin(), ring.end(), i))) % ring.size();
+          worst = std::min(worst, internal::worst_quad_along(m, Feature_mark{l, first, last}));
+        }
+      return worst;
+    };
+    const std::vector<bool>& widenable = samples.widenable;
+    if(std::none_of(widenable.begin(), widenable.end(), [](bool w) { return w; })) return;
+    auto [wide, wide_faces] = sample(widenable);
+    const auto widened = try_meshing(with_widenable(widenable), wide_faces);
+    // By group: arcs that share a count are widened together, so that they keep it.
+    const std::size_t n = r.model.edges.size();
+    std::vector<double> uniform(n, 1), wider(n, 1);
+    std::vector<bool> meshed(n, true), chosen(n, false);
+    for(std::size_t e = 0; e < n; ++e) {
+      if(!widenable[e]) continue;
+      const std::size_t g = samples.group[e];
+      for(std::size_t f : r.model.edges[e].faces) {
+        if(!r.left_out[f].empty()) continue;
+        if(!widened[f]) { meshed[g] = false; continue; }
+        uniform[g] = std::min(uniform[g], worst_along(r.faces[f], sampled[f], f, e));
+        wider[g] = std::min(wider[g], worst_along(*widened[f], wide_faces[f], f, e));
+      }
+    }
+    for(std::size_t e = 0; e < n; ++e) {
+      const std::size_t g = samples.group[e];
+      chosen[e] = widenable[e] && meshed[g] && wider[g] > uniform[g];
+    }
+    const std::vector<std::size_t> redo = with_widenable(chosen);
+    if(redo.empty()) return;
+    auto mixed = chosen == widenable ? std::make_pair(wide, wide_faces) : sample(chosen);
+    const auto meshes = chosen == widenable ? widened : try_meshing(redo, mixed.second);
+    if(std::any_of(redo.begin(), redo.end(), [&](std::size_t f) { return !meshes[f]; })) return;
+    std::tie(samples, sampled) = std::move(mixed);
+    for(std::size_t f : redo) r.faces[f] = *meshes[f];
+  };
+  if(has_arcs) time("arc_corners", widen_arc_corners);
   // The counts each face's mesh was made at: its own, until it is meshed at the model's; and
   // its own program's report, which the model's replaces.
   std::vector<std::vector<int>> mesh_counts(r.faces.size());
@@ -245,24 +397,27 @@ void mesh_planar_model(Submap_model_result_2<K>& r, Stage_timer& time, const cha
     // One variable per model edge that is all of a boundary edge; an input edge that a virtual
     // vertex splits keeps its own counts, and may not be shared.
     internal::Interval_system<K> system;
-    std::map<std::size_t, std::size_t> variable_of_edge;
+    std::map<std::pair<std::size_t, std::size_t>, std::size_t> variable_of_edge; // (edge, chord)
     bool refused = false;
     for(std::size_t k = 0; k < faces.size(); ++k) {
       const std::size_t f = faces[k];
       auto& b = r.faces[f].boundary;
-      edge_of[f] = internal::model_edges_of(b, r.model.faces[f]);
+      edge_of[f] = internal::model_edges_of(b, r.model.faces[f], sampled[f], samples);
       system.faces.push_back(&b);
       system.constraints.emplace_back();
       system.estimate.emplace_back();
       system.variable.emplace_back(b.edges.size());
+      system.one_interval.emplace_back();
       for(std::size_t e = 0; e < b.edges.size(); ++e) {
         const auto& m = edge_of[f][e];
+        const auto& widened = samples.widened[m.edge];
+        if(m.whole && std::find(widened.begin(), widened.end(), m.chord) != widened.end()) system.one_interval.back().push_back(e);
         if(!m.whole && internal::is_shared(r, r.model.edges[m.edge])) {
           leave_out(f, "it puts a virtual vertex on an edge it shares with another face, from " +
                          internal::point_text(r.model.vertices[r.model.edges[m.edge].source]) + "; split that edge at the corner, or mesh the faces apart");
           refused = true;
         }
-        const auto [it, added] = m.whole ? variable_of_edge.emplace(m.edge, system.edge_of.size())
+        const auto [it, added] = m.whole ? variable_of_edge.emplace(std::make_pair(m.edge, m.chord), system.edge_of.size())
                                          : std::make_pair(variable_of_edge.end(), true);
         if(added) system.edge_of.emplace_back(k, e);
         system.variable[k][e] = m.whole ? it->second : system.edge_of.size() - 1;
@@ -308,25 +463,28 @@ void mesh_planar_model(Submap_model_result_2<K>& r, Stage_timer& time, const cha
     for(const auto& [s, t] : rounds) seconds += s == stage ? t : 0;
     r.seconds.emplace_back(stage, seconds);
   }
-  time("merge", [&] { internal::merge_face_meshes(r, edge_of, sm); });
+  time("merge", [&] { internal::merge_face_meshes(r, sampled, samples, edge_of, sm); });
   r.curve_intervals.assign(r.model.number_of_curves, 0);
   r.curve_length.assign(r.model.number_of_curves, 0);
   const auto curve = sm.template property_map<typename CGAL::Surface_mesh<Point_3>::Edge_index, std::size_t>("e:curve").first;
   for(auto e : sm.edges())
     if(curve[e] != IO::no_curve) ++r.curve_intervals[curve[e]];
   for(const auto& e : r.model.edges)
-    r.curve_length[e.curve] += std::sqrt(CGAL::to_double(CGAL::squared_distance(r.model.vertices[e.source], r.model.vertices[e.target])));
+    r.curve_length[e.curve] += e.is_arc ? e.radius * std::abs(e.sweep)
+                                        : std::sqrt(CGAL::to_double(CGAL::squared_distance(r.model.vertices[e.source], r.model.vertices[e.target])));
 }
 
 } // namespace internal
 
 /// \ingroup PkgSubmap2Ref
-/// Meshes a model, the polygons with holes of `polygons` that share edges, into one conforming
-/// structured quad mesh `sm`, as doc/models.md describes: the planar model of the polygons
-/// (`build_planar_model()`); each face's corners by its own stages 1 to 3 (templates and
-/// retries included, as `submap_2()` finds them); one interval program over all faces, in which
-/// an edge two faces share has one count; each face filled, smoothed and checked at those counts;
-/// and the faces' meshes merged, one vertex per node on a shared edge.
+/// Meshes a model, the faces of `polygons` (polygons with holes, or `Curve_polygon_2` faces with
+/// circular arcs) that share edges, into one conforming structured quad mesh `sm`, as
+/// doc/models.md describes: the planar model of the faces (`build_planar_model()`); its arcs
+/// sampled once (`sample_model_arcs()`), the same nodes for both faces of an arc; each face's
+/// corners by its own stages 1 to 3 (templates and retries included, as `submap_2()` finds
+/// them); one interval program over all faces, in which an edge (or a chord of an arc) two faces
+/// share has one count; each face filled, smoothed and checked at those counts; and the faces'
+/// meshes merged, one vertex per node on a shared edge.
 /// `sm` gets the face map `"f:region"` (`std::size_t`, the input polygon of each quad) and the
 /// edge map `"e:curve"` (`std::size_t`: the model curve of each edge on one, `IO::no_curve`
 /// elsewhere), which `IO::write_MSH()` writes as physical groups.
@@ -354,7 +512,10 @@ Submap_model_result_2<internal::Range_kernel<PolygonRange>> submap_model_2(const
   for(const auto& p : polygons) { // each a valid face, before the arrangement takes its rings
     try {
       std::vector<std::string> warnings;
-      validate_polygon(p, warnings, np);
+      if constexpr(std::is_same_v<internal::Range_face<PolygonRange>, Curve_polygon_2<K>>) {
+        if(p.has_arcs()) validate_curve_polygon(p);
+        else validate_polygon(polygon_with_holes(p), warnings, np); // as a polygon is, by the same messages
+      } else validate_polygon(p, warnings, np);
     } catch(const Invalid_input& e) {
       throw Invalid_input("polygon " + std::to_string(index) + ": " + e.what());
     }
@@ -367,9 +528,10 @@ Submap_model_result_2<internal::Range_kernel<PolygonRange>> submap_model_2(const
 }
 
 /// \ingroup PkgSubmap2Ref
-/// Meshes the faces of `arrangement`, a `CGAL::Arrangement_2` with straight edges, that `region`
-/// maps to a region (`no_region`: a hole of the model, not meshed) into one conforming mesh
-/// `sm`, as the overload on polygons does from the arrangement on (`build_planar_model()`).
+/// Meshes the faces of `arrangement`, a `CGAL::Arrangement_2` of segments or of circle segments
+/// (`CGAL::Arr_circle_segment_traits_2`), that `region` maps to a region (`no_region`: a hole
+/// of the model, not meshed) into one conforming mesh `sm`, as the overload on polygons does
+/// from the arrangement on (`build_planar_model()`).
 /// `"f:region"` is then each quad's region from `region`, and faces are named in errors as
 /// "face F (region R)".
 /// \tparam RegionMap a `ReadablePropertyMap` from `Arrangement_2<Traits, Dcel>::Face_const_handle`
@@ -378,9 +540,10 @@ Submap_model_result_2<internal::Range_kernel<PolygonRange>> submap_model_2(const
 ///         rounded to
 ///
 /// \submap_named_parameters{element_size epsilon classifier embedding use_feature_templates feature_templates do_smooth number_of_iterations smoothing_tolerance max_embedding_rounds corner_attempts time_limit memory_limit keep_going number_of_threads geom_traits}
-/// \throws Invalid_input for an arc, a face that is not a valid polygon with holes (an edge
+/// \throws Invalid_input for a straight face that is not a valid polygon with holes (an edge
 ///         with the face on both sides, say), and as the overload on polygons does;
-///         Not_submappable as it does.
+///         Not_submappable as it does, and for a face with arcs whose sampled polygon is not
+///         valid (as for a curved face whose chords cross).
 template <class MIPTraits = CGAL::Submap_2::GLPK_mixed_integer_program_traits<>, class K = CGAL::Exact_predicates_inexact_constructions_kernel,
           class Traits, class Dcel, class RegionMap, class Point_3, class NamedParameters = parameters::Default_named_parameters>
 Submap_model_result_2<K> submap_model_2(const CGAL::Arrangement_2<Traits, Dcel>& arrangement, const RegionMap& region,
@@ -393,6 +556,7 @@ Submap_model_result_2<K> submap_model_2(const CGAL::Arrangement_2<Traits, Dcel>&
   internal::Stage_timer time(r.seconds);
   r.model = time("planar_model", [&] { return build_planar_model<K>(arrangement, region); });
   for(std::size_t f = 0; f < r.model.faces.size(); ++f) {
+    if(r.model.faces[f].has_arcs) continue; // its sampled polygon is validated when it is meshed
     try {
       std::vector<std::string> warnings;
       validate_polygon(r.model.faces[f].polygon, warnings, np);
