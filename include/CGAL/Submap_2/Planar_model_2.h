@@ -154,15 +154,7 @@ struct Edge_chains
       for(std::size_t i = 1; i < chain.size(); ++i)
         if(less_xy(chain[i]->source()->point(), chain[first]->source()->point()) == CGAL::SMALLER) first = i;
       std::rotate(chain.begin(), chain.begin() + long(first), chain.end());
-      if(is_arc(chain.front()) && !counterclockwise(chain.front())) { // reversed, still from the smallest vertex
-        std::reverse(chain.begin(), chain.end());
-        for(auto& h : chain) h = h->twin();
-      }
-      for(Halfedge h : chain) {
-        of[&*h] = {chains.size(), true};
-        of[&*h->twin()] = {chains.size(), false};
-      }
-      chains.push_back(std::move(chain));
+      add(chain); // turned counterclockwise, it still starts there
     }
   }
 
