@@ -314,6 +314,26 @@ TEST(Model, RingOfSectorsIsOneConformingMesh)
   EXPECT_EQ(border, 2 * 4 * 16); // the two circles
 }
 
+// A plate with two disks at a coarse size: the model's LP-tight rounds end without an embedding
+// of the plate, and, as for a face alone, the constraints found at half the size embed it.
+TEST(Model, ProgramFallsBackToAFinerSizeAsAFaceAloneDoes)
+{
+  const auto faces = curve_polygons(
+    "GEOMETRYCOLLECTION (CURVEPOLYGON ((0 0, 3.02664 0, 3.02664 2.07243, 0 2.07243, 0 0), "
+    "CIRCULARSTRING (0.171206 1.03009, 2.06764 1.03009, 0.171206 1.03009), CIRCULARSTRING (2.12893 0.547342, 2.85693 0.547342, 2.12893 0.547342)), "
+    "CURVEPOLYGON (CIRCULARSTRING (0.171206 1.03009, 2.06764 1.03009, 0.171206 1.03009)), "
+    "CURVEPOLYGON (CIRCULARSTRING (2.12893 0.547342, 2.85693 0.547342, 2.12893 0.547342)))");
+  Mesh sm;
+  const auto r = S2::submap_model_2(faces, sm, SP::element_size(0.4));
+  EXPECT_EQ(r.intervals.status, S2::Interval_status::OPTIMAL_FROM_FINER_SIZE);
+  EXPECT_EQ(r.intervals.finer_size_factor, 2);
+  for(const auto& face : r.faces) EXPECT_TRUE(face.check.valid()) << face.check.failures();
+  EXPECT_TRUE(sm.is_valid(false));
+  int border = 0;
+  for(auto h : sm.halfedges()) border += sm.is_border(h);
+  EXPECT_EQ(border, r.curve_intervals[r.model.edges[r.model.faces[0].edge[0][0]].curve]); // the plate's outline alone
+}
+
 // An arrangement of CGAL's circle-segment traits: a square with a circle inside, the disk in
 // region 1, gives the mesh the curve polygons give.
 TEST(Model, ArrangementOfCircleSegmentTraitsMeshesArcs)
