@@ -10,6 +10,7 @@
 #include <CGAL/Submap_2/IO/write_Exodus.h>
 #include <CGAL/Submap_2/IO/write_MSH.h>
 #include <CGAL/Submap_2/IO/write_model_report.h>
+#include <CGAL/Submap_2/IO/write_OFF.h>
 #include <CGAL/Submap_2/IO/write_SVG.h>
 #include <CGAL/Submap_2/IO/write_VTK.h>
 #include <CGAL/Submap_2/IO/write_report.h>
@@ -255,7 +256,7 @@ bool write_mesh(std::ostream& out, const std::string& path, const Options& o, co
        : e == "msh" ? S2::IO::write_MSH(out, sm, names, CGAL::parameters::use_binary_mode(o.binary))
        : e == "obj" ? CGAL::IO::write_OBJ(out, sm, precision)
        : e == "ply" ? CGAL::IO::write_PLY(out, sm, precision)
-                    : CGAL::IO::write_OFF(out, sm, precision);
+                    : S2::IO::write_OFF(out, sm);
 }
 
 // One face as a Gmsh model: one physical surface named after the input file, and a physical

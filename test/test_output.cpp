@@ -3,6 +3,7 @@
 #include "test_support.h"
 
 #include <CGAL/Submap_2/IO/write_MSH.h>
+#include <CGAL/Submap_2/IO/write_OFF.h>
 #include <CGAL/Submap_2/IO/write_SVG.h>
 #include <CGAL/Submap_2/IO/write_VTK.h>
 #include <CGAL/Submap_2/IO/write_report.h>
@@ -155,6 +156,52 @@ TEST(Writers, OffObjPlyRoundTrip)
     EXPECT_EQ(back.number_of_vertices(), sm.number_of_vertices()) << ext;
     std::remove(path.c_str());
   }
+}
+
+// Our OFF writer (std::to_chars) reads back through CGAL's reader to the same doubles, bit for
+// bit, and the same faces: coordinates with 17 digits of precision and without many digits,
+// and a mesh larger than the writer's buffer.
+TEST(Writers, OFFReadsBackBitForBit)
+{
+  Mesh sm;
+  e_mesh(sm);
+  const auto v0 = *sm.vertices().begin();
+  sm.point(v0) = K::Point_3(0.1 + 0.2, -1.0 / 3.0, 2.2250738585072014e-308);
+  {
+    std::ostringstream out;
+    ASSERT_TRUE(S2::IO::write_OFF(out, sm));
+    std::istringstream in(out.str());
+    Mesh back;
+    ASSERT_TRUE(CGAL::IO::read_OFF(in, back));
+    ASSERT_EQ(back.number_of_vertices(), sm.number_of_vertices());
+    ASSERT_EQ(back.number_of_faces(), sm.number_of_faces());
+    auto b = back.vertices().begin();
+    for(auto v : sm.vertices()) EXPECT_EQ(back.point(*b++), sm.point(v));
+    auto g = back.faces().begin();
+    for(auto f : sm.faces()) {
+      std::vector<std::size_t> x, y;
+      for(auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) x.push_back(v.idx());
+      for(auto v : CGAL::vertices_around_face(back.halfedge(*g), back)) y.push_back(v.idx());
+      EXPECT_EQ(x, y);
+      ++g;
+    }
+  }
+  Mesh large; // 2^17 quads: several of the writer's 1 MiB blocks
+  std::vector<Mesh::Vertex_index> v;
+  for(int j = 0; j <= 256; ++j)
+    for(int i = 0; i <= 512; ++i) v.push_back(large.add_vertex(K::Point_3(i * 0.1, j * 0.3, 0)));
+  for(int j = 0; j < 256; ++j)
+    for(int i = 0; i < 512; ++i)
+      large.add_face(v[j * 513 + i], v[j * 513 + i + 1], v[(j + 1) * 513 + i + 1], v[(j + 1) * 513 + i]);
+  std::ostringstream out;
+  ASSERT_TRUE(S2::IO::write_OFF(out, large));
+  EXPECT_GT(out.str().size(), std::size_t(3) << 20);
+  std::istringstream in(out.str());
+  Mesh back;
+  ASSERT_TRUE(CGAL::IO::read_OFF(in, back));
+  ASSERT_EQ(back.number_of_faces(), large.number_of_faces());
+  auto b = back.vertices().begin();
+  for(auto x : large.vertices()) EXPECT_EQ(back.point(*b++), large.point(x));
 }
 
 TEST(Writers, LegacyVTK)

@@ -4,13 +4,16 @@
 #define CGAL_SUBMAP_2_IO_WRITE_VTK_H
 
 #include <CGAL/Submap_2/Hex_mesh_3.h>
+#include <CGAL/Submap_2/IO/internal/number_writer.h>
 #include <CGAL/Submap_2/Vertex_type.h>
 #include <CGAL/Submap_2/internal/quad_geometry.h>
 
 #include <CGAL/Surface_mesh.h>
 
 #include <array>
+#include <cstdint>
 #include <ostream>
+#include <vector>
 
 namespace CGAL {
 namespace Submap_2 {
@@ -27,52 +30,53 @@ bool write_VTK_legacy(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm)
 {
   using SM = CGAL::Surface_mesh<Point_3>;
   using V = typename SM::Vertex_index;
-  out.precision(17);
-  out << "# vtk DataFile Version 3.0\nSubmap_2 structured quad mesh\nASCII\nDATASET UNSTRUCTURED_GRID\n";
-  out << "POINTS " << sm.number_of_vertices() << " double\n";
+  internal::Number_writer w(out);
+  const std::size_t nv = sm.number_of_vertices(), nf = sm.number_of_faces();
+  w.text("# vtk DataFile Version 3.0\nSubmap_2 structured quad mesh\nASCII\nDATASET UNSTRUCTURED_GRID\n");
+  w.text("POINTS ").number(nv).text(" double\n");
   std::vector<std::size_t> id(sm.num_vertices());
   std::size_t next = 0;
   for(V v : sm.vertices()) {
     id[v] = next++;
     const auto& p = sm.point(v);
-    out << CGAL::to_double(p.x()) << ' ' << CGAL::to_double(p.y()) << ' ' << CGAL::to_double(p.z()) << '\n';
+    w.number(CGAL::to_double(p.x())).put(' ').number(CGAL::to_double(p.y())).put(' ').number(CGAL::to_double(p.z())).put('\n');
   }
-  out << "CELLS " << sm.number_of_faces() << ' ' << 5 * sm.number_of_faces() << '\n';
+  w.text("CELLS ").number(nf).put(' ').number(5 * nf).put('\n');
   std::vector<double> sj;
   for(auto f : sm.faces()) {
-    out << 4;
+    w.put('4');
     std::array<double, 4> x{}, y{};
     int c = 0;
     for(V v : CGAL::vertices_around_face(sm.halfedge(f), sm)) {
-      out << ' ' << id[v];
+      w.put(' ').number(id[v]);
       if(c < 4) { x[c] = CGAL::to_double(sm.point(v).x()); y[c] = CGAL::to_double(sm.point(v).y()); }
       ++c;
     }
-    out << '\n';
+    w.put('\n');
     sj.push_back(c == 4 ? Submap_2::internal::scaled_jacobian(x, y) : -1.0);
   }
-  out << "CELL_TYPES " << sm.number_of_faces() << '\n';
-  for(std::size_t f = 0; f < sm.number_of_faces(); ++f) out << "9\n";
+  w.text("CELL_TYPES ").number(nf).put('\n');
+  for(std::size_t f = 0; f < nf; ++f) w.text("9\n");
   const auto [type, has_type] = sm.template property_map<V, Vertex_type>("v:vertex_type");
   const auto [logical, has_logical] = sm.template property_map<V, std::array<int, 2>>("v:logical");
   if(has_type || has_logical) {
-    out << "POINT_DATA " << sm.number_of_vertices() << '\n';
+    w.text("POINT_DATA ").number(nv).put('\n');
     if(has_type) {
-      out << "SCALARS vertex_type int 1\nLOOKUP_TABLE default\n";
-      for(V v : sm.vertices()) out << alpha(type[v]) << '\n';
+      w.text("SCALARS vertex_type int 1\nLOOKUP_TABLE default\n");
+      for(V v : sm.vertices()) w.number(alpha(type[v])).put('\n');
     }
     if(has_logical) {
-      out << "FIELD submap 1\nlogical_ik 2 " << sm.number_of_vertices() << " int\n";
-      for(V v : sm.vertices()) out << logical[v][0] << ' ' << logical[v][1] << '\n';
+      w.text("FIELD submap 1\nlogical_ik 2 ").number(nv).text(" int\n");
+      for(V v : sm.vertices()) w.number(logical[v][0]).put(' ').number(logical[v][1]).put('\n');
     }
   }
-  out << "CELL_DATA " << sm.number_of_faces() << "\nSCALARS scaled_jacobian double 1\nLOOKUP_TABLE default\n";
-  for(double s : sj) out << s << '\n';
+  w.text("CELL_DATA ").number(nf).text("\nSCALARS scaled_jacobian double 1\nLOOKUP_TABLE default\n");
+  for(double s : sj) w.number(s).put('\n');
   if(const auto [region, has_region] = sm.template property_map<typename SM::Face_index, std::size_t>("f:region"); has_region) {
-    out << "SCALARS region int 1\nLOOKUP_TABLE default\n";
-    for(auto f : sm.faces()) out << region[f] << '\n';
+    w.text("SCALARS region int 1\nLOOKUP_TABLE default\n");
+    for(auto f : sm.faces()) w.number(region[f]).put('\n');
   }
-  return static_cast<bool>(out);
+  return w.flush();
 }
 
 /// \ingroup PkgSubmap2IO
@@ -81,21 +85,22 @@ bool write_VTK_legacy(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm)
 /// \returns `false` if the stream failed.
 inline bool write_VTK_legacy(std::ostream& out, const Hex_mesh_3& h)
 {
-  out.precision(17);
-  out << "# vtk DataFile Version 3.0\nSubmap_2 swept hexahedral mesh\nASCII\nDATASET UNSTRUCTURED_GRID\n";
-  out << "POINTS " << h.points.size() << " double\n";
-  for(const auto& p : h.points) out << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-  out << "CELLS " << h.hexes.size() << ' ' << 9 * h.hexes.size() << '\n';
+  internal::Number_writer w(out);
+  const std::size_t n = h.hexes.size();
+  w.text("# vtk DataFile Version 3.0\nSubmap_2 swept hexahedral mesh\nASCII\nDATASET UNSTRUCTURED_GRID\n");
+  w.text("POINTS ").number(h.points.size()).text(" double\n");
+  for(const auto& p : h.points) w.number(p[0]).put(' ').number(p[1]).put(' ').number(p[2]).put('\n');
+  w.text("CELLS ").number(n).put(' ').number(9 * n).put('\n');
   for(const auto& c : h.hexes) {
-    out << 8;
-    for(std::uint32_t v : c) out << ' ' << v;
-    out << '\n';
+    w.put('8');
+    for(std::uint32_t v : c) w.put(' ').number(v);
+    w.put('\n');
   }
-  out << "CELL_TYPES " << h.hexes.size() << '\n';
-  for(std::size_t c = 0; c < h.hexes.size(); ++c) out << "12\n";
-  out << "CELL_DATA " << h.hexes.size() << "\nSCALARS region int 1\nLOOKUP_TABLE default\n";
-  for(std::size_t r : h.hex_region) out << r << '\n';
-  return static_cast<bool>(out);
+  w.text("CELL_TYPES ").number(n).put('\n');
+  for(std::size_t c = 0; c < n; ++c) w.text("12\n");
+  w.text("CELL_DATA ").number(n).text("\nSCALARS region int 1\nLOOKUP_TABLE default\n");
+  for(std::size_t r : h.hex_region) w.number(r).put('\n');
+  return w.flush();
 }
 
 } // namespace IO

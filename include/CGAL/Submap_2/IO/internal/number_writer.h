@@ -1,0 +1,70 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Submap_2 IO: numbers as text at memory speed, for the writers of large meshes.
+#ifndef CGAL_SUBMAP_2_IO_INTERNAL_NUMBER_WRITER_H
+#define CGAL_SUBMAP_2_IO_INTERNAL_NUMBER_WRITER_H
+
+#include <charconv>
+#include <ostream>
+#include <string_view>
+#include <vector>
+
+namespace CGAL {
+namespace Submap_2 {
+namespace IO {
+namespace internal {
+
+// Numbers formatted by std::to_chars (a double as the shortest text that reads back to the same
+// bits, so no precision to choose) into a buffer that goes to the stream 1 MiB at a time: an
+// ostream's operator<< formats each number through its locale, about 35 MB/s here.
+class Number_writer
+{
+public:
+  explicit Number_writer(std::ostream& out) : m_out(out), m_buffer(std::size_t(1) << 20) {}
+  Number_writer(const Number_writer&) = delete;
+  Number_writer& operator=(const Number_writer&) = delete;
+  ~Number_writer() { flush(); }
+
+  template <class T>
+  Number_writer& number(T value)
+  {
+    room(32); // the longest double, "-2.2250738585072014e-308", is 24 characters
+    m_size = std::size_t(std::to_chars(m_buffer.data() + m_size, m_buffer.data() + m_buffer.size(), value).ptr - m_buffer.data());
+    return *this;
+  }
+  Number_writer& text(std::string_view s)
+  {
+    room(s.size());
+    if(s.size() > m_buffer.size()) m_out.write(s.data(), std::streamsize(s.size()));
+    else { s.copy(m_buffer.data() + m_size, s.size()); m_size += s.size(); }
+    return *this;
+  }
+  Number_writer& put(char c)
+  {
+    room(1);
+    m_buffer[m_size++] = c;
+    return *this;
+  }
+  // Everything so far to the stream; whether the stream is still good.
+  bool flush()
+  {
+    m_out.write(m_buffer.data(), std::streamsize(m_size));
+    m_size = 0;
+    return static_cast<bool>(m_out);
+  }
+
+private:
+  void room(std::size_t n)
+  {
+    if(m_size + n > m_buffer.size()) flush();
+  }
+  std::ostream& m_out;
+  std::vector<char> m_buffer;
+  std::size_t m_size = 0;
+};
+
+} // namespace internal
+} // namespace IO
+} // namespace Submap_2
+} // namespace CGAL
+
+#endif // CGAL_SUBMAP_2_IO_INTERNAL_NUMBER_WRITER_H
