@@ -25,13 +25,7 @@ bool write_OFF(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm)
   using V = typename CGAL::Surface_mesh<Point_3>::Vertex_index;
   internal::Number_writer w(out);
   w.text("OFF\n").number(std::size_t(sm.number_of_vertices())).put(' ').number(std::size_t(sm.number_of_faces())).text(" 0\n");
-  std::vector<std::size_t> id(sm.num_vertices());
-  std::size_t next = 0;
-  for(V v : sm.vertices()) {
-    id[v] = next++;
-    const auto& p = sm.point(v);
-    w.number(CGAL::to_double(p.x())).put(' ').number(CGAL::to_double(p.y())).put(' ').number(CGAL::to_double(p.z())).put('\n');
-  }
+  const std::vector<std::size_t> id = internal::write_point_lines(w, sm);
   for(auto f : sm.faces()) {
     w.number(std::size_t(sm.degree(f)));
     for(V v : CGAL::vertices_around_face(sm.halfedge(f), sm)) w.put(' ').number(id[v]);

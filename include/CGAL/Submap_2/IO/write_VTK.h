@@ -34,13 +34,7 @@ bool write_VTK_legacy(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm)
   const std::size_t nv = sm.number_of_vertices(), nf = sm.number_of_faces();
   w.text("# vtk DataFile Version 3.0\nSubmap_2 structured quad mesh\nASCII\nDATASET UNSTRUCTURED_GRID\n");
   w.text("POINTS ").number(nv).text(" double\n");
-  std::vector<std::size_t> id(sm.num_vertices());
-  std::size_t next = 0;
-  for(V v : sm.vertices()) {
-    id[v] = next++;
-    const auto& p = sm.point(v);
-    w.number(CGAL::to_double(p.x())).put(' ').number(CGAL::to_double(p.y())).put(' ').number(CGAL::to_double(p.z())).put('\n');
-  }
+  const std::vector<std::size_t> id = internal::write_point_lines(w, sm);
   w.text("CELLS ").number(nf).put(' ').number(5 * nf).put('\n');
   std::vector<double> sj;
   for(auto f : sm.faces()) {

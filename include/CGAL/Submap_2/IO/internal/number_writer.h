@@ -3,6 +3,8 @@
 #ifndef CGAL_SUBMAP_2_IO_INTERNAL_NUMBER_WRITER_H
 #define CGAL_SUBMAP_2_IO_INTERNAL_NUMBER_WRITER_H
 
+#include <CGAL/Surface_mesh.h>
+
 #include <charconv>
 #include <ostream>
 #include <string_view>
@@ -61,6 +63,21 @@ private:
   std::vector<char> m_buffer;
   std::size_t m_size = 0;
 };
+
+// The points of `sm`, a line "x y z" each in the order of `sm.vertices()`; the number of each
+// vertex in that order, by index.
+template <class Point_3>
+std::vector<std::size_t> write_point_lines(Number_writer& w, const CGAL::Surface_mesh<Point_3>& sm)
+{
+  std::vector<std::size_t> id(sm.num_vertices());
+  std::size_t next = 0;
+  for(auto v : sm.vertices()) {
+    id[v] = next++;
+    const auto& p = sm.point(v);
+    w.number(CGAL::to_double(p.x())).put(' ').number(CGAL::to_double(p.y())).put(' ').number(CGAL::to_double(p.z())).put('\n');
+  }
+  return id;
+}
 
 } // namespace internal
 } // namespace IO
