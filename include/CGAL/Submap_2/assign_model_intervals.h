@@ -37,10 +37,11 @@ Interval_assignment_report assign_model_intervals(Interval_system<K>& system, co
   for_each_face([&](std::size_t f) {
     Submap_boundary_2<K>& b = *system.faces[f];
     measure_edges(b, traits);
-    for(std::size_t e : f < system.one_interval.size() ? system.one_interval[f] : std::vector<std::size_t>()) {
-      b.edges[e].intervals = 1;
-      b.edges[e].user_fixed = true;
-    }
+    if(f < system.one_interval.size())
+      for(std::size_t e : system.one_interval[f]) {
+        b.edges[e].intervals = 1;
+        b.edges[e].user_fixed = true;
+      }
   });
   const auto at_size = [&](double size) {
     for_each_face([&](std::size_t f) {

@@ -63,11 +63,13 @@ Arc_geometry arc_geometry(const Planar_model_2<K>& model, const typename Planar_
   return g;
 }
 
-// Whether two arcs lie on one circle (to rounding).
-inline bool same_circle(const Arc_geometry& x, const Arc_geometry& y)
+// Whether two arc edges lie on one circle (to rounding).
+template <class Edge>
+bool same_circle(const Edge& x, const Edge& y)
 {
-  const double scale = std::max(x.r, y.r);
-  return std::hypot(x.cx - y.cx, x.cy - y.cy) <= relative_tie * scale && std::abs(x.r - y.r) <= relative_tie * scale;
+  const double scale = std::max(x.radius, y.radius);
+  return std::hypot(x.center_x - y.center_x, x.center_y - y.center_y) <= relative_tie * scale &&
+         std::abs(x.radius - y.radius) <= relative_tie * scale;
 }
 
 // Whether edges i and i + 1 of a face's ring continue one arc: arcs of one circle, turning the
@@ -80,7 +82,7 @@ bool continues_arc(const Planar_model_2<K>& model, const typename Planar_model_2
   const auto& b = model.edges[face.edge[ring][j]];
   if(!a.is_arc || !b.is_arc) return false;
   const bool a_left = (a.sweep > 0) == face.forward[ring][i], b_left = (b.sweep > 0) == face.forward[ring][j];
-  return a_left == b_left && same_circle(arc_geometry(model, a), arc_geometry(model, b));
+  return a_left == b_left && same_circle(a, b);
 }
 
 // A ring whose edges are all arcs of one circle.
