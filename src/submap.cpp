@@ -10,7 +10,9 @@
 #include <CGAL/Submap_2/IO/write_Exodus.h>
 #include <CGAL/Submap_2/IO/write_MSH.h>
 #include <CGAL/Submap_2/IO/write_model_report.h>
+#include <CGAL/Submap_2/IO/write_OBJ.h>
 #include <CGAL/Submap_2/IO/write_OFF.h>
+#include <CGAL/Submap_2/IO/write_PLY.h>
 #include <CGAL/Submap_2/IO/write_SVG.h>
 #include <CGAL/Submap_2/IO/write_VTK.h>
 #include <CGAL/Submap_2/IO/write_report.h>
@@ -39,13 +41,13 @@ using K = CGAL::Exact_predicates_inexact_constructions_kernel;
 namespace S2 = CGAL::Submap_2;
 
 const char* usage =
-  "usage: submap INPUT.{wkt,dxf} --size H --output OUT.{off,obj,ply,vtk,msh,exo} [--binary] [--report R.json] [--svg P.svg]\n"
+  "usage: submap INPUT.{wkt,dxf} --size H --output OUT.{off,obj,ply,vtk,vtu,msh,exo} [--binary] [--report R.json] [--svg P.svg]\n"
   "              [--classifier optimal|angle|restricted] [--embedding auto|holes|o-grid] [--eps DEG]\n"
   "              [--vertex-type N=END|SIDE|CORNER|REVERSAL]...\n"
   "              [--intervals N=COUNT]... [--no-templates] [--no-smooth] [--smoothing-iterations N]\n"
   "              [--corner-attempts N] [--composite-tolerance D] [--time-limit SECONDS]\n"
   "              [--memory-limit BYTES[K|M|G]] [--threads N] [--keep-going] [--quiet]\n"
-  "              [--extrude H | --revolve x|y DEG] [--layers N]   (hexahedra, to .msh, .vtk or .exo)\n"
+  "              [--extrude H | --revolve x|y DEG] [--layers N]   (hexahedra, to .msh, .vtk, .vtu or .exo)\n"
   "  N is a vertex index of the outer ring as written in the input (0-based), or RING:INDEX.\n"
   "  exit 0: mesh written; 2: bad input or usage; 3: valid input that cannot be submapped.\n";
 
@@ -55,7 +57,7 @@ struct Options
 {
   std::string input, output, report, svg;
   bool quiet = false;
-  bool binary = false; // a binary .msh
+  bool binary = false; // a binary .msh or legacy .vtk
   // A sweep of the quads into hexahedra: along z by `height`, or by `angle` degrees about an
   // axis, in `layers` layers (0: from the size).
   enum class Sweep { NONE, EXTRUDE, REVOLVE } sweep = Sweep::NONE;
@@ -209,12 +211,12 @@ Options parse(int argc, char** argv)
   if(!size_given) throw Usage_error("--size is required");
   if(o.output.empty()) throw Usage_error("--output is required");
   const std::string e = extension(o.output);
-  if(e != "off" && e != "obj" && e != "ply" && e != "vtk" && e != "msh" && e != "exo" && e != "e")
-    throw Usage_error("--output must end in .off, .obj, .ply, .vtk, .msh or .exo, got '" + o.output + "'");
-  if(o.binary && e != "msh") throw Usage_error("--binary is for a .msh output, got '" + o.output + "'");
+  if(e != "off" && e != "obj" && e != "ply" && e != "vtk" && e != "vtu" && e != "msh" && e != "exo" && e != "e")
+    throw Usage_error("--output must end in .off, .obj, .ply, .vtk, .vtu, .msh or .exo, got '" + o.output + "'");
+  if(o.binary && e != "msh" && e != "vtk") throw Usage_error("--binary is for a .msh or .vtk output, got '" + o.output + "'");
   if(o.layers > 0 && o.sweep == Options::Sweep::NONE) throw Usage_error("--layers is for a sweep: give --extrude or --revolve");
-  if(o.sweep != Options::Sweep::NONE && e != "msh" && e != "vtk" && e != "exo" && e != "e")
-    throw Usage_error("a sweep's hexahedra are written as .msh, .vtk or .exo, got '" + o.output + "'");
+  if(o.sweep != Options::Sweep::NONE && e != "msh" && e != "vtk" && e != "vtu" && e != "exo" && e != "e")
+    throw Usage_error("a sweep's hexahedra are written as .msh, .vtk, .vtu or .exo, got '" + o.output + "'");
   return o;
 }
 
@@ -246,16 +248,19 @@ bool write_mesh(std::ostream& out, const std::string& path, const Options& o, co
   if(o.sweep != Options::Sweep::NONE) {
     const S2::Hex_mesh_3 swept = sweep(o, sm);
     hexes = swept.number_of_hexes();
-    return e == "vtk" ? S2::IO::write_VTK_legacy(out, swept)
+    const auto binary = CGAL::parameters::use_binary_mode(o.binary);
+    return e == "vtk" ? S2::IO::write_VTK_legacy(out, swept, binary)
+         : e == "vtu" ? S2::IO::write_VTU(out, swept)
          : is_exodus(o.output) ? S2::IO::write_Exodus(path, swept, names)
-                               : S2::IO::write_MSH(out, swept, names, CGAL::parameters::use_binary_mode(o.binary));
+                               : S2::IO::write_MSH(out, swept, names, binary);
   }
   if(is_exodus(o.output)) return S2::IO::write_Exodus(path, sm, names);
-  const auto precision = CGAL::parameters::stream_precision(17);
-  return e == "vtk" ? S2::IO::write_VTK_legacy(out, sm)
-       : e == "msh" ? S2::IO::write_MSH(out, sm, names, CGAL::parameters::use_binary_mode(o.binary))
-       : e == "obj" ? CGAL::IO::write_OBJ(out, sm, precision)
-       : e == "ply" ? CGAL::IO::write_PLY(out, sm, precision)
+  const auto binary = CGAL::parameters::use_binary_mode(o.binary);
+  return e == "vtk" ? S2::IO::write_VTK_legacy(out, sm, binary)
+       : e == "vtu" ? S2::IO::write_VTU(out, sm)
+       : e == "msh" ? S2::IO::write_MSH(out, sm, names, binary)
+       : e == "obj" ? S2::IO::write_OBJ(out, sm)
+       : e == "ply" ? S2::IO::write_PLY(out, sm)
                     : S2::IO::write_OFF(out, sm);
 }
 

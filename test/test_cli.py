@@ -35,7 +35,7 @@ def out(name):
 
 
 # Success: every output format, the report, the summary.
-for ext in ("off", "obj", "ply", "vtk"):
+for ext in ("off", "obj", "ply", "vtk", "vtu"):
     rc, so, se = run(data("letter_E"), "--size", "0.5", "--output", out("e." + ext))
     check(f"writes .{ext}", rc == 0 and os.path.getsize(out("e." + ext)) > 0, f"rc={rc} {se}")
 check("summary on stdout", "224 quads" in so, so)
@@ -173,8 +173,8 @@ usage = [
     ([data("rect"), "--size", "0.5"], "error: --output is required"),
     ([data("rect"), "--size", "abc", "--output", out("x.off")], "error: --size needs a number"),
     ([data("rect"), "--size", "-1", "--output", out("x.off")], "error: the element size must be a finite positive number"),
-    ([data("rect"), "--size", "0.5", "--output", out("x.stl")], "error: --output must end in .off, .obj, .ply, .vtk, .msh or .exo"),
-    ([data("rect"), "--size", "0.5", "--output", out("x.vtk"), "--binary"], "error: --binary is for a .msh output"),
+    ([data("rect"), "--size", "0.5", "--output", out("x.stl")], "error: --output must end in .off, .obj, .ply, .vtk, .vtu, .msh or .exo"),
+    ([data("rect"), "--size", "0.5", "--output", out("x.ply"), "--binary"], "error: --binary is for a .msh or .vtk output"),
     ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--frobnicate"], "error: unknown option --frobnicate"),
     ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--classifier", "best"], "error: --classifier must be"),
     ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--composite-tolerance", "-1"],
@@ -184,7 +184,7 @@ usage = [
     ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--vertex-type", "1=PEAK"], "error: --vertex-type: 'PEAK'"),
     ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--vertex-type", "9=SIDE"], "error: fixed vertex type: ring 0 has no vertex 9"),
     ([data("rect"), "--size", "0.5", "--output", out("x.msh"), "--layers", "3"], "error: --layers is for a sweep: give --extrude or --revolve"),
-    ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--extrude", "1"], "error: a sweep's hexahedra are written as .msh, .vtk or .exo, got '"),
+    ([data("rect"), "--size", "0.5", "--output", out("x.off"), "--extrude", "1"], "error: a sweep's hexahedra are written as .msh, .vtk, .vtu or .exo, got '"),
     ([data("rect"), "--size", "0.5", "--output", out("x.msh"), "--extrude", "0"], "error: --extrude needs a finite nonzero height, got '0'"),
     ([data("rect"), "--size", "0.5", "--output", out("x.msh"), "--revolve", "z", "90"],
      "error: --revolve needs the axis x or y, then the angle in degrees; got 'z'"),

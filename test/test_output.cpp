@@ -3,7 +3,9 @@
 #include "test_support.h"
 
 #include <CGAL/Submap_2/IO/write_MSH.h>
+#include <CGAL/Submap_2/IO/write_OBJ.h>
 #include <CGAL/Submap_2/IO/write_OFF.h>
+#include <CGAL/Submap_2/IO/write_PLY.h>
 #include <CGAL/Submap_2/IO/write_SVG.h>
 #include <CGAL/Submap_2/IO/write_VTK.h>
 #include <CGAL/Submap_2/IO/write_report.h>
@@ -14,6 +16,7 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <cstdio>
+#include <cstring>
 #include <sstream>
 
 using namespace submap_test;
@@ -158,34 +161,40 @@ TEST(Writers, OffObjPlyRoundTrip)
   }
 }
 
-// Our OFF writer (std::to_chars) reads back through CGAL's reader to the same doubles, bit for
-// bit, and the same faces: coordinates with 17 digits of precision and without many digits,
-// and a mesh larger than the writer's buffer.
-TEST(Writers, OFFReadsBackBitForBit)
+// The same points, bit for bit, and the same faces, in the order of `sm`'s iterators.
+void expect_same_mesh(const Mesh& back, const Mesh& sm, const char* format)
+{
+  ASSERT_EQ(back.number_of_vertices(), sm.number_of_vertices()) << format;
+  ASSERT_EQ(back.number_of_faces(), sm.number_of_faces()) << format;
+  std::vector<Mesh::Vertex_index> order(sm.vertices().begin(), sm.vertices().end());
+  std::vector<std::size_t> number(sm.num_vertices());
+  for(std::size_t i = 0; i < order.size(); ++i) number[order[i]] = i;
+  auto b = back.vertices().begin();
+  for(auto v : sm.vertices()) ASSERT_EQ(back.point(*b++), sm.point(v)) << format;
+  auto g = back.faces().begin();
+  for(auto f : sm.faces()) {
+    std::vector<std::size_t> x, y;
+    for(auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) x.push_back(number[v]);
+    for(auto v : CGAL::vertices_around_face(back.halfedge(*g), back)) y.push_back(v.idx());
+    ASSERT_EQ(x, y) << format;
+    ++g;
+  }
+}
+
+// Our OFF, OBJ and PLY writers read back through CGAL's readers to the same doubles, bit for
+// bit, and the same faces: coordinates with 17 digits of precision and without many digits, a
+// mesh with a removed vertex (the others renumbered), and a mesh larger than the writers' buffer.
+TEST(Writers, OFFOBJPLYReadBackBitForBit)
 {
   Mesh sm;
   e_mesh(sm);
   const auto v0 = *sm.vertices().begin();
   sm.point(v0) = K::Point_3(0.1 + 0.2, -1.0 / 3.0, 2.2250738585072014e-308);
-  {
-    std::ostringstream out;
-    ASSERT_TRUE(S2::IO::write_OFF(out, sm));
-    std::istringstream in(out.str());
-    Mesh back;
-    ASSERT_TRUE(CGAL::IO::read_OFF(in, back));
-    ASSERT_EQ(back.number_of_vertices(), sm.number_of_vertices());
-    ASSERT_EQ(back.number_of_faces(), sm.number_of_faces());
-    auto b = back.vertices().begin();
-    for(auto v : sm.vertices()) EXPECT_EQ(back.point(*b++), sm.point(v));
-    auto g = back.faces().begin();
-    for(auto f : sm.faces()) {
-      std::vector<std::size_t> x, y;
-      for(auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) x.push_back(v.idx());
-      for(auto v : CGAL::vertices_around_face(back.halfedge(*g), back)) y.push_back(v.idx());
-      EXPECT_EQ(x, y);
-      ++g;
-    }
-  }
+  Mesh with_garbage;
+  const auto removed = with_garbage.add_vertex(K::Point_3(7, 7, 7));
+  with_garbage.join(sm);
+  with_garbage.remove_vertex(removed);
+  ASSERT_TRUE(with_garbage.has_garbage());
   Mesh large; // 2^17 quads: several of the writer's 1 MiB blocks
   std::vector<Mesh::Vertex_index> v;
   for(int j = 0; j <= 256; ++j)
@@ -193,15 +202,37 @@ TEST(Writers, OFFReadsBackBitForBit)
   for(int j = 0; j < 256; ++j)
     for(int i = 0; i < 512; ++i)
       large.add_face(v[j * 513 + i], v[j * 513 + i + 1], v[(j + 1) * 513 + i + 1], v[(j + 1) * 513 + i]);
-  std::ostringstream out;
-  ASSERT_TRUE(S2::IO::write_OFF(out, large));
-  EXPECT_GT(out.str().size(), std::size_t(3) << 20);
-  std::istringstream in(out.str());
-  Mesh back;
-  ASSERT_TRUE(CGAL::IO::read_OFF(in, back));
-  ASSERT_EQ(back.number_of_faces(), large.number_of_faces());
-  auto b = back.vertices().begin();
-  for(auto x : large.vertices()) EXPECT_EQ(back.point(*b++), large.point(x));
+  for(const Mesh* m : {&sm, &with_garbage, &large}) {
+    std::ostringstream off, obj, ply;
+    ASSERT_TRUE(S2::IO::write_OFF(off, *m));
+    ASSERT_TRUE(S2::IO::write_OBJ(obj, *m));
+    ASSERT_TRUE(S2::IO::write_PLY(ply, *m));
+    if(m == &large) {
+      EXPECT_GT(off.str().size(), std::size_t(3) << 20);
+    }
+    EXPECT_EQ(ply.str().rfind("ply\nformat binary_little_endian 1.0\n", 0), 0u);
+    std::istringstream off_in(off.str()), obj_in(obj.str()), ply_in(ply.str());
+    Mesh a, b, c;
+    ASSERT_TRUE(CGAL::IO::read_OFF(off_in, a));
+    ASSERT_TRUE(CGAL::IO::read_OBJ(obj_in, b));
+    ASSERT_TRUE(CGAL::IO::read_PLY(ply_in, c));
+    expect_same_mesh(a, *m, "OFF");
+    expect_same_mesh(b, *m, "OBJ");
+    expect_same_mesh(c, *m, "PLY");
+  }
+}
+
+// The VTK writers write quads: a face of another degree makes them refuse, before writing.
+TEST(Writers, VTKRefusesAFaceThatIsNotAQuad)
+{
+  Mesh sm;
+  const auto a = sm.add_vertex(K::Point_3(0, 0, 0)), b = sm.add_vertex(K::Point_3(1, 0, 0)), c = sm.add_vertex(K::Point_3(0, 1, 0));
+  sm.add_face(a, b, c);
+  std::ostringstream legacy, xml;
+  EXPECT_FALSE(S2::IO::write_VTK_legacy(legacy, sm));
+  EXPECT_FALSE(S2::IO::write_VTU(xml, sm));
+  EXPECT_TRUE(legacy.str().empty());
+  EXPECT_TRUE(xml.str().empty());
 }
 
 TEST(Writers, LegacyVTK)
@@ -218,6 +249,25 @@ TEST(Writers, LegacyVTK)
   EXPECT_NE(s.find("SCALARS vertex_type int 1"), std::string::npos);
   EXPECT_NE(s.find("logical_ik 2 "), std::string::npos);
   EXPECT_NE(s.find("SCALARS scaled_jacobian double 1"), std::string::npos);
+
+  // Binary: the same sections, the numbers big-endian as the legacy format has them.
+  std::ostringstream binary;
+  ASSERT_TRUE(S2::IO::write_VTK_legacy(binary, sm, CGAL::parameters::use_binary_mode(true)));
+  const std::string b = binary.str();
+  EXPECT_NE(b.find("\nBINARY\nDATASET UNSTRUCTURED_GRID\n"), std::string::npos);
+  const std::string points = "POINTS " + std::to_string(sm.number_of_vertices()) + " double\n";
+  ASSERT_NE(b.find(points), std::string::npos);
+  std::size_t at = b.find(points) + points.size();
+  const auto p0 = sm.point(*sm.vertices().begin());
+  for(double expected : {p0.x(), p0.y(), p0.z()}) {
+    unsigned char bytes[8];
+    for(int i = 0; i < 8; ++i) bytes[7 - i] = static_cast<unsigned char>(b[at + std::size_t(i)]);
+    double x;
+    std::memcpy(&x, bytes, 8);
+    EXPECT_EQ(x, expected);
+    at += 8;
+  }
+  EXPECT_EQ(b.substr(at + 24 * (sm.number_of_vertices() - 1), 11), "\nCELLS 224 ");
 }
 
 // Two regions meeting on one curve, as a model gives them: the curve is written once, its two

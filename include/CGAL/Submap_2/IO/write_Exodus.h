@@ -118,7 +118,7 @@ bool write_Exodus(const std::string& path, const CGAL::Surface_mesh<Point_3>& sm
       sides[c].second.push_back(side);
     }
 
-  internal::Exodus_file file(path);
+  Submap_2::internal::Exodus_file file(path);
   if(!file.ok()) return false;
   file.check(ex_put_init(file.id(), "Submap_2 structured quad mesh", 2, std::int64_t(sm.number_of_vertices()), std::int64_t(sm.number_of_faces()),
                          std::int64_t(blocks.size()), 0, std::int64_t(sides.size())));
@@ -129,9 +129,9 @@ bool write_Exodus(const std::string& path, const CGAL::Surface_mesh<Point_3>& sm
     std::vector<int> connectivity;
     for(F f : faces)
       for(auto v : CGAL::vertices_around_face(sm.halfedge(f), sm)) connectivity.push_back(int(v) + 1);
-    file.block(int(region) + 1, "QUAD4", connectivity, 4, internal::physical_name(names.regions, "region", region));
+    file.block(int(region) + 1, "QUAD4", connectivity, 4, Submap_2::internal::physical_name(names.regions, "region", region));
   }
-  for(const auto& [curve, set] : sides) file.side_set(int(curve) + 1, set.first, set.second, internal::physical_name(names.curves, "curve", curve));
+  for(const auto& [curve, set] : sides) file.side_set(int(curve) + 1, set.first, set.second, Submap_2::internal::physical_name(names.curves, "curve", curve));
   return file.close();
 }
 
@@ -156,7 +156,7 @@ inline bool write_Exodus(const std::string& path, const Hex_mesh_3& h, const MSH
     set.second.push_back(h.quad_side[q].second);
   }
 
-  internal::Exodus_file file(path);
+  Submap_2::internal::Exodus_file file(path);
   if(!file.ok()) return false;
   file.check(ex_put_init(file.id(), "Submap_2 swept hexahedral mesh", 3, std::int64_t(h.points.size()), std::int64_t(h.hexes.size()),
                          std::int64_t(blocks.size()), 0, std::int64_t(sides.size())));
@@ -167,10 +167,10 @@ inline bool write_Exodus(const std::string& path, const Hex_mesh_3& h, const MSH
     std::vector<int> connectivity;
     for(std::size_t c : hexes)
       for(std::uint32_t v : h.hexes[c]) connectivity.push_back(int(v) + 1);
-    file.block(int(region) + 1, "HEX8", connectivity, 8, internal::physical_name(names.regions, "region", region));
+    file.block(int(region) + 1, "HEX8", connectivity, 8, Submap_2::internal::physical_name(names.regions, "region", region));
   }
   int id = 0;
-  for(const auto& [surface, set] : sides) file.side_set(++id, set.first, set.second, internal::surface_name(names, surface));
+  for(const auto& [surface, set] : sides) file.side_set(++id, set.first, set.second, Submap_2::internal::surface_name(names, surface));
   return file.close();
 }
 

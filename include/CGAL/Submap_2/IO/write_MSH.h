@@ -4,6 +4,7 @@
 #define CGAL_SUBMAP_2_IO_WRITE_MSH_H
 
 #include <CGAL/Submap_2/Hex_mesh_3.h>
+#include <CGAL/Submap_2/IO/internal/number_writer.h>
 #include <CGAL/Submap_2/Named_function_parameters.h>
 #include <CGAL/Submap_2/Quad_mesh_2.h>
 
@@ -12,7 +13,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cstdint>
 #include <limits>
 #include <map>
@@ -26,34 +26,36 @@ namespace Submap_2 {
 namespace internal {
 
 // The sections of an MSH file write numbers as text, a line at a time, or as raw bytes: one
-// writer for both. In binary files every count is a size_t and every tag an int (MSH 4.1 with
-// data-size 8).
+// writer for both, through the buffer of the other writers. In binary files every count is a
+// size_t and every tag an int (MSH 4.1 with data-size 8), in the host's byte order, which the
+// header's int 1 tells a reader.
 class MSH_stream
 {
 public:
-  MSH_stream(std::ostream& out, bool binary) : m_out(out), m_binary(binary) {}
+  MSH_stream(std::ostream& out, bool binary) : m_w(out), m_binary(binary) {}
   void count(std::size_t n) { put(static_cast<std::uint64_t>(n)); }
   void tag(long t) { put(static_cast<std::int32_t>(t)); }
   void real(double x) { put(x); }
   void line() // ends a line of numbers (a binary file has none)
   {
-    if(!m_binary) m_out << '\n';
+    if(!m_binary) m_w.put('\n');
     m_first = true;
   }
-  void end_section() { if(m_binary) m_out << '\n'; } // binary data ends with a newline before $End...
+  void end_section() { if(m_binary) m_w.put('\n'); } // binary data ends with a newline before $End...
+  IO::internal::Number_writer& text() { return m_w; } // the lines that are text in both
+  bool flush() { return m_w.flush(); }
 
 private:
   template <class T>
   void put(T value)
   {
-    if(m_binary) { m_out.write(reinterpret_cast<const char*>(&value), sizeof(T)); return; }
-    char buffer[32] = {' '};
-    const auto end = std::to_chars(buffer + 1, buffer + sizeof(buffer), value).ptr;
-    const char* begin = m_first ? buffer + 1 : buffer;
-    m_out.write(begin, end - begin);
+    if(m_binary) { m_w.bytes(value, host_big_endian); return; }
+    if(!m_first) m_w.put(' ');
+    m_w.number(value);
     m_first = false;
   }
-  std::ostream& m_out;
+  static constexpr bool host_big_endian = __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__;
+  IO::internal::Number_writer m_w;
   bool m_binary;
   bool m_first = true; // no space before the first number of a line
 };
@@ -63,6 +65,20 @@ inline std::string msh_quoted(std::string name)
 {
   std::replace(name.begin(), name.end(), '"', '\'');
   return '"' + name + '"';
+}
+
+// The header: version 4.1, ASCII or binary (then the int 1 that shows a reader the byte order).
+inline void msh_format(MSH_stream& s, bool binary)
+{
+  s.text().text(binary ? "$MeshFormat\n4.1 1 8\n" : "$MeshFormat\n4.1 0 8\n");
+  if(binary) { s.tag(1); s.end_section(); }
+  s.text().text("$EndMeshFormat\n");
+}
+
+// A line of $PhysicalNames: dimension, tag, quoted name.
+inline void physical_name_line(IO::internal::Number_writer& w, int dimension, std::size_t tag, const std::string& name)
+{
+  w.number(dimension).put(' ').number(tag).put(' ').text(msh_quoted(name)).put('\n');
 }
 
 // The name of region or curve `i`: as `given` names it, else "<kind> i".
@@ -177,7 +193,7 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
     if(c != no_curve) n_curves = std::max(n_curves, c + 1);
 
   // The entity of every node: (dimension, tag), entity tags counted from 1 per dimension.
-  std::vector<std::array<long, 2>> entity(nv, {{2, 1}});
+  std::vector<std::array<std::int32_t, 2>> entity(nv, {{2, 1}}); // int: the tags of a binary file
   std::vector<std::array<double, 3>> point_position; // of the point entities, in tag order
   std::vector<std::set<long>> curve_points(n_curves);
   for(V v : sm.vertices()) {
@@ -185,12 +201,12 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
     for(H h : CGAL::halfedges_around_target(sm.halfedge(v), sm))
       if(curve[sm.edge(h)] != no_curve) ++edges_of[curve[sm.edge(h)]];
     for(H h : CGAL::halfedges_around_target(sm.halfedge(v), sm))
-      if(!sm.is_border(h)) { entity[v] = {{2, long(region[sm.face(h)]) + 1}}; break; }
+      if(!sm.is_border(h)) { entity[v] = {{2, std::int32_t(region[sm.face(h)]) + 1}}; break; }
     if(edges_of.size() == 1 && edges_of.begin()->second == 2) {
-      entity[v] = {{1, long(edges_of.begin()->first) + 1}};
+      entity[v] = {{1, std::int32_t(edges_of.begin()->first) + 1}};
     } else if(!edges_of.empty()) {
       point_position.push_back(xyz(v));
-      entity[v] = {{0, long(point_position.size())}};
+      entity[v] = {{0, std::int32_t(point_position.size())}};
       for(const auto& c : edges_of) curve_points[c.first].insert(long(point_position.size()));
     }
   }
@@ -222,18 +238,18 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
   const auto name = Submap_2::internal::physical_name;
 
   Submap_2::internal::MSH_stream s(out, binary);
-  out << "$MeshFormat\n4.1 " << (binary ? 1 : 0) << " 8\n";
-  if(binary) { const int one = 1; out.write(reinterpret_cast<const char*>(&one), sizeof one); out << '\n'; }
+  auto& text = s.text();
+  Submap_2::internal::msh_format(s, binary);
   // A region or curve index with no element (a gap in the maps' values) gets no entity.
   const auto used = [](const auto& elements) {
     return std::size_t(std::count_if(elements.begin(), elements.end(), [](const auto& e) { return !e.empty(); }));
   };
-  out << "$EndMeshFormat\n$PhysicalNames\n" << used(lines) + used(quads) << '\n';
+  text.text("$PhysicalNames\n").number(used(lines) + used(quads)).put('\n');
   for(std::size_t c = 0; c < n_curves; ++c)
-    if(!lines[c].empty()) out << "1 " << c + 1 << ' ' << Submap_2::internal::msh_quoted(name(names.curves, "curve", c)) << '\n';
+    if(!lines[c].empty()) Submap_2::internal::physical_name_line(text, 1, c + 1, name(names.curves, "curve", c));
   for(std::size_t r = 0; r < n_regions; ++r)
-    if(!quads[r].empty()) out << "2 " << r + 1 << ' ' << Submap_2::internal::msh_quoted(name(names.regions, "region", r)) << '\n';
-  out << "$EndPhysicalNames\n$Entities\n";
+    if(!quads[r].empty()) Submap_2::internal::physical_name_line(text, 2, r + 1, name(names.regions, "region", r));
+  text.text("$EndPhysicalNames\n$Entities\n");
   s.count(point_position.size()); s.count(used(lines)); s.count(used(quads)); s.count(0); s.line();
   for(std::size_t p = 0; p < point_position.size(); ++p) {
     s.tag(long(p) + 1);
@@ -255,10 +271,14 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
   for(std::size_t r = 0; r < n_regions; ++r)
     if(!quads[r].empty()) entity_line(r, region_box[r], region_curves[r]);
   s.end_section();
-  out << "$EndEntities\n$Nodes\n";
+  text.text("$EndEntities\n$Nodes\n");
   // Nodes by entity: points, then curves, then surfaces, each in vertex order.
-  std::map<std::array<long, 2>, std::vector<V>> blocks;
-  for(V v : sm.vertices()) blocks[entity[v]].push_back(v);
+  std::map<std::array<std::int32_t, 2>, std::vector<V>> blocks;
+  auto block = blocks.end(); // the last one used: a run of vertices is mostly on one entity
+  for(V v : sm.vertices()) {
+    if(block == blocks.end() || block->first != entity[v]) block = blocks.try_emplace(entity[v]).first;
+    block->second.push_back(v);
+  }
   s.count(blocks.size()); s.count(nv); s.count(nv == 0 ? 0 : 1); s.count(nv); s.line();
   for(const auto& [where, vs] : blocks) {
     s.tag(where[0]); s.tag(where[1]); s.tag(0); s.count(vs.size()); s.line();
@@ -269,7 +289,7 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
     }
   }
   s.end_section();
-  out << "$EndNodes\n$Elements\n";
+  text.text("$EndNodes\n$Elements\n");
   std::size_t n_lines = 0;
   for(const auto& l : lines) n_lines += l.size();
   const std::size_t n_elements = n_lines + sm.number_of_faces();
@@ -290,8 +310,8 @@ bool write_MSH(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm, const M
     }
   }
   s.end_section();
-  out << "$EndElements\n";
-  return static_cast<bool>(out);
+  text.text("$EndElements\n");
+  return s.flush();
 }
 
 /// \ingroup PkgSubmap2IO
@@ -333,14 +353,14 @@ bool write_MSH(std::ostream& out, const Hex_mesh_3& h, const MSH_names& names = 
   for(const auto& r : region_hexes) volumes += !r.empty();
 
   Submap_2::internal::MSH_stream s(out, binary);
-  out << "$MeshFormat\n4.1 " << (binary ? 1 : 0) << " 8\n";
-  if(binary) { const int one = 1; out.write(reinterpret_cast<const char*>(&one), sizeof one); out << '\n'; }
-  out << "$EndMeshFormat\n$PhysicalNames\n" << surface_quads.size() + volumes << '\n';
+  auto& text = s.text();
+  Submap_2::internal::msh_format(s, binary);
+  text.text("$PhysicalNames\n").number(surface_quads.size() + volumes).put('\n');
   long tag = 0;
-  for(const auto& [surface, quads] : surface_quads) out << "2 " << ++tag << ' ' << Submap_2::internal::msh_quoted(Submap_2::internal::surface_name(names, surface)) << '\n';
+  for(const auto& [surface, quads] : surface_quads) Submap_2::internal::physical_name_line(text, 2, std::size_t(++tag), Submap_2::internal::surface_name(names, surface));
   for(std::size_t r = 0; r < h.number_of_regions; ++r)
-    if(!region_hexes[r].empty()) out << "3 " << r + 1 << ' ' << Submap_2::internal::msh_quoted(name(names.regions, "region", r)) << '\n';
-  out << "$EndPhysicalNames\n$Entities\n";
+    if(!region_hexes[r].empty()) Submap_2::internal::physical_name_line(text, 3, r + 1, name(names.regions, "region", r));
+  text.text("$EndPhysicalNames\n$Entities\n");
   s.count(0); s.count(0); s.count(surface_quads.size()); s.count(volumes); s.line();
   // An entity: its tag, box, its one physical group (the same tag), and no bounding entities.
   const auto entity_line = [&](long t, const std::array<double, 6>& box) {
@@ -353,7 +373,7 @@ bool write_MSH(std::ostream& out, const Hex_mesh_3& h, const MSH_names& names = 
   for(std::size_t r = 0; r < h.number_of_regions; ++r)
     if(!region_hexes[r].empty()) entity_line(long(r) + 1, box_of(region_hexes[r], hex_nodes));
   s.end_section();
-  out << "$EndEntities\n$Nodes\n";
+  text.text("$EndEntities\n$Nodes\n");
   std::vector<std::vector<std::size_t>> blocks(h.number_of_regions + 1);
   for(std::size_t v = 0; v < h.points.size(); ++v) blocks[std::size_t(node_volume[v])].push_back(v);
   const std::size_t nv = h.points.size();
@@ -370,7 +390,7 @@ bool write_MSH(std::ostream& out, const Hex_mesh_3& h, const MSH_names& names = 
     }
   }
   s.end_section();
-  out << "$EndNodes\n$Elements\n";
+  text.text("$EndNodes\n$Elements\n");
   const std::size_t n_elements = h.quads.size() + h.hexes.size();
   s.count(surface_quads.size() + volumes); s.count(n_elements); s.count(n_elements == 0 ? 0 : 1); s.count(n_elements); s.line();
   std::size_t element = 0;
@@ -393,8 +413,8 @@ bool write_MSH(std::ostream& out, const Hex_mesh_3& h, const MSH_names& names = 
     }
   }
   s.end_section();
-  out << "$EndElements\n";
-  return static_cast<bool>(out);
+  text.text("$EndElements\n");
+  return s.flush();
 }
 
 } // namespace IO

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Submap_2 IO: numbers as text at memory speed, for the writers of large meshes.
+// Submap_2 IO: numbers as text or as bytes at memory speed, for the writers of large meshes.
 #ifndef CGAL_SUBMAP_2_IO_INTERNAL_NUMBER_WRITER_H
 #define CGAL_SUBMAP_2_IO_INTERNAL_NUMBER_WRITER_H
 
 #include <CGAL/Surface_mesh.h>
 
 #include <charconv>
+#include <cstring>
 #include <ostream>
 #include <string_view>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -17,7 +20,8 @@ namespace internal {
 
 // Numbers formatted by std::to_chars (a double as the shortest text that reads back to the same
 // bits, so no precision to choose) into a buffer that goes to the stream 1 MiB at a time: an
-// ostream's operator<< formats each number through its locale, about 35 MB/s here.
+// ostream's operator<< formats each number through its locale, about 35 MB/s here. Binary
+// formats put the bytes of a number in the byte order the format names.
 class Number_writer
 {
 public:
@@ -40,6 +44,20 @@ public:
     else { s.copy(m_buffer.data() + m_size, s.size()); m_size += s.size(); }
     return *this;
   }
+  // The bytes of `value`, least significant first (`big_endian` false) or most significant first.
+  template <class T>
+  Number_writer& bytes(T value, bool big_endian = false)
+  {
+    static_assert(std::is_arithmetic<T>::value, "a number");
+    char b[sizeof(T)];
+    std::memcpy(b, &value, sizeof(T));
+    if(big_endian != host_is_big_endian())
+      for(std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
+    room(sizeof(T));
+    std::memcpy(m_buffer.data() + m_size, b, sizeof(T));
+    m_size += sizeof(T);
+    return *this;
+  }
   Number_writer& put(char c)
   {
     room(1);
@@ -55,6 +73,7 @@ public:
   }
 
 private:
+  static bool host_is_big_endian() { return __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__; }
   void room(std::size_t n)
   {
     if(m_size + n > m_buffer.size()) flush();
