@@ -61,6 +61,40 @@ void BM_assign_corners_ngon(benchmark::State& state)
   state.counters["beta_deg"] = report.max_deviation_deg;
 }
 
+// Every boundary stage on a zigzag strip of n vertices, each timed on its own: a counter per
+// stage with its seconds, to see which one grows faster than n log n (doc/benchmarks.md).
+void BM_boundary_stages_zigzag(benchmark::State& state)
+{
+  const Polygon polygon = zigzag_strip(std::size_t(state.range(0)));
+  const Sized parameters = S2::parameters::element_size(0.1);
+  std::vector<std::pair<std::string, double>> seconds;
+  const auto timed = [&](const char* stage, auto&& f) {
+    const auto start = std::chrono::steady_clock::now();
+    f();
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    auto it = std::find_if(seconds.begin(), seconds.end(), [&](const auto& x) { return x.first == stage; });
+    if(it == seconds.end()) seconds.emplace_back(stage, s); else it->second += s;
+  };
+  for(auto _ : state) {
+    try {
+      std::vector<std::string> warnings;
+      Boundary b;
+      timed("validate", [&] { b = S2::validate_polygon(polygon, warnings); });
+      timed("classify", [&] { S2::classify_vertices(b, parameters); });
+      timed("match_features", [&] { S2::match_features(b, warnings, parameters); });
+      timed("assign_corners", [&] { S2::assign_corners<MIP>(b, parameters); });
+      timed("parameterize_sides", [&] { S2::parameterize_sides(b); });
+      timed("assign_intervals", [&] { S2::assign_intervals<MIP>(b, parameters); });
+      timed("discretize", [&] { benchmark::DoNotOptimize(S2::discretize_boundary(b)); });
+    } catch(const S2::Submap_error& error) {
+      state.SkipWithError(error.what());
+      return;
+    }
+  }
+  state.counters["vertices"] = double(polygon.size());
+  for(const auto& [stage, s] : seconds) state.counters[stage + "_s"] = benchmark::Counter(s, benchmark::Counter::kAvgIterations);
+}
+
 // Interval MIP against the number of sides. The element size 0.3 divides no edge length, so
 // every interval count is rounded and opposite sides compete.
 void BM_assign_intervals_comb(benchmark::State& state)
@@ -139,6 +173,26 @@ void BM_build_surface_mesh_grid(benchmark::State& state)
     S2::build_surface_mesh(mesh, b, sm);
     return sm.number_of_faces();
   });
+}
+
+// The same, taking a copy of the fill's mesh apart as it goes (the CLI's build); the copy is
+// made outside the timing.
+void BM_build_surface_mesh_taking_apart_grid(benchmark::State& state)
+{
+  Boundary b;
+  Boundary_nodes nodes;
+  if(!prepare_grid(state, b, nodes)) return;
+  const Mesh mesh = S2::fill_interior(nodes);
+  const long faults = minor_page_faults();
+  for(auto _ : state) {
+    state.PauseTiming();
+    Mesh copy = mesh;
+    Surface_mesh sm;
+    state.ResumeTiming();
+    S2::build_surface_mesh(std::move(copy), b, sm);
+    benchmark::DoNotOptimize(sm.number_of_faces());
+  }
+  set_throughput(state, mesh.number_of_nodes(), mesh.number_of_quads(), faults);
 }
 
 // The same Surface_mesh (points and quads, without the two property maps) built the generic
@@ -277,7 +331,7 @@ void BM_submap_2_perforated_plate(benchmark::State& state)
   state.counters["quads"] = double(r.mesh.number_of_quads());
   state.counters["sj_min"] = r.quality.min;
   for(const auto& [stage, seconds] : r.seconds)
-    if(stage == "assign_corners" || stage == "assign_intervals" || stage == "untangle") state.counters[stage + "_s"] = seconds;
+    if(stage != "fill" && stage != "smooth" && stage != "measure_quality" && stage != "check") state.counters[stage + "_s"] = seconds;
 }
 
 } // namespace
@@ -286,12 +340,14 @@ BENCHMARK(BM_submap_2_perforated_plate)->Args({1, 1})->Args({4, 4})->Args({10, 1
   ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_assign_corners_plate_with_holes)->Arg(1)->Arg(8)->Arg(64)->Arg(512)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_submap_2_annulus)->Arg(10)->Arg(30)->Arg(100)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_boundary_stages_zigzag)->RangeMultiplier(10)->Range(100, 100000)->Iterations(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_assign_corners_ngon)->RangeMultiplier(10)->Range(10, 10000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_assign_intervals_comb)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Arg(200)->Arg(500)->Unit(benchmark::kMillisecond);
 // At least 1 s each, so that the 10^6-quad cases average several iterations, not one cold one.
 BENCHMARK(BM_fill_and_surface_mesh)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_fill_interior_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_build_surface_mesh_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
+BENCHMARK(BM_build_surface_mesh_taking_apart_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_add_face_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_face_graph_by_Euler_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_face_graph_Polyhedron_3_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);

@@ -10,6 +10,8 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <random>
@@ -90,6 +92,18 @@ inline Polygon comb(std::size_t teeth)
     p.push_back(Point(left, top));
     if(j > 0) p.push_back(Point(left, 1));
   }
+  return p;
+}
+
+/// A strip of height 1 whose bottom is a zigzag of `n - 2` vertices, 0.1 apart, 0.05 deep: a
+/// long boundary whose every vertex is a corner (90 or 270 degrees) and a node.
+inline Polygon zigzag_strip(std::size_t n)
+{
+  const std::size_t teeth = std::max<std::size_t>(n, 4) - 3; // bottom vertices 0..teeth
+  Polygon p;
+  for(std::size_t i = 0; i <= teeth; ++i) p.push_back(Point(0.1 * double(i), i % 2 == 0 ? 0.0 : -0.05));
+  p.push_back(Point(0.1 * double(teeth), 1));
+  p.push_back(Point(0, 1));
   return p;
 }
 

@@ -402,13 +402,13 @@ int fail(submap::Output_files& files, std::ostream* report, const std::string& m
   return code;
 }
 
-void print_summary(const Options& o, const S2::Submap_result_2<K>& r, std::size_t hexes)
+void print_summary(const Options& o, const S2::Submap_result_2<K>& r, const CGAL::Surface_mesh<K::Point_3>& sm, std::size_t hexes)
 {
   const auto count = S2::internal::vertex_type_counts(r.boundary);
   std::printf("%s: %zu vertices (END %d, SIDE %d, CORNER %d, REVERSAL %d), max angle deviation %.2f deg\n",
               o.input.c_str(), r.boundary.vertices.size(), count[3], count[2], count[1], count[0], r.corners.max_deviation_deg);
   std::printf("  %zu sides, %d boundary intervals, %zu nodes, %zu quads, scaled Jacobian min %.3f mean %.3f\n",
-              r.number_of_sides, r.intervals.total_intervals, r.mesh.number_of_nodes(), r.mesh.number_of_quads(),
+              r.number_of_sides, r.intervals.total_intervals, std::size_t(sm.number_of_vertices()), std::size_t(sm.number_of_faces()),
               r.quality.min, r.quality.mean);
   if(r.boundary.embedding == S2::Map_embedding::O_GRID)
     std::printf("  O-grid, %d intervals around hole %zu%s\n", r.boundary.period, r.boundary.o_grid_hole,
@@ -468,12 +468,23 @@ int main(int argc, char** argv)
       return 0;
     }
     const S2::Curve_polygon_2<K>& face = in.faces.front();
-    const auto r = face.has_arcs() ? S2::submap_2(face, np) : S2::submap_2(S2::polygon_with_holes(face), np);
+    auto r = face.has_arcs() ? S2::submap_2(face, np) : S2::submap_2(S2::polygon_with_holes(face), np);
     for(const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
 
+    // The picture first: it draws the result's mesh, which the Surface_mesh then takes apart
+    // (the two are never whole at once), as it does the per-quad qualities nobody reads here.
     start = std::chrono::steady_clock::now();
+    if(svg_out) {
+      const std::string title = o.input.substr(o.input.find_last_of('/') + 1);
+      if(!S2::IO::write_SVG(*svg_out, r.boundary, r.mesh, title) || !svg_out->flush())
+        throw S2::Invalid_input("cannot write '" + o.svg + "'");
+    }
+    double write_seconds = since(start);
+    start = std::chrono::steady_clock::now();
+    std::vector<double>().swap(r.quality.scaled_jacobian);
     CGAL::Surface_mesh<K::Point_3> sm;
-    S2::build_surface_mesh(r.mesh, r.boundary, sm);
+    const bool vtk = extension(o.output) == "vtk" || extension(o.output) == "vtu"; // the writers of the vertex maps
+    S2::build_surface_mesh(std::move(r.mesh), r.boundary, sm, vtk && o.sweep == Options::Sweep::NONE);
     io_seconds.emplace_back("surface_mesh", since(start));
 
     start = std::chrono::steady_clock::now();
@@ -482,15 +493,10 @@ int main(int argc, char** argv)
     const S2::IO::MSH_names names = curves ? face_names(o, r, sm) : S2::IO::MSH_names();
     std::size_t hexes = 0;
     if(!write_mesh(mesh_out, mesh_path, o, sm, names, hexes) || !mesh_out.flush()) throw S2::Invalid_input("cannot write '" + o.output + "'");
-    if(svg_out) {
-      const std::string title = o.input.substr(o.input.find_last_of('/') + 1);
-      if(!S2::IO::write_SVG(*svg_out, r.boundary, r.mesh, title) || !svg_out->flush())
-        throw S2::Invalid_input("cannot write '" + o.svg + "'");
-    }
-    io_seconds.emplace_back("write", since(start));
-    if(report_out) S2::IO::write_report_JSON(*report_out, r, io_seconds, np);
+    io_seconds.emplace_back("write", write_seconds + since(start));
+    if(report_out) S2::IO::write_report_JSON(*report_out, r, sm, io_seconds, np);
     files.commit();
-    if(!o.quiet) print_summary(o, r, hexes);
+    if(!o.quiet) print_summary(o, r, sm, hexes);
     return 0;
   } catch(const submap::Output_error& e) {
     return fail(files, nullptr, e.what(), 2);

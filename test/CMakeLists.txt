@@ -32,6 +32,10 @@ add_test(NAME cli_contract
 # The .msh output read back by Gmsh (python3-gmsh: Debian's, under /usr/bin/python3).
 add_test(NAME msh_read_by_gmsh
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_msh.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)
+# The same input, the same bytes: run after run, on any number of threads.
+add_test(NAME determinism
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_determinism.py $<TARGET_FILE:submap>
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus ${PROJECT_SOURCE_DIR}/examples/data/models)
 # Every mesh format read back by meshio (python3-meshio): the same points, cells and data.
 add_test(NAME writers_read_by_meshio
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_writers.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)

@@ -90,6 +90,48 @@ TEST(BuildSurfaceMesh, SameConnectivityAsAddFace)
   for(auto v : sm.vertices()) EXPECT_EQ(CGAL::degree(v, sm), CGAL::degree(v, reference));
 }
 
+// The build that takes the mesh apart gives the Surface_mesh of the one that copies it, index
+// for index, on a face, a plate with a hole (two loops) and a ring meshed as an O-grid (quads
+// across the seam); it leaves the mesh with its boundary loops only, and with_maps false adds
+// no vertex maps.
+TEST(BuildSurfaceMesh, TakingTheMeshApartGivesTheSameSurfaceMesh)
+{
+  for(const auto& [name, size] : {std::pair<const char*, double>{"letter_E", 0.5}, {"plate_square_hole", 0.5}, {"ring_100", 0.4}}) {
+    const auto r = S2::submap_2(read_corpus(name), SP::element_size(size));
+    if(std::string(name) == "ring_100") {
+      EXPECT_EQ(r.boundary.embedding, S2::Map_embedding::O_GRID);
+    }
+    Mesh copied, taken, bare;
+    S2::build_surface_mesh(r.mesh, r.boundary, copied);
+    S2::Quad_mesh_2<K> mesh = r.mesh;
+    S2::build_surface_mesh(std::move(mesh), r.boundary, taken);
+    EXPECT_TRUE(mesh.points.empty() && mesh.quads.empty() && mesh.neighbors.empty() && mesh.logical.empty()) << name;
+    EXPECT_EQ(mesh.boundary_loops, r.mesh.boundary_loops) << name;
+    S2::Quad_mesh_2<K> again = r.mesh;
+    S2::build_surface_mesh(std::move(again), r.boundary, bare, false);
+    EXPECT_FALSE((bare.property_map<Mesh::Vertex_index, S2::Vertex_type>("v:vertex_type").second)) << name;
+    ASSERT_TRUE(taken.is_valid(false)) << name;
+    ASSERT_TRUE(bare.is_valid(false)) << name;
+    ASSERT_EQ(taken.number_of_halfedges(), copied.number_of_halfedges()) << name;
+    for(auto h : copied.halfedges()) {
+      ASSERT_EQ(taken.target(h), copied.target(h)) << name;
+      ASSERT_EQ(taken.next(h), copied.next(h)) << name;
+      ASSERT_EQ(taken.face(h), copied.face(h)) << name;
+      ASSERT_EQ(bare.next(h), copied.next(h)) << name;
+    }
+    const auto type = copied.property_map<Mesh::Vertex_index, S2::Vertex_type>("v:vertex_type").first;
+    const auto logical = copied.property_map<Mesh::Vertex_index, std::array<int, 2>>("v:logical").first;
+    const auto taken_type = taken.property_map<Mesh::Vertex_index, S2::Vertex_type>("v:vertex_type").first;
+    const auto taken_logical = taken.property_map<Mesh::Vertex_index, std::array<int, 2>>("v:logical").first;
+    for(auto v : copied.vertices()) {
+      ASSERT_EQ(taken.halfedge(v), copied.halfedge(v)) << name;
+      ASSERT_EQ(taken.point(v), copied.point(v)) << name;
+      ASSERT_EQ(taken_type[v], type[v]) << name;
+      ASSERT_EQ(taken_logical[v], logical[v]) << name;
+    }
+  }
+}
+
 TEST(BuildFaceGraph, AnyMutableFaceGraphWithTheMapsGiven)
 {
   // A Polyhedron_3, built by the generic path, with the three maps as associative maps.

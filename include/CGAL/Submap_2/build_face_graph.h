@@ -81,61 +81,96 @@ Graph_descriptors<FaceGraph> connect_by_Euler(const Quad_mesh_2<K>& mesh, FaceGr
   return d;
 }
 
-// A Surface_mesh, written by index in one pass over the quads: each quad knows its neighbours,
-// which avoids add_face()'s search, and one resize replaces the one-element growth of every
-// property array (doc/benchmarks.md).
-template <class K, class Point_3, class VertexPointMap>
-Surface_mesh_descriptors<Point_3> connect_surface_mesh(const Quad_mesh_2<K>& mesh, CGAL::Surface_mesh<Point_3>& sm, VertexPointMap vpm)
+// The type of each node: of its boundary vertex, SIDE on a boundary edge, INTERIOR elsewhere.
+template <class K>
+Vertex_type node_type(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary, std::size_t v)
+{
+  return !mesh.on_boundary[v] ? Vertex_type::INTERIOR
+         : mesh.boundary_vertex[v] >= 0 ? boundary.vertices[std::size_t(mesh.boundary_vertex[v])].vertex_type()
+                                        : Vertex_type::SIDE;
+}
+
+// Frees a vector's storage (clear() keeps it).
+template <class T>
+void release(std::vector<T>& v) { std::vector<T>().swap(v); }
+
+// A Surface_mesh's halfedges, by index in one pass over the quads: each quad knows its
+// neighbours, which avoids add_face()'s search, and one resize replaces the one-element growth
+// of every property array (doc/benchmarks.md). The vertices must be there already. The
+// neighbours are overwritten as the pass goes: quad q's four entries become the halfedges of
+// its sides, which a later quad across a side takes the opposite of.
+template <class K, class Point_3>
+void connect_halfedges(const std::vector<typename Quad_mesh_2<K>::Quad>& quads, std::vector<std::array<std::int32_t, 4>>& neighbors,
+                          const std::vector<std::vector<std::uint32_t>>& boundary_loops, CGAL::Surface_mesh<Point_3>& sm)
 {
   using SM = CGAL::Surface_mesh<Point_3>;
   using V = typename SM::Vertex_index;
   using H = typename SM::Halfedge_index;
   using F = typename SM::Face_index;
   using size_type = typename SM::size_type;
-  using Point = typename boost::property_traits<VertexPointMap>::value_type;
-  const std::size_t nv = mesh.number_of_nodes(), nq = mesh.number_of_quads();
+  const std::size_t nq = quads.size();
   std::size_t n_border = 0;
-  for(const auto& loop : mesh.boundary_loops) n_border += loop.size();
+  for(const auto& loop : boundary_loops) n_border += loop.size();
   const std::size_t ne = (4 * nq + n_border) / 2;
-  sm.clear_without_removing_property_maps(); // no garbage left: indices start at 0
-  sm.resize(static_cast<size_type>(nv), static_cast<size_type>(ne), static_cast<size_type>(nq));
-  for(std::size_t v = 0; v < nv; ++v) put(vpm, V(static_cast<size_type>(v)), Point(mesh.points[v].x(), mesh.points[v].y(), 0));
-
-  // Halfedge of side s of quad q; a side shared with an earlier quad reuses that edge.
-  std::vector<std::array<H, 4>> side(nq);
-  std::vector<H> border_from(nv); // the border halfedge leaving each border vertex
+  sm.resize(sm.num_vertices(), static_cast<size_type>(ne), static_cast<size_type>(nq));
+  const auto is_border_halfedge = [&](H h) { return h != SM::null_halfedge() && sm.face(h) == SM::null_face(); };
   size_type edges = 0;
   for(std::size_t q = 0; q < nq; ++q) {
     const F f(static_cast<size_type>(q));
+    std::array<H, 4> side;
     for(int s = 0; s < 4; ++s) {
-      const std::int32_t nb = mesh.neighbors[q][s];
-      const V from(static_cast<size_type>(mesh.quads[q][s]));
-      const V to(static_cast<size_type>(mesh.quads[q][(s + 1) % 4]));
-      H h;
+      const std::int32_t nb = neighbors[q][s];
+      const V from(static_cast<size_type>(quads[q][s]));
+      const V to(static_cast<size_type>(quads[q][(s + 1) % 4]));
       if(nb != Quad_mesh_2<K>::no_neighbor && static_cast<std::size_t>(nb) < q) {
-        h = sm.opposite(side[nb][(s + 2) % 4]); // the neighbour's opposite side
+        side[s] = sm.opposite(H(static_cast<size_type>(neighbors[nb][(s + 2) % 4]))); // the neighbour's side, done
       } else {
-        h = H(2 * edges++);
-        sm.set_target(h, to);
-        sm.set_target(sm.opposite(h), from);
+        side[s] = H(2 * edges++);
+        sm.set_target(side[s], to);
+        sm.set_target(sm.opposite(side[s]), from);
         if(nb == Quad_mesh_2<K>::no_neighbor) {
-          sm.set_face(sm.opposite(h), SM::null_face());
-          border_from[to] = sm.opposite(h);
-          sm.set_halfedge(from, sm.opposite(h)); // border vertices keep an incoming border halfedge
+          sm.set_face(sm.opposite(side[s]), SM::null_face());
+          sm.set_halfedge(from, sm.opposite(side[s])); // border vertices keep an incoming border halfedge
         }
       }
-      sm.set_face(h, f);
-      side[q][s] = h;
-      if(!mesh.on_boundary[to]) sm.set_halfedge(to, h);
+      sm.set_face(side[s], f);
+      if(!is_border_halfedge(sm.halfedge(to))) sm.set_halfedge(to, side[s]);
     }
-    for(int s = 0; s < 4; ++s) sm.set_next(side[q][s], side[q][(s + 1) % 4]);
-    sm.set_halfedge(f, side[q][0]);
+    for(int s = 0; s < 4; ++s) {
+      sm.set_next(side[s], side[(s + 1) % 4]);
+      neighbors[q][s] = static_cast<std::int32_t>(side[s].idx());
+    }
+    sm.set_halfedge(f, side[0]);
   }
-  for(const auto& loop : mesh.boundary_loops)
-    for(std::uint32_t v : loop) {
-      const H b = border_from[V(v)];
-      sm.set_next(b, border_from[sm.target(b)]);
-    }
+  CGAL_assertion(edges == ne);
+  // Along a loop v0, v1, ... (the face on the left) the border runs backwards: after the border
+  // halfedge into v_i comes the one into v_{i-1}.
+  for(const auto& loop : boundary_loops)
+    for(std::size_t i = 0; i < loop.size(); ++i)
+      sm.set_next(sm.halfedge(V(loop[i])), sm.halfedge(V(loop[(i + loop.size() - 1) % loop.size()])));
+}
+
+// The vertices of a Surface_mesh from `mesh`'s nodes, at z = 0, by index.
+template <class K, class Point_3, class VertexPointMap>
+void add_surface_mesh_vertices(const Quad_mesh_2<K>& mesh, CGAL::Surface_mesh<Point_3>& sm, VertexPointMap vpm)
+{
+  using SM = CGAL::Surface_mesh<Point_3>;
+  using size_type = typename SM::size_type;
+  using Point = typename boost::property_traits<VertexPointMap>::value_type;
+  sm.clear_without_removing_property_maps(); // no garbage left: indices start at 0
+  sm.resize(static_cast<size_type>(mesh.number_of_nodes()), 0, 0);
+  for(std::size_t v = 0; v < mesh.number_of_nodes(); ++v)
+    put(vpm, typename SM::Vertex_index(static_cast<size_type>(v)), Point(mesh.points[v].x(), mesh.points[v].y(), 0));
+}
+
+// build_face_graph()'s Surface_mesh: the vertices, then the halfedges, with a copy of the
+// neighbours for the pass to overwrite.
+template <class K, class Point_3, class VertexPointMap>
+Surface_mesh_descriptors<Point_3> connect_surface_mesh(const Quad_mesh_2<K>& mesh, CGAL::Surface_mesh<Point_3>& sm, VertexPointMap vpm)
+{
+  add_surface_mesh_vertices(mesh, sm, vpm);
+  std::vector<std::array<std::int32_t, 4>> neighbors = mesh.neighbors;
+  connect_halfedges<K>(mesh.quads, neighbors, mesh.boundary_loops, sm);
   return Surface_mesh_descriptors<Point_3>();
 }
 
@@ -165,10 +200,7 @@ void build_face_graph(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
   }();
   if constexpr(internal::is_given_v<NamedParameters, internal_np::vertex_type_map_t>) {
     auto types = internal::lookup(np, internal_np::vertex_type_map);
-    for(std::size_t v = 0; v < mesh.number_of_nodes(); ++v)
-      put(types, d.vertex(v), !mesh.on_boundary[v] ? Vertex_type::INTERIOR
-                              : mesh.boundary_vertex[v] >= 0 ? boundary.vertices[mesh.boundary_vertex[v]].vertex_type()
-                                                             : Vertex_type::SIDE);
+    for(std::size_t v = 0; v < mesh.number_of_nodes(); ++v) put(types, d.vertex(v), internal::node_type(mesh, boundary, v));
   }
   if constexpr(internal::is_given_v<NamedParameters, internal_np::logical_coordinates_map_t>) {
     auto logical = internal::lookup(np, internal_np::logical_coordinates_map);
@@ -195,6 +227,36 @@ void build_surface_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& 
   auto logical = sm.template add_property_map<V, std::array<int, 2>>("v:logical", {{0, 0}}).first;
   auto type = sm.template add_property_map<V, Vertex_type>("v:vertex_type", Vertex_type::INTERIOR).first;
   build_face_graph(mesh, boundary, sm, parameters::vertex_type_map(type).logical_coordinates_map(logical));
+}
+
+/// \ingroup PkgSubmap2Stages
+/// `build_surface_mesh()` that takes `mesh` apart as it goes: each of its arrays is released
+/// once the `Surface_mesh` has what it held, so that the two are never whole at once (at 10^7
+/// quads the run's peak is about 140 bytes a quad rather than 200, doc/benchmarks.md). With
+/// `with_maps` false, the `Surface_mesh` gets no `"v:logical"` and `"v:vertex_type"` maps, 12
+/// bytes a node less. Afterwards `mesh` holds only its `boundary_loops`.
+template <class K, class Point_3>
+void build_surface_mesh(Quad_mesh_2<K>&& mesh, const Submap_boundary_2<K>& boundary, CGAL::Surface_mesh<Point_3>& sm,
+                        bool with_maps = true)
+{
+  using V = typename CGAL::Surface_mesh<Point_3>::Vertex_index;
+  CGAL_precondition(mesh.has_consistent_arrays());
+  const std::size_t nv = mesh.number_of_nodes();
+  sm.clear();
+  internal::add_surface_mesh_vertices(mesh, sm, get(CGAL::vertex_point, sm));
+  internal::release(mesh.points);
+  if(with_maps) {
+    auto logical = sm.template add_property_map<V, std::array<int, 2>>("v:logical", {{0, 0}}).first;
+    for(std::size_t v = 0; v < nv; ++v) logical[V(static_cast<std::uint32_t>(v))] = mesh.logical[v];
+    auto type = sm.template add_property_map<V, Vertex_type>("v:vertex_type", Vertex_type::INTERIOR).first;
+    for(std::size_t v = 0; v < nv; ++v) type[V(static_cast<std::uint32_t>(v))] = internal::node_type(mesh, boundary, v);
+  }
+  internal::release(mesh.logical);
+  internal::release(mesh.on_boundary);
+  internal::release(mesh.boundary_vertex);
+  internal::connect_halfedges<K>(mesh.quads, mesh.neighbors, mesh.boundary_loops, sm);
+  internal::release(mesh.quads);
+  internal::release(mesh.neighbors);
 }
 
 } // namespace Submap_2

@@ -5,6 +5,8 @@
 
 #include <CGAL/Submap_2.h>
 
+#include <CGAL/Surface_mesh.h>
+
 #include <algorithm>
 #include <cmath>
 #include <ostream>
@@ -61,18 +63,11 @@ inline std::string json_numbers(const std::vector<double>& xs)
   return s + "]";
 }
 
-} // namespace internal
-
-/// \ingroup PkgSubmap2IO
-/// Writes the report of a successful run. `extra_seconds` (file reading and writing) are
-/// reported beside the stages; `meshing_total` counts the stages only. The named parameters
-/// are those the run was given, for the report's record of them.
-///
-/// \submap_named_parameters{element_size epsilon do_smooth time_limit composite_tolerance}
-template <class K, class NamedParameters = parameters::Default_named_parameters>
-void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r,
-                       const std::vector<std::pair<std::string, double>>& extra_seconds = {},
-                       const NamedParameters& np = parameters::default_values())
+// The report, with the mesh's numbers of nodes and quads given: the result's mesh may have been
+// taken apart into a Surface_mesh.
+template <class K, class NamedParameters>
+void write_report(std::ostream& out, const Submap_result_2<K>& r, std::size_t nodes, std::size_t quads,
+                  const std::vector<std::pair<std::string, double>>& extra_seconds, const NamedParameters& np)
 {
   const Submap_2::internal::Options p = Submap_2::internal::options(np);
   const auto& b = r.boundary;
@@ -133,7 +128,7 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r,
         << ", \"goal\": " << json_number(x.goal) << ", \"intervals\": " << x.intervals << ", \"fixed\": " << (x.user_fixed ? "true" : "false")
         << "}" << (e + 1 < b.edges.size() ? "," : "") << "\n";
   }
-  out << "    ]\n  },\n  \"nodes\": " << r.mesh.number_of_nodes() << ",\n  \"quads\": " << r.mesh.number_of_quads()
+  out << "    ]\n  },\n  \"nodes\": " << nodes << ",\n  \"quads\": " << quads
       << ",\n  \"smoothing\": {\"enabled\": " << (p.do_smooth ? "true" : "false") << ", \"sweeps\": " << r.smoothing.sweeps
       << ", \"moves_rejected\": " << r.smoothing.moves_rejected
       << ", \"stopped_by_time_limit\": " << (r.smoothing.stopped_by_time_limit ? "true" : "false")
@@ -157,6 +152,33 @@ void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r,
   out << "],\n  \"seconds\": {";
   for(const auto& [stage, s] : totals) out << json_string(stage) << ": " << json_number(s) << ", ";
   out << "\"meshing_total\": " << json_number(r.meshing_seconds()) << "}\n}\n";
+}
+
+} // namespace internal
+
+/// \ingroup PkgSubmap2IO
+/// Writes the report of a successful run. `extra_seconds` (file reading and writing) are
+/// reported beside the stages; `meshing_total` counts the stages only. The named parameters
+/// are those the run was given, for the report's record of them.
+///
+/// \submap_named_parameters{element_size epsilon do_smooth time_limit composite_tolerance}
+template <class K, class NamedParameters = parameters::Default_named_parameters>
+void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r,
+                       const std::vector<std::pair<std::string, double>>& extra_seconds = {},
+                       const NamedParameters& np = parameters::default_values())
+{
+  internal::write_report(out, r, r.mesh.number_of_nodes(), r.mesh.number_of_quads(), extra_seconds, np);
+}
+
+/// \ingroup PkgSubmap2IO
+/// The same, with the numbers of nodes and quads of `sm`, the `Surface_mesh` the result's mesh
+/// was built into (by `build_surface_mesh()`, which may have taken that mesh apart).
+template <class K, class Point_3, class NamedParameters = parameters::Default_named_parameters>
+void write_report_JSON(std::ostream& out, const Submap_result_2<K>& r, const CGAL::Surface_mesh<Point_3>& sm,
+                       const std::vector<std::pair<std::string, double>>& extra_seconds = {},
+                       const NamedParameters& np = parameters::default_values())
+{
+  internal::write_report(out, r, sm.number_of_vertices(), sm.number_of_faces(), extra_seconds, np);
 }
 
 } // namespace IO
