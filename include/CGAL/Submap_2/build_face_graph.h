@@ -94,47 +94,37 @@ Vertex_type node_type(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
 template <class T>
 void release(std::vector<T>& v) { std::vector<T>().swap(v); }
 
-// A Surface_mesh's halfedges, by index in one pass over the quads: each quad knows its
-// neighbours, which avoids add_face()'s search, and one resize replaces the one-element growth
-// of every property array (doc/benchmarks.md). The vertices must be there already. The
-// neighbours are overwritten as the pass goes: quad q's four entries become the halfedges of
-// its sides, which a later quad across a side takes the opposite of.
+// A Surface_mesh's halfedges and faces, by index in one pass over the quads: each quad knows
+// its neighbours, which avoids add_face()'s search, and one resize replaces the one-element
+// growth of every property array (doc/benchmarks.md). The vertices need not be there yet. The
+// neighbours are overwritten as the pass goes: quad q's four entries become the halfedges of its
+// sides, which a later quad across a side takes the opposite of.
 template <class K, class Point_3>
 void connect_halfedges(const std::vector<typename Quad_mesh_2<K>::Quad>& quads, std::vector<std::array<std::int32_t, 4>>& neighbors,
-                          const std::vector<std::vector<std::uint32_t>>& boundary_loops, CGAL::Surface_mesh<Point_3>& sm)
+                       std::size_t border_edges, CGAL::Surface_mesh<Point_3>& sm)
 {
   using SM = CGAL::Surface_mesh<Point_3>;
   using V = typename SM::Vertex_index;
   using H = typename SM::Halfedge_index;
   using F = typename SM::Face_index;
   using size_type = typename SM::size_type;
-  const std::size_t nq = quads.size();
-  std::size_t n_border = 0;
-  for(const auto& loop : boundary_loops) n_border += loop.size();
-  const std::size_t ne = (4 * nq + n_border) / 2;
+  const std::size_t nq = quads.size(), ne = (4 * nq + border_edges) / 2;
   sm.resize(sm.num_vertices(), static_cast<size_type>(ne), static_cast<size_type>(nq));
-  const auto is_border_halfedge = [&](H h) { return h != SM::null_halfedge() && sm.face(h) == SM::null_face(); };
   size_type edges = 0;
   for(std::size_t q = 0; q < nq; ++q) {
     const F f(static_cast<size_type>(q));
     std::array<H, 4> side;
     for(int s = 0; s < 4; ++s) {
       const std::int32_t nb = neighbors[q][s];
-      const V from(static_cast<size_type>(quads[q][s]));
-      const V to(static_cast<size_type>(quads[q][(s + 1) % 4]));
       if(nb != Quad_mesh_2<K>::no_neighbor && static_cast<std::size_t>(nb) < q) {
         side[s] = sm.opposite(H(static_cast<size_type>(neighbors[nb][(s + 2) % 4]))); // the neighbour's side, done
       } else {
         side[s] = H(2 * edges++);
-        sm.set_target(side[s], to);
-        sm.set_target(sm.opposite(side[s]), from);
-        if(nb == Quad_mesh_2<K>::no_neighbor) {
-          sm.set_face(sm.opposite(side[s]), SM::null_face());
-          sm.set_halfedge(from, sm.opposite(side[s])); // border vertices keep an incoming border halfedge
-        }
+        sm.set_target(side[s], V(static_cast<size_type>(quads[q][(s + 1) % 4])));
+        sm.set_target(sm.opposite(side[s]), V(static_cast<size_type>(quads[q][s])));
+        if(nb == Quad_mesh_2<K>::no_neighbor) sm.set_face(sm.opposite(side[s]), SM::null_face());
       }
       sm.set_face(side[s], f);
-      if(!is_border_halfedge(sm.halfedge(to))) sm.set_halfedge(to, side[s]);
     }
     for(int s = 0; s < 4; ++s) {
       sm.set_next(side[s], side[(s + 1) % 4]);
@@ -143,11 +133,32 @@ void connect_halfedges(const std::vector<typename Quad_mesh_2<K>::Quad>& quads, 
     sm.set_halfedge(f, side[0]);
   }
   CGAL_assertion(edges == ne);
-  // Along a loop v0, v1, ... (the face on the left) the border runs backwards: after the border
-  // halfedge into v_i comes the one into v_{i-1}.
+}
+
+// Once the halfedges and vertices are there: each vertex's halfedge (an incoming border
+// halfedge on the border, the last side of a quad into it elsewhere), and the border's links.
+// Along a loop v0, v1, ... (the face on the left) the border runs backwards: after the border
+// halfedge into v_i comes the one into v_{i-1}.
+template <class Point_3>
+void link_vertices(const std::vector<std::vector<std::uint32_t>>& boundary_loops, CGAL::Surface_mesh<Point_3>& sm)
+{
+  using V = typename CGAL::Surface_mesh<Point_3>::Vertex_index;
+  for(auto f : sm.faces())
+    for(auto h : CGAL::halfedges_around_face(sm.halfedge(f), sm)) sm.set_halfedge(sm.target(h), h);
+  for(auto f : sm.faces())
+    for(auto h : CGAL::halfedges_around_face(sm.halfedge(f), sm))
+      if(sm.is_border(sm.opposite(h))) sm.set_halfedge(sm.source(h), sm.opposite(h));
   for(const auto& loop : boundary_loops)
     for(std::size_t i = 0; i < loop.size(); ++i)
       sm.set_next(sm.halfedge(V(loop[i])), sm.halfedge(V(loop[(i + loop.size() - 1) % loop.size()])));
+}
+
+template <class K>
+std::size_t number_of_border_edges(const Quad_mesh_2<K>& mesh)
+{
+  std::size_t n = 0;
+  for(const auto& loop : mesh.boundary_loops) n += loop.size();
+  return n;
 }
 
 // The vertices of a Surface_mesh from `mesh`'s nodes, at z = 0, by index.
@@ -157,20 +168,21 @@ void add_surface_mesh_vertices(const Quad_mesh_2<K>& mesh, CGAL::Surface_mesh<Po
   using SM = CGAL::Surface_mesh<Point_3>;
   using size_type = typename SM::size_type;
   using Point = typename boost::property_traits<VertexPointMap>::value_type;
-  sm.clear_without_removing_property_maps(); // no garbage left: indices start at 0
-  sm.resize(static_cast<size_type>(mesh.number_of_nodes()), 0, 0);
+  sm.resize(static_cast<size_type>(mesh.number_of_nodes()), static_cast<size_type>(sm.num_edges()), static_cast<size_type>(sm.num_faces()));
   for(std::size_t v = 0; v < mesh.number_of_nodes(); ++v)
     put(vpm, typename SM::Vertex_index(static_cast<size_type>(v)), Point(mesh.points[v].x(), mesh.points[v].y(), 0));
 }
 
-// build_face_graph()'s Surface_mesh: the vertices, then the halfedges, with a copy of the
-// neighbours for the pass to overwrite.
+// build_face_graph()'s Surface_mesh: the halfedges, with a copy of the neighbours for the pass to
+// overwrite, then the vertices.
 template <class K, class Point_3, class VertexPointMap>
 Surface_mesh_descriptors<Point_3> connect_surface_mesh(const Quad_mesh_2<K>& mesh, CGAL::Surface_mesh<Point_3>& sm, VertexPointMap vpm)
 {
-  add_surface_mesh_vertices(mesh, sm, vpm);
+  sm.clear_without_removing_property_maps(); // no garbage left: indices start at 0
   std::vector<std::array<std::int32_t, 4>> neighbors = mesh.neighbors;
-  connect_halfedges<K>(mesh.quads, neighbors, mesh.boundary_loops, sm);
+  connect_halfedges<K>(mesh.quads, neighbors, number_of_border_edges(mesh), sm);
+  add_surface_mesh_vertices(mesh, sm, vpm);
+  link_vertices(mesh.boundary_loops, sm);
   return Surface_mesh_descriptors<Point_3>();
 }
 
@@ -232,9 +244,9 @@ void build_surface_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& 
 /// \ingroup PkgSubmap2Stages
 /// `build_surface_mesh()` that takes `mesh` apart as it goes: each of its arrays is released
 /// once the `Surface_mesh` has what it held, so that the two are never whole at once (at 10^7
-/// quads the run's peak is about 140 bytes a quad rather than 200, doc/benchmarks.md). With
-/// `with_maps` false, the `Surface_mesh` gets no `"v:logical"` and `"v:vertex_type"` maps, 12
-/// bytes a node less. Afterwards `mesh` holds only its `boundary_loops`.
+/// quads the CLI's peak is about 120 bytes a quad rather than 204, doc/benchmarks.md). With
+/// `with_maps` false, the `Surface_mesh` gets no `"v:logical"` and `"v:vertex_type"` maps.
+/// Afterwards `mesh` holds only its `boundary_loops`.
 template <class K, class Point_3>
 void build_surface_mesh(Quad_mesh_2<K>&& mesh, const Submap_boundary_2<K>& boundary, CGAL::Surface_mesh<Point_3>& sm,
                         bool with_maps = true)
@@ -242,21 +254,31 @@ void build_surface_mesh(Quad_mesh_2<K>&& mesh, const Submap_boundary_2<K>& bound
   using V = typename CGAL::Surface_mesh<Point_3>::Vertex_index;
   CGAL_precondition(mesh.has_consistent_arrays());
   const std::size_t nv = mesh.number_of_nodes();
+  // The types in a byte a node until the map can take them; the halfedges while the points are
+  // the mesh's 2D ones, smaller than the Surface_mesh's; then the vertices.
+  std::vector<std::int8_t> type;
+  if(with_maps) {
+    type.resize(nv);
+    for(std::size_t v = 0; v < nv; ++v) type[v] = static_cast<std::int8_t>(internal::node_type(mesh, boundary, v));
+  } else {
+    internal::release(mesh.logical);
+  }
+  internal::release(mesh.on_boundary);
+  internal::release(mesh.boundary_vertex);
   sm.clear();
+  internal::connect_halfedges<K>(mesh.quads, mesh.neighbors, internal::number_of_border_edges(mesh), sm);
+  internal::release(mesh.quads);
+  internal::release(mesh.neighbors);
   internal::add_surface_mesh_vertices(mesh, sm, get(CGAL::vertex_point, sm));
   internal::release(mesh.points);
+  internal::link_vertices(mesh.boundary_loops, sm);
   if(with_maps) {
     auto logical = sm.template add_property_map<V, std::array<int, 2>>("v:logical", {{0, 0}}).first;
     for(std::size_t v = 0; v < nv; ++v) logical[V(static_cast<std::uint32_t>(v))] = mesh.logical[v];
-    auto type = sm.template add_property_map<V, Vertex_type>("v:vertex_type", Vertex_type::INTERIOR).first;
-    for(std::size_t v = 0; v < nv; ++v) type[V(static_cast<std::uint32_t>(v))] = internal::node_type(mesh, boundary, v);
+    internal::release(mesh.logical);
+    auto types = sm.template add_property_map<V, Vertex_type>("v:vertex_type", Vertex_type::INTERIOR).first;
+    for(std::size_t v = 0; v < nv; ++v) types[V(static_cast<std::uint32_t>(v))] = static_cast<Vertex_type>(type[v]);
   }
-  internal::release(mesh.logical);
-  internal::release(mesh.on_boundary);
-  internal::release(mesh.boundary_vertex);
-  internal::connect_halfedges<K>(mesh.quads, mesh.neighbors, mesh.boundary_loops, sm);
-  internal::release(mesh.quads);
-  internal::release(mesh.neighbors);
 }
 
 } // namespace Submap_2

@@ -20,9 +20,10 @@ constexpr std::size_t max_input_bytes = std::size_t(256) << 20;
 // Interval counts are ints: no edge may ask for more than this, nor the boundary in all.
 constexpr double max_edge_intervals = 1e8;
 constexpr double max_boundary_intervals = 1e9;
-// Peak memory of a run, measured (doc/benchmarks.md): the fill's arrays and the output
-// Surface_mesh live together at the peak, about 205 bytes a quad on the 10^6-quad square; the
-// rasterized lattice adds about 30 bytes a lattice cell, a boundary node about 100 bytes.
+// Peak memory of a run, measured (doc/benchmarks.md): a Surface_mesh built by copying the fill's
+// mesh lives beside it, about 204 bytes a quad (the CLI, which takes the mesh apart as it builds,
+// 119 to 127); the rasterized lattice adds about 30 bytes a lattice cell, a boundary node about
+// 100 bytes.
 constexpr double bytes_per_quad = 220;
 constexpr double bytes_per_lattice_cell = 32;
 constexpr double bytes_per_boundary_node = 100;
