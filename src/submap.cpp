@@ -471,15 +471,16 @@ int main(int argc, char** argv)
     auto r = face.has_arcs() ? S2::submap_2(face, np) : S2::submap_2(S2::polygon_with_holes(face), np);
     for(const auto& w : r.warnings) std::cerr << "warning: " << w << "\n";
 
-    // The picture first: it draws the result's mesh, which the Surface_mesh then takes apart
-    // (the two are never whole at once), as it does the per-quad qualities nobody reads here.
+    // The picture first: it draws the result's mesh, which the Surface_mesh's build then takes
+    // apart (the two are never whole at once); the per-quad qualities, which nothing here reads,
+    // are freed before it.
     start = std::chrono::steady_clock::now();
     if(svg_out) {
       const std::string title = o.input.substr(o.input.find_last_of('/') + 1);
       if(!S2::IO::write_SVG(*svg_out, r.boundary, r.mesh, title) || !svg_out->flush())
         throw S2::Invalid_input("cannot write '" + o.svg + "'");
     }
-    double write_seconds = since(start);
+    const double write_seconds = since(start);
     start = std::chrono::steady_clock::now();
     std::vector<double>().swap(r.quality.scaled_jacobian);
     CGAL::Surface_mesh<K::Point_3> sm;

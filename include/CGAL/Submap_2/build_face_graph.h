@@ -20,6 +20,8 @@
 #include <boost/property_map/property_map.hpp>
 
 #include <array>
+#include <cstdint>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -99,6 +101,7 @@ void release(std::vector<T>& v) { std::vector<T>().swap(v); }
 // growth of every property array (doc/benchmarks.md). The vertices need not be there yet. The
 // neighbours are overwritten as the pass goes: quad q's four entries become the halfedges of its
 // sides, which a later quad across a side takes the opposite of.
+// \throws Invalid_input if the halfedges are more than the Surface_mesh's indices count.
 template <class K, class Point_3>
 void connect_halfedges(const std::vector<typename Quad_mesh_2<K>::Quad>& quads, std::vector<std::array<std::int32_t, 4>>& neighbors,
                        std::size_t border_edges, CGAL::Surface_mesh<Point_3>& sm)
@@ -109,6 +112,8 @@ void connect_halfedges(const std::vector<typename Quad_mesh_2<K>::Quad>& quads, 
   using F = typename SM::Face_index;
   using size_type = typename SM::size_type;
   const std::size_t nq = quads.size(), ne = (4 * nq + border_edges) / 2;
+  if(2 * ne > std::size_t((std::numeric_limits<size_type>::max)()))
+    throw Invalid_input("the mesh has " + std::to_string(2 * ne) + " halfedges, more than a Surface_mesh's 32-bit indices hold; use a larger size");
   sm.resize(sm.num_vertices(), static_cast<size_type>(ne), static_cast<size_type>(nq));
   size_type edges = 0;
   for(std::size_t q = 0; q < nq; ++q) {
@@ -117,7 +122,7 @@ void connect_halfedges(const std::vector<typename Quad_mesh_2<K>::Quad>& quads, 
     for(int s = 0; s < 4; ++s) {
       const std::int32_t nb = neighbors[q][s];
       if(nb != Quad_mesh_2<K>::no_neighbor && static_cast<std::size_t>(nb) < q) {
-        side[s] = sm.opposite(H(static_cast<size_type>(neighbors[nb][(s + 2) % 4]))); // the neighbour's side, done
+        side[s] = sm.opposite(H(static_cast<size_type>(static_cast<std::uint32_t>(neighbors[nb][(s + 2) % 4])))); // the neighbour's, done
       } else {
         side[s] = H(2 * edges++);
         sm.set_target(side[s], V(static_cast<size_type>(quads[q][(s + 1) % 4])));
@@ -128,7 +133,7 @@ void connect_halfedges(const std::vector<typename Quad_mesh_2<K>::Quad>& quads, 
     }
     for(int s = 0; s < 4; ++s) {
       sm.set_next(side[s], side[(s + 1) % 4]);
-      neighbors[q][s] = static_cast<std::int32_t>(side[s].idx());
+      neighbors[q][s] = static_cast<std::int32_t>(static_cast<std::uint32_t>(side[s].idx())); // all 32 bits
     }
     sm.set_halfedge(f, side[0]);
   }

@@ -49,12 +49,11 @@ private:
   template <class T>
   void put(T value)
   {
-    if(m_binary) { m_w.bytes(value, host_big_endian); return; }
+    if(m_binary) { m_w.bytes(value, IO::internal::Number_writer::host_is_big_endian); return; }
     if(!m_first) m_w.put(' ');
     m_w.number(value);
     m_first = false;
   }
-  static constexpr bool host_big_endian = __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__;
   IO::internal::Number_writer m_w;
   bool m_binary;
   bool m_first = true; // no space before the first number of a line

@@ -44,6 +44,8 @@ public:
     else { s.copy(m_buffer.data() + m_size, s.size()); m_size += s.size(); }
     return *this;
   }
+  static constexpr bool host_is_big_endian = __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__;
+
   // The bytes of `value`, least significant first (`big_endian` false) or most significant first.
   template <class T>
   Number_writer& bytes(T value, bool big_endian = false)
@@ -51,7 +53,7 @@ public:
     static_assert(std::is_arithmetic<T>::value, "a number");
     char b[sizeof(T)];
     std::memcpy(b, &value, sizeof(T));
-    if(big_endian != host_is_big_endian())
+    if(big_endian != host_is_big_endian)
       for(std::size_t i = 0; i < sizeof(T) / 2; ++i) std::swap(b[i], b[sizeof(T) - 1 - i]);
     room(sizeof(T));
     std::memcpy(m_buffer.data() + m_size, b, sizeof(T));
@@ -73,7 +75,6 @@ public:
   }
 
 private:
-  static bool host_is_big_endian() { return __BYTE_ORDER__ == __ORDER_BIG_ENDIAN__; }
   void room(std::size_t n)
   {
     if(m_size + n > m_buffer.size()) flush();
