@@ -38,6 +38,19 @@ def same(name, a, b):
           f"{None if a is None else a.shape} vs {None if b is None else b.shape}")
 
 
+def same_as_ascii_vtk(wkt, stem, kind, *options):
+    """The binary .vtk and the .vtu of `wkt` against its ASCII .vtk: points, cells, regions."""
+    ref = write(wkt, stem + ".vtk", *options)
+    for name, extra in ((stem + "_bin.vtk", ["--binary"]), (stem + ".vtu", [])):
+        m = write(wkt, name, *options, *extra)
+        if m is None or ref is None:
+            continue
+        same(f"{name} points", m.points, ref.points)
+        same(f"{name} {kind}", cells(m, kind), cells(ref, kind))
+        same(f"{name} regions", m.cell_data.get("region", [None])[0], ref.cell_data["region"][0])
+    return ref
+
+
 # One face: the letter E, with the vertex types and logical indices of build_surface_mesh().
 E = os.path.join(DATA, "letter_E.wkt")
 ref = write(E, "e.vtk", "--size", "0.25")
@@ -70,27 +83,14 @@ model = os.path.join(TMP, "plate4.wkt")
 with open(model, "w") as f:
     f.write("MULTIPOLYGON (((0 0, 2 0, 2 1, 0 1, 0 0)), ((2 0, 3 0, 3 1, 2 1, 2 0)), "
             "((0 1, 2 1, 2 3, 0 3, 0 1)), ((2 1, 3 1, 3 3, 2 3, 2 1)))\n")
-ref = write(model, "plate4.vtk", "--size", "0.25")
-for name, extra in (("plate4_bin.vtk", ["--binary"]), ("plate4.vtu", [])):
-    m = write(model, name, "--size", "0.25", *extra)
-    if m is None or ref is None:
-        continue
-    same(f"{name} points", m.points, ref.points)
-    same(f"{name} quads", cells(m, "quad"), cells(ref, "quad"))
-    same(f"{name} regions", m.cell_data.get("region", [None])[0], ref.cell_data["region"][0])
+
+ref = same_as_ascii_vtk(model, "plate4", "quad", "--size", "0.25")
 if ref is not None:
     region = ref.cell_data["region"][0].ravel()
     check("plate's regions", [int(sum(region == r)) for r in range(4)] == [32, 16, 64, 32], str(np.bincount(region)))
 
 # A sweep: the plate extruded in three layers.
-ref = write(model, "plate4_x.vtk", "--size", "0.25", "--extrude", "0.5", "--layers", "3")
-for name, extra in (("plate4_x_bin.vtk", ["--binary"]), ("plate4_x.vtu", [])):
-    m = write(model, name, "--size", "0.25", "--extrude", "0.5", "--layers", "3", *extra)
-    if m is None or ref is None:
-        continue
-    same(f"{name} points", m.points, ref.points)
-    same(f"{name} hexahedra", cells(m, "hexahedron"), cells(ref, "hexahedron"))
-    same(f"{name} regions", m.cell_data.get("region", [None])[0], ref.cell_data["region"][0])
+ref = same_as_ascii_vtk(model, "plate4_x", "hexahedron", "--size", "0.25", "--extrude", "0.5", "--layers", "3")
 if ref is not None:
     check("sweep's hexahedra", len(cells(ref, "hexahedron")) == 3 * 144 and len(ref.points) == 4 * 169,
           f"{len(cells(ref, 'hexahedron'))} hexahedra, {len(ref.points)} points")

@@ -25,16 +25,10 @@ bool write_OBJ(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm)
   using V = typename CGAL::Surface_mesh<Point_3>::Vertex_index;
   internal::Number_writer w(out);
   w.text("# Submap_2 structured quad mesh\n");
-  std::vector<std::size_t> id(sm.num_vertices()); // by index, removed vertices included
-  std::size_t next = 0;
-  for(V v : sm.vertices()) {
-    id[v] = ++next;
-    const auto& p = sm.point(v);
-    w.text("v ").number(CGAL::to_double(p.x())).put(' ').number(CGAL::to_double(p.y())).put(' ').number(CGAL::to_double(p.z())).put('\n');
-  }
+  const std::vector<std::size_t> id = internal::write_point_lines(w, sm, "v ");
   for(auto f : sm.faces()) {
     w.put('f');
-    for(V v : CGAL::vertices_around_face(sm.halfedge(f), sm)) w.put(' ').number(id[v]);
+    for(V v : CGAL::vertices_around_face(sm.halfedge(f), sm)) w.put(' ').number(id[v] + 1);
     w.put('\n');
   }
   return w.flush();

@@ -31,17 +31,16 @@ bool write_PLY(std::ostream& out, const CGAL::Surface_mesh<Point_3>& sm)
   w.text("ply\nformat binary_little_endian 1.0\ncomment Submap_2 structured quad mesh\nelement vertex ").number(std::size_t(sm.number_of_vertices()));
   w.text("\nproperty double x\nproperty double y\nproperty double z\nelement face ").number(std::size_t(sm.number_of_faces()));
   w.text("\nproperty list uchar int vertex_indices\n").text("end_header\n");
-  std::vector<std::int32_t> id(sm.num_vertices()); // by index, removed vertices included
-  std::int32_t next = 0;
   for(V v : sm.vertices()) {
-    id[v] = next++;
     const auto& p = sm.point(v);
     w.bytes(CGAL::to_double(p.x())).bytes(CGAL::to_double(p.y())).bytes(CGAL::to_double(p.z()));
   }
+  const std::vector<std::size_t> id = internal::vertex_numbers(sm);
   for(auto f : sm.faces()) {
-    if(sm.degree(f) > 255) return false; // more than a uchar count
-    w.bytes(std::uint8_t(sm.degree(f)));
-    for(V v : CGAL::vertices_around_face(sm.halfedge(f), sm)) w.bytes(id[v]);
+    const auto degree = sm.degree(f);
+    if(degree > 255) return false; // more than a uchar count
+    w.bytes(std::uint8_t(degree));
+    for(V v : CGAL::vertices_around_face(sm.halfedge(f), sm)) w.bytes(std::int32_t(id[v]));
   }
   return w.flush();
 }

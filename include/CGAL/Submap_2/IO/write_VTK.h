@@ -68,8 +68,7 @@ struct Quad_VTK_grid
       if(sm.degree(f) != 4) return;
     all_quads = true;
     vertex.assign(sm.vertices().begin(), sm.vertices().end());
-    number.assign(sm.num_vertices(), 0); // by index, removed vertices included
-    for(std::size_t i = 0; i < vertex.size(); ++i) number[vertex[i]] = i;
+    number = vertex_numbers(sm);
     face.assign(sm.faces().begin(), sm.faces().end());
     grid.title = "Submap_2 structured quad mesh";
     grid.points = vertex.size();
@@ -132,7 +131,7 @@ inline VTK_grid hex_VTK_grid(const Hex_mesh_3& h)
 inline bool write_legacy(std::ostream& out, const VTK_grid& g, bool binary)
 {
   Number_writer w(out);
-  const auto integer = [&](std::size_t n) {
+  const auto integer = [&](long n) {
     if(binary) w.bytes(std::int32_t(n), true);
     else w.number(n);
   };
@@ -150,7 +149,7 @@ inline bool write_legacy(std::ostream& out, const VTK_grid& g, bool binary)
     for(std::size_t i = 0; i < items; ++i) {
       a.values(i, x);
       for(int k = 0; k < a.components; ++k) {
-        if(a.integer) { if(binary) w.bytes(std::int32_t(x[k]), true); else w.number(long(x[k])); }
+        if(a.integer) integer(long(x[k]));
         else real(x[k]);
         separator(k, a.components);
       }
@@ -167,10 +166,10 @@ inline bool write_legacy(std::ostream& out, const VTK_grid& g, bool binary)
   w.text("CELLS ").number(g.cells).put(' ').number((std::size_t(g.cell_nodes) + 1) * g.cells).put('\n');
   std::array<std::size_t, 8> nodes{};
   for(std::size_t i = 0; i < g.cells; ++i) {
-    integer(std::size_t(g.cell_nodes));
+    integer(g.cell_nodes);
     separator(0, 2);
     g.cell(i, nodes.data());
-    for(int k = 0; k < g.cell_nodes; ++k) { integer(nodes[std::size_t(k)]); separator(k, g.cell_nodes); }
+    for(int k = 0; k < g.cell_nodes; ++k) { integer(long(nodes[std::size_t(k)])); separator(k, g.cell_nodes); }
   }
   if(binary) w.put('\n');
   w.text("CELL_TYPES ").number(g.cells).put('\n');

@@ -84,19 +84,27 @@ private:
   std::size_t m_size = 0;
 };
 
-// The points of `sm`, a line "x y z" each in the order of `sm.vertices()`; the number of each
-// vertex in that order, by index.
+// The number of each vertex of `sm` in the order of `sm.vertices()`, by index (a removed
+// vertex has an entry, unused).
 template <class Point_3>
-std::vector<std::size_t> write_point_lines(Number_writer& w, const CGAL::Surface_mesh<Point_3>& sm)
+std::vector<std::size_t> vertex_numbers(const CGAL::Surface_mesh<Point_3>& sm)
 {
-  std::vector<std::size_t> id(sm.num_vertices());
+  std::vector<std::size_t> number(sm.num_vertices());
   std::size_t next = 0;
+  for(auto v : sm.vertices()) number[v] = next++;
+  return number;
+}
+
+// The points of `sm`, a line "`prefix`x y z" each in the order of `sm.vertices()`; the number
+// of each vertex in that order, by index.
+template <class Point_3>
+std::vector<std::size_t> write_point_lines(Number_writer& w, const CGAL::Surface_mesh<Point_3>& sm, std::string_view prefix = {})
+{
   for(auto v : sm.vertices()) {
-    id[v] = next++;
     const auto& p = sm.point(v);
-    w.number(CGAL::to_double(p.x())).put(' ').number(CGAL::to_double(p.y())).put(' ').number(CGAL::to_double(p.z())).put('\n');
+    w.text(prefix).number(CGAL::to_double(p.x())).put(' ').number(CGAL::to_double(p.y())).put(' ').number(CGAL::to_double(p.z())).put('\n');
   }
-  return id;
+  return vertex_numbers(sm);
 }
 
 } // namespace internal
