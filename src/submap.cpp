@@ -32,6 +32,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -282,6 +283,30 @@ double since(std::chrono::steady_clock::time_point t)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// Progress on stderr as Gmsh's Info lines, once the run has taken a second: a line when a stage
+// starts, and one a second within a long stage ("Info: fill 40 % (3.2 s)"); the ends of stages
+// are not shown, the next stage's start follows at once.
+S2::Progress_callback progress_lines()
+{
+  struct Shown { std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now(), last; std::string stage; };
+  return [shown = std::make_shared<Shown>()](const std::string& stage, double fraction) {
+    const auto now = std::chrono::steady_clock::now();
+    if(fraction >= 1 || since(shown->start) < 1 || (stage == shown->stage && now - shown->last < std::chrono::seconds(1))) return true;
+    char line[160];
+    std::snprintf(line, sizeof line, "Info: %s %d %% (%.1f s)\n", stage.c_str(), int(fraction * 100), since(shown->start));
+    std::cerr << line;
+    shown->stage = stage;
+    shown->last = now;
+    return true;
+  };
+}
+
+// The CLI's own stages after the meshing, shown as the library's are.
+void announce(const Options& o, const char* stage)
+{
+  if(o.parameters.progress) o.parameters.progress(stage, 0);
+}
+
 // The faces of the input, each in a region: a WKT collection's polygon N is region "polygon N";
 // a DXF face is in the region of its layer.
 struct Input_faces
@@ -340,6 +365,7 @@ void mesh_model(const Options& o, const Input_faces& in, const NamedParameters& 
   for(auto f : sm.faces()) region[f] = in.region[region[f]];
   for(auto& face : r.model.faces) face.region = in.region[face.region];
   start = std::chrono::steady_clock::now();
+  announce(o, "write");
   S2::IO::MSH_names names;
   names.regions = in.regions;
   std::size_t hexes = 0;
@@ -430,6 +456,7 @@ int main(int argc, char** argv)
   Options o;
   try {
     o = parse(argc, argv);
+    if(!o.quiet) o.parameters.progress = progress_lines();
   } catch(const S2::Submap_error& e) {
     std::cerr << "error: " << e.what() << "\n" << usage;
     const auto [input, report] = input_and_report(argc, argv);
@@ -484,11 +511,13 @@ int main(int argc, char** argv)
     start = std::chrono::steady_clock::now();
     std::vector<double>().swap(r.quality.scaled_jacobian);
     CGAL::Surface_mesh<K::Point_3> sm;
+    announce(o, "surface_mesh");
     const bool vtk = extension(o.output) == "vtk" || extension(o.output) == "vtu"; // the writers of the vertex maps
     S2::build_surface_mesh(std::move(r.mesh), r.boundary, sm, vtk && o.sweep == Options::Sweep::NONE);
     io_seconds.emplace_back("surface_mesh", since(start));
 
     start = std::chrono::steady_clock::now();
+    announce(o, "write");
     // A sweep's sides are the boundary loops, as the curves of a .msh and the side sets of a .exo are.
     const bool curves = extension(o.output) == "msh" || is_exodus(o.output) || o.sweep != Options::Sweep::NONE;
     const S2::IO::MSH_names names = curves ? face_names(o, r, sm) : S2::IO::MSH_names();

@@ -2,6 +2,8 @@
 // Stages 4a-4c: logical directions, the interval MIP with its embedding constraints, nodes.
 #include "test_support.h"
 
+#include <random>
+
 using namespace submap_test;
 
 namespace {
@@ -210,4 +212,81 @@ TEST(AssignIntervals, ConstraintsFoundAtAFinerSizeWhereTheGivenOneFindsNone)
   EXPECT_EQ(report.total_intervals, total); // of the mesh at the given size, not the finer one too
   EXPECT_DOUBLE_EQ(report.max_relative_deviation, deviation);
   EXPECT_LT(report.max_relative_deviation, 1.5);
+}
+
+// A face's first program (no embedding constraint) is solved without GLPK: its feasibility by
+// sums per loop and axis (closes()), its optimum by the greedy (solve_closure()). Both against
+// GLPK's program over the same random bounds, on faces with one loop and with holes.
+TEST(AssignIntervals, ClosureOnlyProgramAgreesWithGLPK)
+{
+  namespace I = S2::internal;
+  const S2::Submap_traits_2<K> traits;
+  std::mt19937 random(7);
+  int feasible = 0, infeasible = 0;
+  for(const char* name : {"letter_E", "letter_U", "stair4", "plate_square_hole", "plate_triangle_hole", "lug"}) {
+    Boundary b = parameterized(read_corpus(name));
+    if(b.embedding == S2::Map_embedding::O_GRID) continue;
+    I::measure_edges(b, traits);
+    for(double size : {0.13, 0.5, 1.7}) {
+      I::set_goals(b, size);
+      I::Interval_system<K> system(b);
+      system.estimate[0] = I::estimate_origins(b, size, traits);
+      ASSERT_TRUE(I::closure_only(system));
+      for(int trial = 0; trial < 30; ++trial) {
+        std::vector<int> lo, hi;
+        for(const auto& e : b.edges) {
+          lo.push_back(std::max(1, int(std::round(e.goal)) - int(random() % 3)));
+          hi.push_back(lo.back() + int(random() % 4));
+        }
+        S2::Interval_assignment_report report;
+        const bool closes = I::closes(system, lo, hi);
+        ASSERT_EQ(closes, I::solve_interval_program<MIP>(system, lo, hi, 0, false, report)) << name << " at " << size;
+        if(!closes) { ++infeasible; continue; }
+        ++feasible;
+        const auto deviation = [&] { // the program's objective, its hole placement aside
+          double total = 0;
+          for(std::size_t e = 0; e < b.edges.size(); ++e) {
+            EXPECT_GE(b.edges[e].intervals, lo[e]);
+            EXPECT_LE(b.edges[e].intervals, hi[e]);
+            total += std::abs(b.edges[e].intervals - b.edges[e].goal) / b.edges[e].goal;
+          }
+          return total;
+        };
+        I::solve_closure(system, lo, hi);
+        const double greedy = deviation();
+        for(std::size_t l = 0; l < b.number_of_loops(); ++l) {
+          int di = 0, dk = 0;
+          for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e) {
+            di += S2::logical_step(b.edges[e].direction)[0] * b.edges[e].intervals;
+            dk += S2::logical_step(b.edges[e].direction)[1] * b.edges[e].intervals;
+          }
+          EXPECT_EQ(di, 0);
+          EXPECT_EQ(dk, 0);
+        }
+        ASSERT_TRUE(I::solve_interval_program<MIP>(system, lo, hi, 0, true, report));
+        EXPECT_NEAR(greedy, deviation(), 1e-9) << name << " at " << size;
+      }
+    }
+  }
+  EXPECT_GT(feasible, 50);
+  EXPECT_GT(infeasible, 10);
+}
+
+// A staircase of many steps against short sides: the counts that close it are far beyond twice
+// their goals, where the candidate deviations end, and the search goes on past them (it used to
+// stop at 1,000 times the goals, and a longer staircase was called infeasible).
+TEST(AssignIntervals, CountsFarBeyondTheirGoalsAreFound)
+{
+  Polygon p; // 40 steps down 0.1 and right 0.1, closed by a side 4 high and a top 4 wide
+  for(int s = 0; s < 40; ++s) { p.push_back(Point(0.1 * s, -0.1 * s)); p.push_back(Point(0.1 * (s + 1), -0.1 * s)); }
+  p.push_back(Point(4, 1));
+  p.push_back(Point(0, 1));
+  Boundary b = parameterized(Polygon_with_holes(p), SP::element_size(1));
+  const auto report = S2::assign_intervals<MIP>(b, SP::element_size(1));
+  expect_closed(b);
+  EXPECT_EQ(report.solver_calls, 0); // sums and the greedy: no embedding constraint was needed
+  double most = 0;
+  for(const auto& e : b.edges) most = std::max(most, std::abs(e.intervals - e.goal) / e.goal);
+  EXPECT_NEAR(report.max_relative_deviation, 9, 1e-9); // the top: 40 intervals for a goal of 4
+  EXPECT_DOUBLE_EQ(report.max_relative_deviation, most);
 }

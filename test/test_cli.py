@@ -4,6 +4,7 @@
 usage: test_cli.py SUBMAP_BINARY CORPUS_DIR
 """
 import json
+import re
 import os
 import subprocess
 import sys
@@ -14,9 +15,12 @@ BIN, DATA = sys.argv[1], sys.argv[2]
 TMP = tempfile.mkdtemp()
 
 
-def run(*args, stdin=None):
+def run(*args, stdin=None, progress=False):
+    """The exit status, stdout and stderr; without `progress`, stderr without the Info lines a
+    run shows once it has taken a second (a loaded machine makes any run that long)."""
     p = subprocess.run([BIN, *args], capture_output=True, text=True, timeout=120)
-    return p.returncode, p.stdout, p.stderr
+    se = p.stderr if progress else "".join(l for l in p.stderr.splitlines(True) if not l.startswith("Info: "))
+    return p.returncode, p.stdout, se
 
 
 def wkt(name, text):
@@ -42,6 +46,17 @@ check("summary on stdout", "224 quads" in so, so)
 rc, so, se = run(data("letter_E"), "--size", "0.5", "--output", out("e.off"), "--report", out("e.json"), "--svg",
                  out("e.svg"), "--quiet")
 check("quiet prints nothing", rc == 0 and so == "", so)
+
+# Progress: Info lines on stderr once a run has taken a second (how many depends on the
+# machine's speed, their form does not), none with --quiet.
+big = wkt("big_square", "POLYGON((0 0, 1500 0, 1500 1500, 0 1500, 0 0))")
+rc, so, se = run(big, "--size", "1", "--no-smooth", "--output", out("big.ply"), progress=True)
+info = [l for l in se.splitlines() if l.startswith("Info: ")]
+check("progress lines are Info: STAGE N % (T s), T >= 1",
+      rc == 0 and all(re.fullmatch(r"Info: [a-z_]+ \d{1,3} % \((\d+\.\d) s\)", l) and float(l.split("(")[1].split()[0]) >= 1.0
+                      for l in info) and len(info) == len(se.splitlines()), se)
+rc, so, se = run(big, "--size", "1", "--no-smooth", "--output", out("big.ply"), "--quiet", progress=True)
+check("quiet shows no progress", rc == 0 and se == "", se)
 r = json.load(open(out("e.json")))
 for key in ("status", "eps_deg", "holes", "vertices", "type_sum", "max_angle_deviation_deg", "corner_solver",
             "intervals", "nodes", "quads", "quality", "seconds"):

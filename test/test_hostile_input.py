@@ -26,8 +26,10 @@ from script_checks import check as check_that, finish  # noqa: E402
 
 
 def run(*args, timeout=120):
+    """Exit status, stdout, and stderr without the progress lines of a run past a second."""
     p = subprocess.run([BIN, *map(str, args)], capture_output=True, timeout=timeout)
-    return p.returncode, p.stdout.decode("utf-8", "replace"), p.stderr.decode("utf-8", "replace")
+    se = p.stderr.decode("utf-8", "replace")
+    return p.returncode, p.stdout.decode("utf-8", "replace"), "".join(l for l in se.splitlines(True) if not l.startswith("Info: "))
 
 
 def path(name):

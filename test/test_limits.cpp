@@ -1,7 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Limits of a run (issue 8): the MIP solver's status, the time limit, and meshing in local
-// coordinates so that a face far from the origin meshes as it does at the origin.
+// coordinates so that a face far from the origin meshes as it does at the origin; the progress
+// callback and its cancel (issue 12).
 #include "test_support.h"
+
+#include <CGAL/Submap_2/submap_model_2.h>
+#include <CGAL/Surface_mesh.h>
 
 using namespace submap_test;
 
@@ -79,4 +83,60 @@ TEST(LocalFrame, AFaceFarFromTheOriginMeshesAsAtTheOrigin)
                       std::abs(a.mesh.points[n].y() + 0.5 * offset - b.mesh.points[n].y())});
   EXPECT_LT(worst, 1e-7); // the rounding of coordinates of 1e8
   EXPECT_TRUE(b.check.valid()) << b.check.failures();
+}
+
+// The progress callback hears every stage the result times, each started before it ends, with
+// fractions from 0 to 1 that never go back within a stage (issue 12).
+TEST(Progress, EveryStageIsReportedInOrder)
+{
+  std::vector<std::pair<std::string, double>> calls;
+  const auto r = S2::submap_2(read_corpus("letter_E"), SP::element_size(0.05).progress([&](const std::string& stage, double fraction) {
+    calls.emplace_back(stage, fraction);
+    return true;
+  }));
+  ASSERT_FALSE(calls.empty());
+  EXPECT_EQ(calls.front(), std::make_pair(std::string("validate"), 0.0));
+  std::map<std::string, double> last; // each stage's last fraction
+  for(const auto& [stage, fraction] : calls) {
+    EXPECT_GE(fraction, 0.0);
+    EXPECT_LE(fraction, 1.0);
+    if(last.count(stage) && last[stage] < 1) EXPECT_GE(fraction, last[stage]) << stage; // a stage may run again after it ended
+    last[stage] = fraction;
+  }
+  for(const auto& [stage, seconds] : r.seconds) {
+    ASSERT_TRUE(last.count(stage)) << stage << " was not reported";
+    EXPECT_EQ(last[stage], 1.0) << stage;
+  }
+}
+
+// Returning false stops the run at once with Cancelled, naming the stage; nothing more is
+// reported after it.
+TEST(Progress, FalseCancelsTheRun)
+{
+  for(const char* at : {"assign_corners", "fill", "smooth"}) {
+    int after = 0;
+    bool stopped = false;
+    try {
+      S2::submap_2(read_corpus("letter_E"), SP::element_size(0.05).progress([&](const std::string& stage, double) {
+        if(stopped) ++after;
+        return !(stopped = stopped || stage == at);
+      }));
+      FAIL() << at;
+    } catch(const S2::Cancelled& e) {
+      EXPECT_EQ(std::string(e.what()), std::string("the run was cancelled by its progress callback in ") + at);
+      EXPECT_EQ(e.code(), S2::Error_code::CANCELLED);
+    }
+    EXPECT_EQ(after, 0) << at;
+  }
+  // A model's faces run on threads of their own: the cancel reaches them too, and names the face.
+  std::vector<Polygon_with_holes> faces{Polygon_with_holes(polygon({{0, 0}, {2, 0}, {2, 1}, {0, 1}})),
+                                        Polygon_with_holes(polygon({{2, 0}, {4, 0}, {4, 1}, {2, 1}}))};
+  CGAL::Surface_mesh<K::Point_3> sm;
+  try {
+    S2::submap_model_2(faces, sm, SP::element_size(0.1).number_of_threads(2).progress([](const std::string& stage, double) { return stage != "fill"; }));
+    FAIL();
+  } catch(const S2::Cancelled& e) {
+    EXPECT_NE(std::string(e.what()).find("the run was cancelled by its progress callback in "), std::string::npos) << e.what();
+    EXPECT_EQ(e.code(), S2::Error_code::CANCELLED);
+  }
 }

@@ -49,6 +49,7 @@
 #include <set>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -95,6 +96,7 @@ struct Submap_result_2
 
 namespace internal {
 
+// Times each stage into `out`, and reports its start and its end to the run's progress callback.
 class Stage_timer
 {
 public:
@@ -107,7 +109,15 @@ public:
       Stage_timer* t; const char* s; std::chrono::steady_clock::time_point start;
       ~Record() { t->m_out.emplace_back(s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()); }
     } record{this, stage, start};
-    return f();
+    report_progress(stage, 0);
+    if constexpr(std::is_void_v<decltype(f())>) {
+      f();
+      report_progress(stage, 1);
+    } else {
+      auto result = f();
+      report_progress(stage, 1);
+      return result;
+    }
   }
 private:
   std::vector<std::pair<std::string, double>>& m_out;
@@ -418,6 +428,8 @@ Submap_result_2<K> submap_refined(const Submap_result_2<K>& r, const Options& pa
   const std::size_t rank = fold.excluded.size() + 1;
   try {
     submap_from_corners<MIPTraits>(t, parameters, traits, fold.excluded, assigned, true);
+  } catch(const Time_limit_reached&) {
+    throw;
   } catch(const Not_submappable&) {
     if(t.intervals.refinement == 1) throw Not_submappable(fold.error);
     throw Not_submappable(fold.error + "; the fill of the " + (rank == 1 ? std::string() : std::to_string(rank) + ordinal_suffix(int(rank)) + " ") +
@@ -785,7 +797,7 @@ Local_frame_2<K> local_frame(const Submap_boundary_2<K>& b)
 /// then the better mesh is kept (`Submap_result_2::templates_used` says which).
 ///
 /// \tparam MIPTraits a model of `MixedIntegerProgramTraits`; GLPK by default.
-/// \submap_named_parameters{element_size epsilon classifier embedding use_feature_templates feature_templates marked_features fixed_vertex_types fixed_intervals do_smooth number_of_iterations smoothing_tolerance max_embedding_rounds corner_attempts time_limit memory_limit composite_tolerance geom_traits}
+/// \submap_named_parameters{element_size epsilon classifier embedding use_feature_templates feature_templates marked_features fixed_vertex_types fixed_intervals do_smooth number_of_iterations smoothing_tolerance max_embedding_rounds corner_attempts time_limit progress memory_limit composite_tolerance geom_traits}
 /// \throws Invalid_input for a bad polygon or bad parameters, Not_submappable for a valid
 ///         polygon that cannot be submapped (the message says why). Never returns a mesh that
 ///         failed the self-check.
@@ -795,7 +807,7 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& poly
 {
   const internal::Options parameters = internal::options(np);
   internal::check_parameters(parameters);
-  const internal::Deadline_scope deadline(parameters.time_limit);
+  const internal::Deadline_scope deadline(parameters.time_limit, parameters.progress);
   Submap_result_2<K> r;
   {
     internal::Stage_timer time(r.seconds);
@@ -806,6 +818,7 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& poly
   for(auto& v : r.boundary.vertices) v.point = frame.to_local(v.point);
   r = parameters.composite_tolerance > 0 ? internal::submap_composite<MIPTraits>(std::move(r), parameters, np)
                                          : internal::submap_validated<MIPTraits>(std::move(r), parameters, np);
+  internal::check_cancelled("submap_2()");
   internal::to_input_frame(r, frame);
   return r;
 }
@@ -832,7 +845,7 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const NamedParameter
   internal::check_parameters(parameters);
   if(parameters.composite_tolerance > 0)
     throw Invalid_input("the composite tolerance applies to polygons; a face with arcs is meshed on its arcs");
-  const internal::Deadline_scope deadline(parameters.time_limit);
+  const internal::Deadline_scope deadline(parameters.time_limit, parameters.progress);
   validate_curve_polygon(face);
   // Sampled and meshed in local coordinates, as a polygon is.
   std::vector<typename K::Point_2> points;
@@ -895,6 +908,7 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const NamedParameter
     if(widened && (!best || widened->quality.min > best->quality.min)) best = std::move(widened);
   }
   if(!best) throw Not_submappable(first_error->what());
+  internal::check_cancelled("submap_2()");
   if(internal::out_of_time())
     best->warnings.push_back("the time limit ended the comparison of arc samplings; the best mesh found is kept");
   internal::to_input_frame(*best, frame);

@@ -12,7 +12,9 @@
 #include <CGAL/Named_function_parameters.h>
 
 #include <cstddef>
+#include <functional>
 #include <map>
+#include <string>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -46,6 +48,11 @@ using Fixed_vertex_types = std::map<Loop_index, Vertex_type>;
 /// Interval counts fixed by the user, for the edge that leaves the named vertex (the
 /// `fixed_intervals` named parameter).
 using Fixed_intervals = std::map<Loop_index, int>;
+/// What a run reports as it goes (the `progress` named parameter): the stage running, as the
+/// report's `seconds` names it, and how far it got, from 0 to 1. Returning false cancels the run,
+/// which throws `Cancelled`. Called from the thread that runs the stage (a model's faces run on
+/// threads of their own), never from two threads at once.
+using Progress_callback = std::function<bool(const std::string& stage, double fraction)>;
 
 // X(owner, name, type, default, description): one entry a line, no comma in the default.
 // `owner` is `own` for a tag of this package, `cgal` for one of CGAL's that means the same.
@@ -66,6 +73,7 @@ using Fixed_intervals = std::map<Loop_index, int>;
   X(own, time_limit, double, 600, "the wall-clock seconds a run may take (positive, or infinity); every MIP solve gets the time that is left, smoothing ends early with a warning, and a run with no mesh yet throws Time_limit_reached") \
   X(own, memory_limit, double, 0, "the bytes of memory a run may take, 0 for the machine's (physical memory, or a smaller cgroup or address-space limit); a run whose estimate exceeds it is refused before any large allocation") \
   X(own, keep_going, bool, false, "with `submap_model_2()`, a face that cannot be submapped is left out of the mesh, with the reason in `Submap_model_result_2::left_out`, rather than refusing the model") \
+  X(own, progress, Progress_callback, Progress_callback(), "called at the start and end of every stage, and as the fill and the smoothing go, with the stage and the fraction done; returning false cancels the run (`Cancelled`)") \
   X(own, number_of_threads, int, 0, "the threads `submap_model_2()` meshes a model's faces on, 0 for one per core of the machine; the mesh is the same for any number") \
   X(own, composite_tolerance, double, 0, "with D > 0, a polygon's vertices on smooth runs need not be nodes: the face is also meshed with them dropped while each stays within D of the mesh's boundary, and the better worst quad is kept; 0 is off")
 

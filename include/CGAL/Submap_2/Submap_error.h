@@ -16,7 +16,8 @@ namespace Submap_2 {
 enum class Error_code {
   INVALID_INPUT,     ///< the face or the parameters are not valid
   NOT_SUBMAPPABLE,   ///< a valid face that cannot be submapped with these parameters
-  TIME_LIMIT_REACHED ///< the time limit came before any mesh could be returned
+  TIME_LIMIT_REACHED, ///< the time limit came before any mesh could be returned
+  CANCELLED           ///< the `progress` callback asked the run to stop
 };
 
 /// \ingroup PkgSubmap2Ref
@@ -59,7 +60,18 @@ class Time_limit_reached : public Not_submappable
 {
 public:
   /// The message names the stage that was running.
-  explicit Time_limit_reached(const std::string& what) : Not_submappable(what, Error_code::TIME_LIMIT_REACHED) {}
+  explicit Time_limit_reached(const std::string& what, Error_code code = Error_code::TIME_LIMIT_REACHED) : Not_submappable(what, code) {}
+};
+
+/// \ingroup PkgSubmap2Ref
+/// The `progress` callback returned false: the run stopped at the next point it reports from,
+/// as it stops at its time limit (a `Time_limit_reached` whose `code()` is `CANCELLED`). The
+/// message names the stage that was running.
+class Cancelled : public Time_limit_reached
+{
+public:
+  /// The message names the stage that was running.
+  explicit Cancelled(const std::string& what) : Time_limit_reached(what, Error_code::CANCELLED) {}
 };
 
 } // namespace Submap_2

@@ -480,6 +480,10 @@ struct Interval_system
   const Boundary_edge_2& edge(std::size_t x) const { return faces[edge_of[x].first]->edges[edge_of[x].second]; }
 };
 
+// No count, and no O-grid's period, exceeds this; a period is at least 3.
+constexpr double most_intervals = 1e8;
+constexpr int least_period = 3;
+
 // Interval counts within z of every goal: [lo_x, hi_x] for every variable (fixed edges: their count).
 template <class K>
 bool bounds_at(const Interval_system<K>& system, double z, std::vector<int>& lo, std::vector<int>& hi)
@@ -491,7 +495,7 @@ bool bounds_at(const Interval_system<K>& system, double z, std::vector<int>& lo,
     if(edge.user_fixed) { lo[e] = hi[e] = edge.intervals; continue; }
     const double slack = z * edge.goal * (1 + 1e-12) + 1e-12;
     lo[e] = std::max(1, static_cast<int>(std::ceil(edge.goal - slack)));
-    hi[e] = static_cast<int>(std::min(1e8, std::floor(edge.goal + slack)));
+    hi[e] = static_cast<int>(std::min(most_intervals, std::floor(edge.goal + slack)));
     if(lo[e] > hi[e]) return false;
   }
   return true;
@@ -545,7 +549,7 @@ bool solve_interval_program(Interval_system<K>& system, const std::vector<int>& 
     const auto& estimate = system.estimate[f];
     // An O-grid's outer loop goes once round the period P in +i, its hole once in -i.
     const bool o_grid = boundary.embedding == Map_embedding::O_GRID;
-    if(o_grid) period[f] = program.create_variable(Variable::INTEGER, 3, 1e8, "period");
+    if(o_grid) period[f] = program.create_variable(Variable::INTEGER, least_period, most_intervals, "period");
     for(std::size_t l = 0; l < boundary.number_of_loops(); ++l)
       for(int axis = 0; axis < 2; ++axis) {
         auto* closure = program.create_constraint(0, 0);
@@ -618,10 +622,105 @@ bool solve_interval_program(Interval_system<K>& system, const std::vector<int>& 
   return true;
 }
 
+// Whether the program is the closure rows alone: one face (a model's faces share counts) with
+// a variable per edge and no embedding constraint. Its feasibility within bounds is then a sum
+// per loop and axis (`closes()`), exact and linear: every first round of a face, and the whole
+// program of a long boundary that needs no constraint (a zigzag, a finely sampled curve).
+template <class K>
+bool closure_only(const Interval_system<K>& system)
+{
+  return system.faces.size() == 1 && system.constraints[0].empty() && system.number_of_variables() == system.faces[0]->edges.size();
+}
+
+// Whether counts within [lo, hi] close every loop of a closure-only system. A loop's signed
+// steps along an axis sum to every integer between their least and their greatest sum, each
+// count taking every integer in its range and the loops sharing none: the loop closes if 0 is
+// among them; an O-grid's periodic loops along i need one period, at least 3, in every such range.
+template <class K>
+bool closes(const Interval_system<K>& system, const std::vector<int>& lo, const std::vector<int>& hi)
+{
+  const Submap_boundary_2<K>& b = *system.faces[0];
+  long long period_lo = least_period, period_hi = static_cast<long long>(most_intervals);
+  for(std::size_t l = 0; l < b.number_of_loops(); ++l)
+    for(int axis = 0; axis < 2; ++axis) {
+      long long least = 0, most = 0;
+      for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e) {
+        const int s = logical_step(b.edges[e].direction)[axis];
+        const std::size_t x = system.variable[0][e];
+        if(s > 0) { least += lo[x]; most += hi[x]; }
+        if(s < 0) { least -= hi[x]; most -= lo[x]; }
+      }
+      if(axis == 0 && b.is_periodic_loop(l)) { // the outer loop goes once round in +i, the hole in -i
+        period_lo = std::max(period_lo, l == 0 ? least : -most);
+        period_hi = std::min(period_hi, l == 0 ? most : -least);
+      } else if(least > 0 || most < 0) {
+        return false;
+      }
+    }
+  return period_lo <= period_hi;
+}
+
+// The nearest integer to x, a tie to the lower one: where the interval program's
+// interpolation of |n - x| leaves its count when nothing pulls it.
+inline int nearest_integer(double x) { return static_cast<int>(std::ceil(x - 0.5)); }
+
+// The optimum of a closure-only program (not an O-grid, whose period ties its loops) without
+// the solver. Each loop and axis is one equality with unit coefficients over counts of its own,
+// a separable convex program: every count starts at the integer nearest its goal within
+// [lo, hi], and the loop's imbalance is removed by the cheapest unit changes of count, cheapest
+// first, ties to the lower edge; the relative deviation's slope is 1 / goal past the first
+// change, so each count offers two runs of changes. No constraint places the holes: each origin
+// is the integer nearest its estimate. Linear after a sort, where GLPK's simplex is quadratic
+// in the edges (5.8 s at 2 x 10^4).
+template <class K>
+void solve_closure(Interval_system<K>& system, const std::vector<int>& lo, const std::vector<int>& hi)
+{
+  CGAL_precondition(closure_only(system) && system.faces[0]->embedding != Map_embedding::O_GRID);
+  Submap_boundary_2<K>& b = *system.faces[0];
+  const auto& x = system.variable[0];
+  const auto movable = [&](std::size_t e) { return !b.edges[e].user_fixed && lo[x[e]] < hi[x[e]]; };
+  for(std::size_t e = 0; e < b.edges.size(); ++e)
+    b.edges[e].intervals = std::clamp(movable(e) ? nearest_integer(b.edges[e].goal) : lo[x[e]], lo[x[e]], hi[x[e]]);
+  struct Run { double cost; std::size_t edge; int units; };
+  std::vector<Run> runs;
+  for(std::size_t l = 0; l < b.number_of_loops(); ++l)
+    for(int axis = 0; axis < 2; ++axis) {
+      long long imbalance = 0;
+      for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e)
+        imbalance += logical_step(b.edges[e].direction)[axis] * b.edges[e].intervals;
+      if(imbalance == 0) continue;
+      const auto change = [&](std::size_t e) { // the change of e's count that lowers |imbalance|
+        return (imbalance > 0) == (logical_step(b.edges[e].direction)[axis] > 0) ? -1 : 1;
+      };
+      runs.clear();
+      for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e) {
+        if(logical_step(b.edges[e].direction)[axis] == 0 || !movable(e)) continue;
+        const int n = b.edges[e].intervals, d = change(e), room = d > 0 ? hi[x[e]] - n : n - lo[x[e]];
+        const double g = b.edges[e].goal;
+        if(room > 0) runs.push_back(Run{(std::abs(n + d - g) - std::abs(n - g)) / g, e, 1});
+        if(room > 1) runs.push_back(Run{1 / g, e, room - 1});
+      }
+      std::stable_sort(runs.begin(), runs.end(), [](const Run& r, const Run& s) { return r.cost < s.cost; });
+      long long left = imbalance > 0 ? imbalance : -imbalance;
+      for(const Run& r : runs) {
+        if(left == 0) break;
+        const int units = static_cast<int>(std::min<long long>(left, r.units));
+        b.edges[r.edge].intervals += change(r.edge) * units;
+        left -= units;
+      }
+      CGAL_assertion(left == 0); // closes() said the bounds allow it
+    }
+  b.period = 0;
+  b.loop_origin.assign(b.number_of_loops(), {{0, 0}});
+  for(std::size_t l = 1; l < b.number_of_loops(); ++l)
+    for(int axis = 0; axis < 2; ++axis) b.loop_origin[l][axis] = nearest_integer(system.estimate[0][l][axis]);
+}
+
 // The least z for which counts within z of their goals satisfy the constraints: a binary
-// search over the candidate deviations, each step a feasibility program. (The minimax MIP
-// itself has a relaxation of 0 against, on a polyline disk, 0.32, and GLPK's branch and bound
-// does not finish on 32 symmetric edges.) Returns a negative value if no z is feasible.
+// search over the candidate deviations, each step a feasibility program (a sum test where the
+// program is `closure_only()`). (The minimax MIP itself has a relaxation of 0 against, on a
+// polyline disk, 0.32, and GLPK's branch and bound does not finish on 32 symmetric edges.)
+// Returns a negative value if no z is feasible.
 template <class MIPTraits, class K>
 double smallest_feasible_deviation(Interval_system<K>& system, double disjunctive_seconds, Interval_assignment_report& report)
 {
@@ -636,13 +735,25 @@ double smallest_feasible_deviation(Interval_system<K>& system, double disjunctiv
   }
   std::sort(candidates.begin(), candidates.end());
   candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
-  candidates.push_back(1e3); // last resort, for embedding constraints that need far more than 2g
+  if(system.lower_bound) // none below it can be met (solve_minimax() tried the bound itself)
+    candidates.erase(candidates.begin(), std::lower_bound(candidates.begin(), candidates.end(), *system.lower_bound * (1 - 1e-9)));
   std::vector<int> lo, hi;
+  if(closure_only(system)) {
+    const auto closing = [&](double z) { return bounds_at(system, z, lo, hi) && closes(system, lo, hi); };
+    if(!candidates.empty() && closing(candidates.back())) return least_feasible(candidates, closing);
+    // Sides that match only far beyond twice their goals (a staircase of many steps against a
+    // short side): bisection on z itself, whose feasibility changes only where a bound does,
+    // up to the deviation at which every count may reach its largest value.
+    double low = candidates.empty() ? 0.0 : candidates.back(), high = most_intervals;
+    if(!closing(high)) return -1;
+    for(double mid = low + (high - low) / 2; mid > low && mid < high; mid = low + (high - low) / 2)
+      (closing(mid) ? high : low) = mid;
+    return high;
+  }
+  candidates.push_back(1e3); // last resort, for embedding constraints that need far more than 2g
   const auto feasible = [&](double z) {
     return bounds_at(system, z, lo, hi) && solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_seconds, false, report);
   };
-  if(system.lower_bound) // none below it can be met (solve_minimax() tried the bound itself)
-    candidates.erase(candidates.begin(), std::lower_bound(candidates.begin(), candidates.end(), *system.lower_bound * (1 - 1e-9)));
   if(!feasible(candidates.back())) return -1;
   return least_feasible(candidates, feasible);
 }
@@ -660,7 +771,12 @@ bool solve_minimax(Interval_system<K>& system, Budget disjunctive_seconds, Inter
      solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_seconds(), true, report))
     return true;
   const double z = smallest_feasible_deviation<MIPTraits>(system, disjunctive_seconds(), report);
-  return z >= 0 && bounds_at(system, z, lo, hi) && solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_seconds(), true, report);
+  if(!(z >= 0 && bounds_at(system, z, lo, hi))) return false;
+  if(closure_only(system) && system.faces[0]->embedding != Map_embedding::O_GRID) {
+    solve_closure(system, lo, hi);
+    return true;
+  }
+  return solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_seconds(), true, report);
 }
 
 // One check of the embedding at `ik`, adding the constraints it violates through `add` (which

@@ -7,6 +7,7 @@
 #include <CGAL/Submap_2/Quad_mesh_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
 #include <CGAL/Submap_2/discretize_boundary.h>
+#include <CGAL/Submap_2/internal/deadline.h>
 #include <CGAL/Submap_2/internal/logical_lattice.h>
 
 #include <CGAL/assertions.h>
@@ -76,6 +77,7 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
   for(std::size_t n = 0; n < n_nodes; ++n) { if(rows) propagate(n, 2); propagate(n, 3); }
   for(std::size_t n = n_nodes; n-- > 0;) { if(rows) propagate(n, 0); propagate(n, 1); }
   for(std::size_t n = 0; n < n_nodes; ++n) {
+    if(n % (1 << 18) == 0) internal::report_progress("fill", double(n) / double(n_nodes)); // about every 10 ms
     if(mesh.on_boundary[n]) continue;
     const Point& c = mesh.points[hit[n][3]]; const Point& d = mesh.points[hit[n][1]]; // column ends
     const FT dc = dist[n][3], dd = dist[n][1];

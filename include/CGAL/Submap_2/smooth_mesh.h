@@ -60,6 +60,7 @@ Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const NamedParameters& np = p
   const double tolerance = parameters.smoothing_tolerance * parameters.element_size;
   const int sweeps = std::min(parameters.number_of_iterations, max_smoothing_sweeps(mesh.number_of_nodes()));
   while(report.sweeps < sweeps) {
+    internal::report_progress("smooth", double(report.sweeps) / sweeps); // of the most it may take
     if(internal::out_of_time()) { report.stopped_by_time_limit = true; break; }
     ++report.sweeps;
     double max_move = 0;

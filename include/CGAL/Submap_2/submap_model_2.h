@@ -267,6 +267,8 @@ void mesh_planar_model(Submap_model_result_2<K>& r, Stage_timer& time, const cha
       const internal::Deadline_scope face_deadline(model_deadline);
       try {
         mesh_face(f);
+      } catch(const Cancelled& e) {
+        throw Cancelled(name(f) + ": " + e.what());
       } catch(const Time_limit_reached& e) {
         throw Time_limit_reached(name(f) + ": " + e.what());
       } catch(const Not_submappable& e) {
@@ -489,7 +491,7 @@ void mesh_planar_model(Submap_model_result_2<K>& r, Stage_timer& time, const cha
 /// edge map `"e:curve"` (`std::size_t`: the model curve of each edge on one, `IO::no_curve`
 /// elsewhere), which `IO::write_MSH()` writes as physical groups.
 ///
-/// \submap_named_parameters{element_size epsilon classifier embedding use_feature_templates feature_templates do_smooth number_of_iterations smoothing_tolerance max_embedding_rounds corner_attempts time_limit memory_limit keep_going number_of_threads geom_traits}
+/// \submap_named_parameters{element_size epsilon classifier embedding use_feature_templates feature_templates do_smooth number_of_iterations smoothing_tolerance max_embedding_rounds corner_attempts time_limit progress memory_limit keep_going number_of_threads geom_traits}
 /// \throws Invalid_input for a bad polygon, overlapping polygons, or a parameter that names a
 ///         vertex of a single face (fixed types and intervals, marked features) or drops
 ///         vertices (`composite_tolerance`); Not_submappable naming the face that cannot be
@@ -506,7 +508,7 @@ Submap_model_result_2<internal::Range_kernel<PolygonRange>> submap_model_2(const
   using K = internal::Range_kernel<PolygonRange>;
   const internal::Options parameters = internal::options(np);
   internal::check_model_parameters(parameters);
-  const internal::Deadline_scope deadline(parameters.time_limit);
+  const internal::Deadline_scope deadline(parameters.time_limit, parameters.progress);
   Submap_model_result_2<K> r;
   std::size_t index = 0;
   for(const auto& p : polygons) { // each a valid face, before the arrangement takes its rings
@@ -524,6 +526,7 @@ Submap_model_result_2<internal::Range_kernel<PolygonRange>> submap_model_2(const
   internal::Stage_timer time(r.seconds);
   r.model = time("planar_model", [&] { return build_planar_model<K>(polygons); });
   internal::mesh_planar_model<MIPTraits>(r, time, "polygon", sm, np, parameters);
+  internal::check_cancelled("submap_model_2()");
   return r;
 }
 
@@ -539,7 +542,7 @@ Submap_model_result_2<internal::Range_kernel<PolygonRange>> submap_model_2(const
 /// \tparam K the kernel of the faces' polygons, whose doubles the arrangement's points are
 ///         rounded to
 ///
-/// \submap_named_parameters{element_size epsilon classifier embedding use_feature_templates feature_templates do_smooth number_of_iterations smoothing_tolerance max_embedding_rounds corner_attempts time_limit memory_limit keep_going number_of_threads geom_traits}
+/// \submap_named_parameters{element_size epsilon classifier embedding use_feature_templates feature_templates do_smooth number_of_iterations smoothing_tolerance max_embedding_rounds corner_attempts time_limit progress memory_limit keep_going number_of_threads geom_traits}
 /// \throws Invalid_input for a straight face that is not a valid polygon with holes (an edge
 ///         with the face on both sides, say), and as the overload on polygons does;
 ///         Not_submappable as it does, and for a face with arcs whose sampled polygon is not
@@ -551,7 +554,7 @@ Submap_model_result_2<K> submap_model_2(const CGAL::Arrangement_2<Traits, Dcel>&
 {
   const internal::Options parameters = internal::options(np);
   internal::check_model_parameters(parameters);
-  const internal::Deadline_scope deadline(parameters.time_limit);
+  const internal::Deadline_scope deadline(parameters.time_limit, parameters.progress);
   Submap_model_result_2<K> r;
   internal::Stage_timer time(r.seconds);
   r.model = time("planar_model", [&] { return build_planar_model<K>(arrangement, region); });
@@ -565,6 +568,7 @@ Submap_model_result_2<K> submap_model_2(const CGAL::Arrangement_2<Traits, Dcel>&
     }
   }
   internal::mesh_planar_model<MIPTraits>(r, time, "region", sm, np, parameters);
+  internal::check_cancelled("submap_model_2()");
   return r;
 }
 

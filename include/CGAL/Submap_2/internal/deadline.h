@@ -1,19 +1,33 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Submap_2: the time limit of a run, seen by every stage that could run long.
+// Submap_2: the time limit and the progress callback of a run, seen by every stage that could
+// run long.
 #ifndef CGAL_SUBMAP_2_INTERNAL_DEADLINE_H
 #define CGAL_SUBMAP_2_INTERNAL_DEADLINE_H
 
 #include <CGAL/Submap_2/Submap_error.h>
 #include <CGAL/Submap_2/internal/point_text.h>
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <limits>
+#include <mutex>
 #include <string>
 
 namespace CGAL {
 namespace Submap_2 {
 namespace internal {
+
+// A run's progress callback (the `progress` named parameter), shared by the threads of a
+// model's faces: one call at a time, and once it has said stop, every thread stops.
+struct Progress
+{
+  std::function<bool(const std::string&, double)> callback;
+  std::mutex mutex;
+  std::atomic<bool> cancelled{false};
+};
 
 // The deadline of the run on this thread. `submap_2()` sets it for its duration (a
 // `Deadline_scope`), so that stages called alone, and their signatures, know nothing of it.
@@ -22,6 +36,7 @@ struct Deadline
   std::chrono::steady_clock::time_point start; // of the outermost run
   std::chrono::steady_clock::time_point end;
   double limit = std::numeric_limits<double>::infinity(); // seconds, as the user gave it
+  Progress* progress = nullptr; // none: nothing is reported
 
   static const Deadline*& current()
   {
@@ -33,8 +48,12 @@ struct Deadline
 class Deadline_scope
 {
 public:
-  explicit Deadline_scope(double seconds) : m_previous(Deadline::current())
+  // With a non-empty `progress`, the run reports to it (an enclosing run's callback holds
+  // otherwise).
+  explicit Deadline_scope(double seconds, const std::function<bool(const std::string&, double)>& progress = {})
+    : m_previous(Deadline::current())
   {
+    m_progress.callback = progress;
     m_deadline.limit = seconds;
     m_deadline.start = m_previous ? m_previous->start : std::chrono::steady_clock::now();
     // Far enough never to come, without overflowing the clock.
@@ -43,6 +62,7 @@ public:
                      std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(capped));
     // An enclosing run's deadline still holds if it is earlier.
     if(m_previous && m_previous->end < m_deadline.end) m_deadline = *m_previous;
+    m_deadline.progress = m_progress.callback ? &m_progress : m_previous ? m_previous->progress : nullptr;
     Deadline::current() = &m_deadline;
   }
   // A run on another thread under `outer`, the deadline of the thread that started it: the
@@ -57,6 +77,7 @@ public:
   Deadline_scope& operator=(const Deadline_scope&) = delete;
 
 private:
+  Progress m_progress;
   Deadline m_deadline;
   const Deadline* m_previous;
 };
@@ -86,10 +107,39 @@ inline Time_limit_reached time_limit_error(const std::string& stage)
                             "; allow more time (--time-limit) or use a larger size");
 }
 
-// Throws Time_limit_reached, naming `stage`, once the deadline has passed.
+inline Cancelled cancelled_error(const std::string& stage)
+{
+  return Cancelled("the run was cancelled by its progress callback in " + stage);
+}
+
+// Throws Cancelled, naming `stage`, once the progress callback said stop: at the end of a run
+// too, as a stage that keeps an earlier mesh at its time limit may have caught the cancel.
+inline void check_cancelled(const char* stage)
+{
+  const Deadline* d = Deadline::current();
+  if(d && d->progress && d->progress->cancelled) throw cancelled_error(stage);
+}
+
+// Throws Time_limit_reached, naming `stage`, once the deadline has passed (Cancelled once the
+// progress callback said stop).
 inline void check_time(const char* stage)
 {
+  check_cancelled(stage);
   if(out_of_time()) throw time_limit_error(stage);
+}
+
+// Tells the run's progress callback, if any, that `stage` is `fraction` done, and throws
+// Cancelled if it (or an earlier call) said stop.
+inline void report_progress(const char* stage, double fraction)
+{
+  const Deadline* d = Deadline::current();
+  if(!d || !d->progress) return;
+  Progress& p = *d->progress;
+  {
+    const std::lock_guard<std::mutex> lock(p.mutex);
+    if(!p.cancelled && !p.callback(stage, std::clamp(fraction, 0.0, 1.0))) p.cancelled = true;
+  }
+  if(p.cancelled) throw cancelled_error(stage);
 }
 
 } // namespace internal
