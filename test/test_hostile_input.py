@@ -242,8 +242,11 @@ for name, f in heavy.items():
     start = time.time()
     rc, so, se = run(f, "--size", "0.5", "--output", path("heavy.off"), "--time-limit", limit, "--quiet", timeout=120)
     elapsed = time.time() - start
+    # Meshed and valid; refused as not submappable or by the time limit (exit 3); or refused
+    # before the fill by the memory its counts would take (exit 2, as a size too small is).
     ok = rc == 0 and not check(f, path("heavy.off"))["failures"] if rc == 0 else \
-        rc == 3 and se.startswith("error: ") and "internal error" not in se
+        (rc == 3 and se.startswith("error: ") and "internal error" not in se) or \
+        (rc == 2 and se.startswith("error: with the ") and "of memory; this machine has" in se)
     check_that(name, ok, f"rc={rc} {se[:200]!r}")
     print(f"  {name}: rc {rc} after {elapsed:.1f} s (limit {limit} s): {se.strip()[:120]}")
 # A finely sampled circle forces its spacing on the mesh: meshed, with a warning that says so.
