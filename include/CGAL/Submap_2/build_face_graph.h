@@ -10,6 +10,7 @@
 #include <CGAL/Submap_2/Submap_error.h>
 #include <CGAL/Submap_2/Vertex_type.h>
 #include <CGAL/Submap_2/measure_quality.h>
+#include <CGAL/Submap_2/internal/huge_pages.h>
 
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -173,6 +174,8 @@ void add_surface_mesh_vertices(const Quad_mesh_2<K>& mesh, CGAL::Surface_mesh<Po
   using SM = CGAL::Surface_mesh<Point_3>;
   using size_type = typename SM::size_type;
   using Point = typename boost::property_traits<VertexPointMap>::value_type;
+  sm.reserve(static_cast<size_type>(mesh.number_of_nodes()), static_cast<size_type>(sm.num_edges()), static_cast<size_type>(sm.num_faces()));
+  advise_huge_pages(sm.points().data(), mesh.number_of_nodes() * sizeof(Point_3)); // its largest vertex array
   sm.resize(static_cast<size_type>(mesh.number_of_nodes()), static_cast<size_type>(sm.num_edges()), static_cast<size_type>(sm.num_faces()));
   for(std::size_t v = 0; v < mesh.number_of_nodes(); ++v)
     put(vpm, typename SM::Vertex_index(static_cast<size_type>(v)), Point(mesh.points[v].x(), mesh.points[v].y(), 0));

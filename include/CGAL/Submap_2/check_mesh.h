@@ -5,6 +5,7 @@
 
 #include <CGAL/Submap_2/Quad_mesh_2.h>
 #include <CGAL/Submap_2/Submap_boundary_2.h>
+#include <CGAL/Submap_2/internal/huge_pages.h>
 #include <CGAL/Submap_2/internal/quad_geometry.h>
 
 #include <CGAL/assertions.h>
@@ -68,10 +69,12 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
   CGAL_precondition(mesh.has_consistent_arrays() && boundary.has_consistent_loops());
   Mesh_check r;
   const std::size_t n = mesh.number_of_nodes();
-  std::vector<std::uint32_t> count(n, 0);
   constexpr std::uint32_t none = UINT32_MAX;
-  std::vector<std::uint32_t> next_on_boundary(n, none);
-  std::vector<std::uint8_t> used(n, 0);
+  std::vector<std::uint32_t> count, next_on_boundary;
+  std::vector<std::uint8_t> used;
+  internal::assign_in_huge_pages(count, n, std::uint32_t(0));
+  internal::assign_in_huge_pages(next_on_boundary, n, none);
+  internal::assign_in_huge_pages(used, n, std::uint8_t(0));
   for(const auto& loop : mesh.boundary_loops)
     for(std::size_t s = 0; s < loop.size(); ++s) next_on_boundary[loop[s]] = loop[(s + 1) % loop.size()];
 

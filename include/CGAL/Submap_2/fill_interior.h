@@ -8,6 +8,7 @@
 #include <CGAL/Submap_2/Submap_error.h>
 #include <CGAL/Submap_2/discretize_boundary.h>
 #include <CGAL/Submap_2/internal/deadline.h>
+#include <CGAL/Submap_2/internal/huge_pages.h>
 #include <CGAL/Submap_2/internal/logical_lattice.h>
 
 #include <CGAL/assertions.h>
@@ -45,8 +46,8 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
   const std::vector<std::uint8_t> full = internal::lattice_topology(
     loops, period, mesh, [](const std::array<int, 2>& ik) { return internal::overlap_error(ik[0], ik[1]); });
   const std::size_t n_nodes = mesh.logical.size();
-  mesh.points.assign(n_nodes, Point(0, 0));
-  mesh.boundary_vertex.assign(n_nodes, -1);
+  internal::assign_in_huge_pages(mesh.points, n_nodes, Point(0, 0));
+  internal::assign_in_huge_pages(mesh.boundary_vertex, n_nodes, -1L);
   for(std::size_t l = 0; l < loops.size(); ++l)
     for(std::size_t s = 0; s < loops[l].size(); ++s) {
       const std::uint32_t n = mesh.boundary_loops[l][s];
@@ -54,37 +55,38 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
       mesh.boundary_vertex[n] = loops[l][s].vertex;
     }
 
-  // Interior nodes: nearest boundary node along each of the four logical directions. Nodes
-  // are numbered row by row, so the left and lower neighbours of a node come before it.
+  // Interior nodes: the nearest boundary node along each of the four logical directions
+  // (+i, +k, -i, -k), how many steps away read off the logical coordinates. Quads come row by
+  // row, corners counter-clockwise from the lower left: an interior node is the lower right
+  // corner of the quad on its left and the upper left of the one below, whose lower left corner
+  // is done before it, and so on backwards for +i and +k.
   constexpr std::uint32_t none = UINT32_MAX;
-  std::vector<std::array<std::uint32_t, 4>> next(n_nodes, {{none, none, none, none}}); // +i, +k, -i, -k
+  std::vector<std::array<std::uint32_t, 4>> hit;
+  internal::assign_in_huge_pages(hit, n_nodes, std::array<std::uint32_t, 4>{{none, none, none, none}});
+  for(std::size_t n = 0; n < n_nodes; ++n)
+    if(mesh.on_boundary[n]) hit[n] = {{std::uint32_t(n), std::uint32_t(n), std::uint32_t(n), std::uint32_t(n)}};
+  const bool rows = period <= 0; // an O-grid's rows may run round the hole: columns only
   for(const auto& q : mesh.quads) {
-    next[q[0]][0] = q[1]; next[q[3]][0] = q[2];
-    next[q[1]][2] = q[0]; next[q[2]][2] = q[3];
-    next[q[0]][1] = q[3]; next[q[1]][1] = q[2];
-    next[q[3]][3] = q[0]; next[q[2]][3] = q[1];
+    if(rows && !mesh.on_boundary[q[1]]) hit[q[1]][2] = hit[q[0]][2];
+    if(!mesh.on_boundary[q[3]]) hit[q[3]][3] = hit[q[0]][3];
   }
-  // hit[n][d]: the first boundary node reached from n in direction d, dist[n][d] steps away.
-  std::vector<std::array<std::uint32_t, 4>> hit(n_nodes);
-  std::vector<std::array<int, 4>> dist(n_nodes);
-  const auto propagate = [&](std::size_t n, int d) {
-    if(mesh.on_boundary[n]) { hit[n][d] = static_cast<std::uint32_t>(n); dist[n][d] = 0; return; }
-    const std::uint32_t m = next[n][d];
-    hit[n][d] = hit[m][d];
-    dist[n][d] = dist[m][d] + 1;
+  for(auto q = mesh.quads.rbegin(); q != mesh.quads.rend(); ++q) {
+    if(mesh.on_boundary[(*q)[0]]) continue;
+    if(rows) hit[(*q)[0]][0] = hit[(*q)[1]][0];
+    hit[(*q)[0]][1] = hit[(*q)[3]][1];
+  }
+  const auto steps = [&](std::uint32_t from, std::uint32_t to, int axis) {
+    return FT(std::abs(mesh.logical[to][axis] - mesh.logical[from][axis]));
   };
-  const bool rows = period <= 0;
-  for(std::size_t n = 0; n < n_nodes; ++n) { if(rows) propagate(n, 2); propagate(n, 3); }
-  for(std::size_t n = n_nodes; n-- > 0;) { if(rows) propagate(n, 0); propagate(n, 1); }
   for(std::size_t n = 0; n < n_nodes; ++n) {
     if(n % (1 << 18) == 0) internal::report_progress("fill", double(n) / double(n_nodes)); // about every 10 ms
     if(mesh.on_boundary[n]) continue;
     const Point& c = mesh.points[hit[n][3]]; const Point& d = mesh.points[hit[n][1]]; // column ends
-    const FT dc = dist[n][3], dd = dist[n][1];
+    const FT dc = steps(hit[n][3], std::uint32_t(n), 1), dd = steps(std::uint32_t(n), hit[n][1], 1);
     const FT cx = (dd * c.x() + dc * d.x()) / (dc + dd), cy = (dd * c.y() + dc * d.y()) / (dc + dd);
     if(!rows) { mesh.points[n] = Point(cx, cy); continue; }
     const Point& a = mesh.points[hit[n][2]]; const Point& b = mesh.points[hit[n][0]]; // row ends (-i, +i)
-    const FT da = dist[n][2], db = dist[n][0];
+    const FT da = steps(hit[n][2], std::uint32_t(n), 0), db = steps(std::uint32_t(n), hit[n][0], 0);
     const FT wr = FT(1) / ((da + db) * (da + db)), wc = FT(1) / ((dc + dd) * (dc + dd));
     const FT rx = (db * a.x() + da * b.x()) / (da + db), ry = (db * a.y() + da * b.y()) / (da + db);
     mesh.points[n] = Point((wr * rx + wc * cx) / (wr + wc), (wr * ry + wc * cy) / (wr + wc));

@@ -4,6 +4,7 @@
 #define CGAL_SUBMAP_2_MEASURE_QUALITY_H
 
 #include <CGAL/Submap_2/Quad_mesh_2.h>
+#include <CGAL/Submap_2/internal/huge_pages.h>
 #include <CGAL/Submap_2/internal/quad_geometry.h>
 
 #include <CGAL/assertions.h>
@@ -36,7 +37,7 @@ Quality_report measure_quality(const Quad_mesh_2<K>& mesh)
 {
   CGAL_precondition(mesh.has_consistent_arrays());
   Quality_report r;
-  r.scaled_jacobian.resize(mesh.number_of_quads());
+  internal::assign_in_huge_pages(r.scaled_jacobian, mesh.number_of_quads(), 0.0);
   double sum = 0;
   for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
     std::array<double, 4> x, y;

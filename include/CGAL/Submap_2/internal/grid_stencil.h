@@ -5,6 +5,7 @@
 
 #include <CGAL/Submap_2/Quad_mesh_2.h>
 #include <CGAL/Submap_2/internal/quad_geometry.h>
+#include <CGAL/Submap_2/internal/huge_pages.h>
 
 #include <algorithm>
 #include <array>
@@ -30,11 +31,16 @@ struct Grid_stencil
   std::vector<std::array<std::uint32_t, 4>> quads_of;
   std::vector<std::uint8_t> movable; // interior node with its four quads
 
-  explicit Grid_stencil(const Quad_mesh_2<K>& m)
-    : mesh(m), x(m.number_of_nodes()), y(m.number_of_nodes()), quads_of(m.number_of_nodes()), movable(m.number_of_nodes(), 0)
+  explicit Grid_stencil(const Quad_mesh_2<K>& m) : mesh(m)
   {
+    const std::size_t n = m.number_of_nodes();
+    assign_in_huge_pages(x, n, 0.0);
+    assign_in_huge_pages(y, n, 0.0);
+    assign_in_huge_pages(quads_of, n, std::array<std::uint32_t, 4>{});
+    assign_in_huge_pages(movable, n, std::uint8_t(0));
     for(std::size_t v = 0; v < m.number_of_nodes(); ++v) { x[v] = CGAL::to_double(m.points[v].x()); y[v] = CGAL::to_double(m.points[v].y()); }
-    std::vector<std::uint8_t> count(m.number_of_nodes(), 0);
+    std::vector<std::uint8_t> count;
+    assign_in_huge_pages(count, n, std::uint8_t(0));
     for(std::size_t q = 0; q < m.quads.size(); ++q)
       for(int c = 0; c < 4; ++c) {
         const std::uint32_t v = m.quads[q][c];

@@ -8,6 +8,7 @@
 #include <CGAL/Submap_2/Quad_mesh_2.h>
 #include <CGAL/Submap_2/Submap_error.h>
 #include <CGAL/Submap_2/discretize_boundary.h>
+#include <CGAL/Submap_2/internal/huge_pages.h>
 
 #include <algorithm>
 #include <array>
@@ -102,10 +103,8 @@ Logical_lattice rasterize(const Loops& loops, int period, Location location)
     throw Not_submappable("interior fill: the logical region spans " + std::to_string(L.width) + " x " +
                           std::to_string(L.height) + " intervals, more than the 32-bit indices of Quad_mesh_2 hold; "
                           "use a larger size");
-  L.h_plus.assign(std::size_t(L.width) * (L.height + 1), 0);
-  L.h_minus = L.h_plus;
-  L.v_plus.assign(std::size_t(L.width + 1) * L.height, 0);
-  L.v_minus = L.v_plus;
+  for(auto* counts : {&L.h_plus, &L.h_minus}) assign_in_huge_pages(*counts, std::size_t(L.width) * (L.height + 1), std::uint8_t(0));
+  for(auto* counts : {&L.v_plus, &L.v_minus}) assign_in_huge_pages(*counts, std::size_t(L.width + 1) * L.height, std::uint8_t(0));
   for(const auto& loop : loops)
     for(std::size_t s = 0; s < loop.size(); ++s) {
       const std::array<int, 2>& at = logical_of(loop[s]);
@@ -117,7 +116,7 @@ Logical_lattice rasterize(const Loops& loops, int period, Location location)
       if(++*count > 1) throw location(std::array<int, 2>{{at[0], at[1]}}); // an edge walked twice the same way
     }
   // Winding number of every cell, from the horizontal steps below it (k is never periodic).
-  L.inside.assign(std::size_t(L.width) * L.height, 0);
+  assign_in_huge_pages(L.inside, std::size_t(L.width) * L.height, std::uint8_t(0));
   for(int i = 0; i < L.width; ++i) {
     int w = 0;
     for(int k = 0; k <= L.height; ++k) {
@@ -156,14 +155,15 @@ std::vector<std::uint8_t> lattice_topology(const Loops& loops, int period, Quad_
   const Logical_lattice L = rasterize(loops, period, location);
   const int W = L.width, H = L.height;
   // Nodes: at each lattice point, one per group of inside cells glued around it.
-  std::vector<std::array<std::uint32_t, 4>> corner(std::size_t(W) * H);
+  std::vector<std::array<std::uint32_t, 4>> corner;
+  assign_in_huge_pages(corner, std::size_t(W) * H, std::array<std::uint32_t, 4>{});
   std::vector<std::uint8_t> full; // 1 = the node has 4 glued cells and no boundary step: interior
   std::size_t cells = 0, steps = 0;
   for(std::uint8_t c : L.inside) cells += c;
   for(const auto& loop : loops) steps += loop.size();
-  mesh.logical.reserve(cells + steps);
-  full.reserve(cells + steps);
-  mesh.quads.reserve(cells);
+  reserve_in_huge_pages(mesh.logical, cells + steps);
+  reserve_in_huge_pages(full, cells + steps);
+  reserve_in_huge_pages(mesh.quads, cells);
   const int last_i = L.periodic ? W - 1 : W; // lattice points per row: a period, or W + 1
   for(int k = 0; k <= H; ++k)
     for(int i = 0; i <= last_i; ++i) {
@@ -196,13 +196,15 @@ std::vector<std::uint8_t> lattice_topology(const Loops& loops, int period, Quad_
   const std::size_t n_nodes = mesh.logical.size();
 
   // Quads and their neighbours.
-  std::vector<std::int32_t> quad_of(std::size_t(W) * H, -1);
+  std::vector<std::int32_t> quad_of;
+  assign_in_huge_pages(quad_of, std::size_t(W) * H, std::int32_t(-1));
   for(int k = 0; k < H; ++k)
     for(int i = 0; i < W; ++i)
       if(L.inside[L.cell(i, k)]) {
         quad_of[L.cell(i, k)] = static_cast<std::int32_t>(mesh.quads.size());
         mesh.quads.push_back(corner[L.cell(i, k)]);
       }
+  reserve_in_huge_pages(mesh.neighbors, mesh.quads.size());
   mesh.neighbors.resize(mesh.quads.size());
   for(int k = 0; k < H; ++k)
     for(int i = 0; i < W; ++i) {
@@ -217,7 +219,7 @@ std::vector<std::uint8_t> lattice_topology(const Loops& loops, int period, Quad_
 
   // Boundary nodes, from the walk of every loop: each step must leave the node the previous one
   // reached, and no node may be walked twice or be interior.
-  mesh.on_boundary.assign(n_nodes, 0);
+  assign_in_huge_pages(mesh.on_boundary, n_nodes, std::uint8_t(0));
   for(const auto& loop : loops) {
     std::vector<std::uint32_t> ids;
     std::uint32_t expected = 0;
