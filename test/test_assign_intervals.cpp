@@ -290,3 +290,59 @@ TEST(AssignIntervals, CountsFarBeyondTheirGoalsAreFound)
   EXPECT_NEAR(report.max_relative_deviation, 9, 1e-9); // the top: 40 intervals for a goal of 4
   EXPECT_DOUBLE_EQ(report.max_relative_deviation, most);
 }
+
+// The embedding check's shortcut: a logical polygon of one loop that is simple and
+// counter-clockwise needs no lattice. On random closed rectilinear walks (slits, pinches, runs
+// along one line, crossings, both orientations), wherever the sweep says simple the compressed
+// lattice finds no overlap; and it does say so, for some of them and for a staircase of 4,000
+// steps, whose lattice would be 8 x 10^6 cells.
+TEST(AssignIntervals, ASimpleCounterclockwiseLogicalPolygonNeedsNoLattice)
+{
+  namespace I = S2::internal;
+  const auto boundary_of = [](const std::vector<std::pair<D, int>>& steps) {
+    Boundary b;
+    b.vertices.resize(steps.size());
+    b.edges.resize(steps.size());
+    b.loop_begin = {0, steps.size()};
+    b.loop_origin = {{{0, 0}}};
+    for(std::size_t e = 0; e < steps.size(); ++e) {
+      b.edges[e].direction = steps[e].first;
+      b.edges[e].intervals = steps[e].second;
+    }
+    return b;
+  };
+  std::mt19937 random(3);
+  int simple = 0, not_simple = 0;
+  for(int trial = 0; trial < 20000; ++trial) {
+    std::vector<std::pair<D, int>> steps;
+    int di = 0, dk = 0;
+    const int moves = 2 + int(random() % 5);
+    for(int m = 0; m < moves; ++m) {
+      const int a = int(random() % 7) - 3, c = int(random() % 7) - 3;
+      if(a != 0) steps.emplace_back(a > 0 ? D::PLUS_I : D::MINUS_I, std::abs(a));
+      if(c != 0) steps.emplace_back(c > 0 ? D::PLUS_K : D::MINUS_K, std::abs(c));
+      di += a;
+      dk += c;
+    }
+    if(di != 0) steps.emplace_back(di < 0 ? D::PLUS_I : D::MINUS_I, std::abs(di));
+    if(dk != 0) steps.emplace_back(dk < 0 ? D::PLUS_K : D::MINUS_K, std::abs(dk));
+    if(steps.size() < 4) continue;
+    const Boundary b = boundary_of(steps);
+    const auto ik = I::logical_coordinates(b);
+    if(I::is_simple_counterclockwise(b, ik)) {
+      ++simple;
+      EXPECT_FALSE(I::compressed_lattice_overlap(b, ik, 0)) << "trial " << trial;
+    } else {
+      ++not_simple;
+    }
+  }
+  EXPECT_GT(simple, 500);
+  EXPECT_GT(not_simple, 500);
+  std::vector<std::pair<D, int>> stairs; // down and right 4,000 times, up the right side, back along the top
+  for(int s = 0; s < 4000; ++s) { stairs.emplace_back(D::MINUS_K, 1); stairs.emplace_back(D::PLUS_I, 1); }
+  stairs.emplace_back(D::PLUS_K, 4001);
+  stairs.emplace_back(D::MINUS_I, 4000);
+  stairs.emplace_back(D::MINUS_K, 1);
+  const Boundary b = boundary_of(stairs);
+  EXPECT_TRUE(I::is_simple_counterclockwise(b, I::logical_coordinates(b)));
+}

@@ -19,7 +19,9 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace CGAL {
@@ -312,14 +314,84 @@ constexpr double finer_sizes[] = {2, 4};
 // Compressed lattices larger than this are not checked here (the fill checks the real one).
 constexpr double max_compressed_cells = 2e7;
 
+// Whether a face of one loop has a strictly simple, counter-clockwise logical polygon (the
+// vertices at `ik`): no two of its maximal straight runs meet, but consecutive ones at their
+// common end. Such a polygon bounds a region the fill meshes, so embedding_overlap() needs no
+// lattice, whose compressed cells are (distinct i) x (distinct k): n^2 / 4 for a staircase of n
+// vertices. A sweep along i over the runs, O(n log n). Any touching (a slit, a pinch, runs along
+// one line) says no, as a crossing does, and the lattice decides.
+template <class K>
+bool is_simple_counterclockwise(const Submap_boundary_2<K>& b, const std::vector<std::array<int, 2>>& ik)
+{
+  if(b.number_of_loops() != 1 || b.period != 0) return false;
+  // The runs' ends, where the direction changes; a run that turns back is a slit.
+  const std::size_t n = b.edges.size();
+  std::vector<std::size_t> ends;
+  for(std::size_t e = 0; e < n; ++e) {
+    const Logical_direction before = b.edges[(e + n - 1) % n].direction, here = b.edges[e].direction;
+    if(here == turn(before, 2)) return false;
+    if(here != before) ends.push_back(e);
+  }
+  const std::size_t m = ends.size();
+  if(m < 4) return false;
+  struct Run { int at, from, to; std::size_t id; }; // along a line at `at`, from <= to
+  std::vector<Run> across_i, across_k;               // runs along i (at k) and along k (at i)
+  for(std::size_t r = 0; r < m; ++r) {
+    const auto& p = ik[ends[r]];
+    const auto& q = ik[ends[(r + 1) % m]];
+    if(p[1] == q[1]) across_i.push_back({p[1], std::min(p[0], q[0]), std::max(p[0], q[0]), r});
+    else across_k.push_back({p[0], std::min(p[1], q[1]), std::max(p[1], q[1]), r});
+  }
+  const auto consecutive = [&](std::size_t r, std::size_t s) { return (r + 1) % m == s || (s + 1) % m == r; };
+  // Events along i: runs along i start, runs along k are met, runs along i end, in that order
+  // at one i, so that touching counts.
+  struct Event { int i, kind; std::size_t run; };
+  std::vector<Event> events;
+  for(std::size_t h = 0; h < across_i.size(); ++h) {
+    events.push_back({across_i[h].from, 0, h});
+    events.push_back({across_i[h].to, 2, h});
+  }
+  for(std::size_t v = 0; v < across_k.size(); ++v) events.push_back({across_k[v].at, 1, v});
+  std::sort(events.begin(), events.end(), [](const Event& x, const Event& y) { return std::tie(x.i, x.kind, x.run) < std::tie(y.i, y.kind, y.run); });
+  std::set<std::pair<int, std::size_t>> open; // runs along i that span the sweep's i: (k, run)
+  for(std::size_t e = 0; e < events.size();) {
+    std::size_t f = e;
+    std::vector<const Run*> at_i; // the runs along k at this i
+    for(; f < events.size() && events[f].i == events[e].i; ++f) {
+      if(events[f].kind == 0) {
+        const Run& h = across_i[events[f].run];
+        const auto same_line = open.lower_bound({h.at, 0});
+        if(same_line != open.end() && same_line->first == h.at) return false; // two runs along one line meet
+        open.insert({h.at, h.id});
+      } else if(events[f].kind == 1) {
+        const Run& v = across_k[events[f].run];
+        for(auto it = open.lower_bound({v.from, 0}); it != open.end() && it->first <= v.to; ++it)
+          if(!consecutive(it->second, v.id)) return false;
+        at_i.push_back(&v);
+      } else {
+        open.erase({across_i[events[f].run].at, across_i[events[f].run].id});
+      }
+    }
+    std::sort(at_i.begin(), at_i.end(), [](const Run* r, const Run* t) { return r->from < t->from; });
+    for(std::size_t r = 1; r < at_i.size(); ++r)
+      if(at_i[r]->from <= at_i[r - 1]->to) return false; // two runs along one line meet
+    e = f;
+  }
+  // Simple: counter-clockwise if the run leaving its lowest corner of least i goes along +i.
+  std::size_t first = 0;
+  for(std::size_t r = 1; r < m; ++r)
+    if(ik[ends[r]] < ik[ends[first]]) first = r;
+  return b.edges[ends[first]].direction == Logical_direction::PLUS_I;
+}
+
 // Exactly whether the logical polygon (the vertices at `ik`, i modulo `period` if > 0) bounds
 // a region the fill can mesh: the fill's own rasterization and node building, run on the
 // lattice compressed to the distinct coordinates of the vertices and one point between each
 // two (the region is the same product of intervals between them). Returns the place of the
 // first overlap found, in logical coordinates, or nothing.
 template <class K>
-std::optional<std::array<int, 2>> embedding_overlap(const Submap_boundary_2<K>& b, const std::vector<std::array<int, 2>>& ik,
-                                                    int period)
+std::optional<std::array<int, 2>> compressed_lattice_overlap(const Submap_boundary_2<K>& b, const std::vector<std::array<int, 2>>& ik,
+                                                             int period)
 {
   // Distinct coordinates (i modulo the period), and each value's compressed index 2 * rank.
   std::array<std::vector<int>, 2> values;
@@ -367,6 +439,15 @@ std::optional<std::array<int, 2>> embedding_overlap(const Submap_boundary_2<K>& 
     return at;
   }
   return std::nullopt;
+}
+
+// The same, at once where the polygon is one simple counter-clockwise loop.
+template <class K>
+std::optional<std::array<int, 2>> embedding_overlap(const Submap_boundary_2<K>& b, const std::vector<std::array<int, 2>>& ik,
+                                                    int period)
+{
+  if(period == 0 && is_simple_counterclockwise(b, ik)) return std::nullopt;
+  return compressed_lattice_overlap(b, ik, period);
 }
 
 // Where each hole's first vertex goes in logical space, estimated from the geometry: the
