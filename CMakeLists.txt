@@ -53,7 +53,7 @@ submap_2_library(Exodus exodusII.h exoIIv2c libexodusii-dev)
 submap_2_library(DXF dxflib/dl_dxf.h dxflib libdxflib-dev)
 
 # The command-line tool.
-add_executable(submap src/submap.cpp src/output_files.cpp src/huge_page_new.cpp)
+add_executable(submap src/submap.cpp src/output_files.cpp src/allocation.cpp)
 target_link_libraries(submap PRIVATE Submap_2 Submap_2_Exodus Submap_2_DXF)
 
 if(SUBMAP_2_BUILD_EXAMPLES)
