@@ -6,6 +6,7 @@
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/boost/graph/graph_traits_Polyhedron_3.h>
 
+#include <cstring>
 #include <string>
 #include <vector>
 
@@ -134,6 +135,36 @@ void BM_fill_and_surface_mesh(benchmark::State& state)
     n_quads = sm.number_of_faces();
   }
   set_throughput(state, n_nodes, n_quads, faults);
+}
+
+// The whole submap_2() of the n x n square at size 1 without smoothing (the CLI's --no-smooth),
+// the run issue 12 compares with Gmsh's transfinite mesh (benchmark/gmsh_transfinite.py).
+void BM_submap_2_square(benchmark::State& state)
+{
+  const Polygon square = rectangle(double(state.range(0)), double(state.range(0)));
+  std::size_t n_nodes = 0, n_quads = 0;
+  const long faults = minor_page_faults();
+  for(auto _ : state) {
+    const auto r = S2::submap_2(square, S2::parameters::element_size(1.0).do_smooth(false));
+    n_nodes = r.mesh.number_of_nodes();
+    n_quads = r.mesh.number_of_quads();
+  }
+  set_throughput(state, n_nodes, n_quads, faults);
+}
+
+// The floor of the above: one copy, at memory bandwidth, of as many bytes as the fill's output
+// arrays of the n x n grid hold (points 16, logical 8, boundary vertex 8, flag 1 a node; quad
+// and neighbours 32 a quad), between arrays already mapped.
+void BM_copy_output_arrays(benchmark::State& state)
+{
+  const std::size_t n = std::size_t(state.range(0)), bytes = (n + 1) * (n + 1) * 33 + n * n * 32;
+  std::vector<char> from(bytes, 1), to(bytes, 0);
+  for(auto _ : state) {
+    std::memcpy(to.data(), from.data(), bytes);
+    benchmark::ClobberMemory();
+  }
+  state.counters["bytes"] = double(bytes);
+  state.counters["bytes_per_s"] = benchmark::Counter(double(bytes), benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // The two halves of the above, to see which one dominates.
@@ -346,6 +377,8 @@ BENCHMARK(BM_assign_intervals_comb)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Arg(20
 // At least 1 s each, so that the 10^6-quad cases average several iterations, not one cold one.
 BENCHMARK(BM_fill_and_surface_mesh)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_fill_interior_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
+BENCHMARK(BM_submap_2_square)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
+BENCHMARK(BM_copy_output_arrays)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_build_surface_mesh_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_build_surface_mesh_taking_apart_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_add_face_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
