@@ -346,3 +346,31 @@ TEST(AssignIntervals, ASimpleCounterclockwiseLogicalPolygonNeedsNoLattice)
   const Boundary b = boundary_of(stairs);
   EXPECT_TRUE(I::is_simple_counterclockwise(b, I::logical_coordinates(b)));
 }
+
+// Changes of one cost are shared evenly: two bottom edges of equal goals against a fixed top
+// take the same counts, as a symmetric face's equal edges must.
+TEST(AssignIntervals, TiedChangesAreSharedEvenly)
+{
+  namespace I = S2::internal;
+  Boundary b; // bottom +i, +i (goals 10), right +k, top -i (26, fixed), left -k
+  const std::vector<std::pair<D, double>> edges{{D::PLUS_I, 10}, {D::PLUS_I, 10}, {D::PLUS_K, 1}, {D::MINUS_I, 26}, {D::MINUS_K, 1}};
+  b.vertices.resize(edges.size());
+  b.edges.resize(edges.size());
+  b.loop_begin = {0, edges.size()};
+  for(std::size_t e = 0; e < edges.size(); ++e) {
+    b.edges[e].direction = edges[e].first;
+    b.edges[e].goal = edges[e].second;
+  }
+  I::Interval_system<K> system(b);
+  system.estimate[0].assign(1, {{0, 0}});
+  const std::vector<int> lo{1, 1, 1, 26, 1}, hi{100, 100, 100, 26, 100};
+  for(int top : {26, 27}) {
+    std::vector<int> h = hi, l = lo;
+    l[3] = h[3] = top;
+    ASSERT_TRUE(I::closes(system, l, h));
+    I::solve_closure(system, l, h);
+    EXPECT_EQ(b.edges[0].intervals + b.edges[1].intervals, top);
+    EXPECT_EQ(b.edges[0].intervals, (top + 1) / 2); // the odd one to the lower edge
+    EXPECT_EQ(b.edges[1].intervals, top / 2);
+  }
+}

@@ -100,7 +100,7 @@ TEST(Progress, EveryStageIsReportedInOrder)
   for(const auto& [stage, fraction] : calls) {
     EXPECT_GE(fraction, 0.0);
     EXPECT_LE(fraction, 1.0);
-    if(last.count(stage) && last[stage] < 1) EXPECT_GE(fraction, last[stage]) << stage; // a stage may run again after it ended
+    if(last.count(stage) && last[stage] < 1) { EXPECT_GE(fraction, last[stage]) << stage; } // a stage may run again after it ended
     last[stage] = fraction;
   }
   for(const auto& [stage, seconds] : r.seconds) {

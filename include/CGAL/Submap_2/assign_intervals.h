@@ -749,8 +749,8 @@ inline int nearest_integer(double x) { return static_cast<int>(std::ceil(x - 0.5
 // the solver. Each loop and axis is one equality with unit coefficients over counts of its own,
 // a separable convex program: every count starts at the integer nearest its goal within
 // [lo, hi], and the loop's imbalance is removed by the cheapest unit changes of count, cheapest
-// first, ties to the lower edge; the relative deviation's slope is 1 / goal past the first
-// change, so each count offers two runs of changes. No constraint places the holes: each origin
+// first, changes of one cost shared evenly; the relative deviation's slope is 1 / goal past the
+// first change, so each count offers two runs of changes. No constraint places the holes: each origin
 // is the integer nearest its estimate. Linear after a sort, where GLPK's simplex is quadratic
 // in the edges (5.8 s at 2 x 10^4).
 template <class K>
@@ -783,11 +783,31 @@ void solve_closure(Interval_system<K>& system, const std::vector<int>& lo, const
       }
       std::stable_sort(runs.begin(), runs.end(), [](const Run& r, const Run& s) { return r.cost < s.cost; });
       long long left = imbalance > 0 ? imbalance : -imbalance;
-      for(const Run& r : runs) {
-        if(left == 0) break;
-        const int units = static_cast<int>(std::min<long long>(left, r.units));
-        b.edges[r.edge].intervals += change(r.edge) * units;
-        left -= units;
+      for(std::size_t r = 0; r < runs.size() && left > 0;) {
+        // Runs of one cost share the units as evenly as their room allows (the remainder to the
+        // lower edges), so that a symmetric face's equal edges get equal counts; an edge whose
+        // two runs cost the same is one run here.
+        std::vector<Run> tie;
+        for(const double cost = runs[r].cost; r < runs.size() && runs[r].cost == cost; ++r) {
+          if(!tie.empty() && tie.back().edge == runs[r].edge) tie.back().units += runs[r].units;
+          else tie.push_back(runs[r]);
+        }
+        std::vector<int> room;
+        for(const Run& t : tie) room.push_back(t.units);
+        std::sort(room.begin(), room.end());
+        long long share = left, level = 0; // every run gets min(its room, level), then one more
+        std::size_t full = 0;               // runs whose room is below the level
+        while(full < room.size() && (room[full] - level) * static_cast<long long>(room.size() - full) <= share) {
+          share -= (room[full] - level) * static_cast<long long>(room.size() - full);
+          level = room[full++];
+        }
+        if(full < room.size()) { level += share / static_cast<long long>(room.size() - full); share %= static_cast<long long>(room.size() - full); }
+        for(const Run& t : tie) {
+          long long units = std::min<long long>(t.units, level);
+          if(t.units > level && share > 0) { ++units; --share; }
+          b.edges[t.edge].intervals += change(t.edge) * static_cast<int>(units);
+          left -= units;
+        }
       }
       CGAL_assertion(left == 0); // closes() said the bounds allow it
     }
