@@ -749,8 +749,9 @@ inline int nearest_integer(double x) { return static_cast<int>(std::ceil(x - 0.5
 // the solver. Each loop and axis is one equality with unit coefficients over counts of its own,
 // a separable convex program: every count starts at the integer nearest its goal within
 // [lo, hi], and the loop's imbalance is removed by the cheapest unit changes of count, cheapest
-// first, changes of one cost shared evenly; the relative deviation's slope is 1 / goal past the
-// first change, so each count offers two runs of changes. No constraint places the holes: each origin
+// first (at one cost, lowering counts before raising them), changes of one cost and sense shared
+// evenly; the relative deviation's slope is 1 / goal past the first change, so each count offers
+// two runs of changes. No constraint places the holes: each origin
 // is the integer nearest its estimate. Linear after a sort, where GLPK's simplex is quadratic
 // in the edges (5.8 s at 2 x 10^4).
 template <class K>
@@ -781,14 +782,16 @@ void solve_closure(Interval_system<K>& system, const std::vector<int>& lo, const
         if(room > 0) runs.push_back(Run{(std::abs(n + d - g) - std::abs(n - g)) / g, e, 1});
         if(room > 1) runs.push_back(Run{1 / g, e, room - 1});
       }
-      std::stable_sort(runs.begin(), runs.end(), [](const Run& r, const Run& s) { return r.cost < s.cost; });
+      // Cheapest first; at one cost, fewer intervals (lowering a count) before more.
+      const auto order = [&](const Run& r) { return std::make_pair(r.cost, change(r.edge)); };
+      std::stable_sort(runs.begin(), runs.end(), [&](const Run& r, const Run& s) { return order(r) < order(s); });
       long long left = imbalance > 0 ? imbalance : -imbalance;
       for(std::size_t r = 0; r < runs.size() && left > 0;) {
-        // Runs of one cost share the units as evenly as their room allows (the remainder to the
-        // lower edges), so that a symmetric face's equal edges get equal counts; an edge whose
-        // two runs cost the same is one run here.
+        // Runs of one cost and sense share the units as evenly as their room allows (the
+        // remainder to the lower edges), so that a symmetric face's equal edges get equal
+        // counts; an edge whose two runs cost the same is one run here.
         std::vector<Run> tie;
-        for(const double cost = runs[r].cost; r < runs.size() && runs[r].cost == cost; ++r) {
+        for(const auto key = order(runs[r]); r < runs.size() && order(runs[r]) == key; ++r) {
           if(!tie.empty() && tie.back().edge == runs[r].edge) tie.back().units += runs[r].units;
           else tie.push_back(runs[r]);
         }
