@@ -14,6 +14,12 @@ def check(name, condition, detail=""):
         failures.append(f"{name}: {detail}")
 
 
+def without_progress(stderr):
+    """stderr without the CLI's Info lines, which any run past a second shows (a loaded machine
+    makes any run that long)."""
+    return "".join(l for l in stderr.splitlines(True) if not l.startswith("Info: "))
+
+
 def finish():
     print(f"{passed} passed, {len(failures)} failed")
     for f in failures:

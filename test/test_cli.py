@@ -9,18 +9,16 @@ import os
 import subprocess
 import sys
 import tempfile
-from script_checks import check, finish
+from script_checks import check, finish, without_progress
 
 BIN, DATA = sys.argv[1], sys.argv[2]
 TMP = tempfile.mkdtemp()
 
 
 def run(*args, stdin=None, progress=False):
-    """The exit status, stdout and stderr; without `progress`, stderr without the Info lines a
-    run shows once it has taken a second (a loaded machine makes any run that long)."""
+    """The exit status, stdout and stderr (without its progress lines unless `progress`)."""
     p = subprocess.run([BIN, *args], capture_output=True, text=True, timeout=120)
-    se = p.stderr if progress else "".join(l for l in p.stderr.splitlines(True) if not l.startswith("Info: "))
-    return p.returncode, p.stdout, se
+    return p.returncode, p.stdout, p.stderr if progress else without_progress(p.stderr)
 
 
 def wkt(name, text):

@@ -21,15 +21,14 @@ sys.path.insert(0, DATA)
 from check_mesh import check  # noqa: E402  (the copied independent checker)
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from moved_check import check_moved  # noqa: E402
-from script_checks import check as check_that, finish  # noqa: E402
+from script_checks import check as check_that, finish, without_progress  # noqa: E402
 
 
 
 def run(*args, timeout=120):
     """Exit status, stdout, and stderr without the progress lines of a run past a second."""
     p = subprocess.run([BIN, *map(str, args)], capture_output=True, timeout=timeout)
-    se = p.stderr.decode("utf-8", "replace")
-    return p.returncode, p.stdout.decode("utf-8", "replace"), "".join(l for l in se.splitlines(True) if not l.startswith("Info: "))
+    return p.returncode, p.stdout.decode("utf-8", "replace"), without_progress(p.stderr.decode("utf-8", "replace"))
 
 
 def path(name):

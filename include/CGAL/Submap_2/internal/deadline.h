@@ -22,9 +22,11 @@ namespace internal {
 
 // A run's progress callback (the `progress` named parameter), shared by the threads of a
 // model's faces: one call at a time, and once it has said stop, every thread stops.
+using Progress_function = std::function<bool(const std::string& stage, double fraction)>; // as Progress_callback
+
 struct Progress
 {
-  std::function<bool(const std::string&, double)> callback;
+  Progress_function callback;
   std::mutex mutex;
   std::atomic<bool> cancelled{false};
 };
@@ -50,7 +52,7 @@ class Deadline_scope
 public:
   // With a non-empty `progress`, the run reports to it (an enclosing run's callback holds
   // otherwise).
-  explicit Deadline_scope(double seconds, const std::function<bool(const std::string&, double)>& progress = {})
+  explicit Deadline_scope(double seconds, const Progress_function& progress = {})
     : m_previous(Deadline::current())
   {
     m_progress.callback = progress;
@@ -139,7 +141,7 @@ inline void report_progress(const char* stage, double fraction)
     const std::lock_guard<std::mutex> lock(p.mutex);
     if(!p.cancelled && !p.callback(stage, std::clamp(fraction, 0.0, 1.0))) p.cancelled = true;
   }
-  if(p.cancelled) throw cancelled_error(stage);
+  check_cancelled(stage);
 }
 
 } // namespace internal
