@@ -27,6 +27,8 @@ const bool glibc_tuned = [] {
 } // namespace
 #endif
 
+// A sanitizer's allocator must see every block itself: under ASan the standard one stays.
+#if !defined(__SANITIZE_ADDRESS__)
 void* operator new(std::size_t bytes)
 {
   void* p = std::malloc(bytes > 0 ? bytes : 1);
@@ -37,3 +39,4 @@ void* operator new(std::size_t bytes)
 
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif

@@ -575,7 +575,7 @@ bool bounds_at(const Interval_system<K>& system, double z, std::vector<int>& lo,
     const auto& edge = system.edge(e);
     if(edge.user_fixed) { lo[e] = hi[e] = edge.intervals; continue; }
     const double slack = z * edge.goal * (1 + 1e-12) + 1e-12;
-    lo[e] = std::max(1, static_cast<int>(std::ceil(edge.goal - slack)));
+    lo[e] = static_cast<int>(std::max(1.0, std::ceil(edge.goal - slack))); // slack may pass any int: clamp first
     hi[e] = static_cast<int>(std::min(most_intervals, std::floor(edge.goal + slack)));
     if(lo[e] > hi[e]) return false;
   }
