@@ -35,7 +35,7 @@ add_test(NAME msh_read_by_gmsh
 # The same input, the same bytes: run after run, on any number of threads.
 add_test(NAME determinism
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_determinism.py $<TARGET_FILE:submap>
-          ${CMAKE_CURRENT_SOURCE_DIR}/corpus ${PROJECT_SOURCE_DIR}/examples/data/models)
+          ${CMAKE_CURRENT_SOURCE_DIR}/corpus ${PROJECT_SOURCE_DIR}/examples/data/models ${CMAKE_CURRENT_SOURCE_DIR}/real)
 # Every mesh format read back by meshio (python3-meshio): the same points, cells and data.
 add_test(NAME writers_read_by_meshio
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test_writers.py $<TARGET_FILE:submap> ${CMAKE_CURRENT_SOURCE_DIR}/corpus)

@@ -1,10 +1,13 @@
 #!/usr/bin/env python3
-"""Determinism: the same input gives byte-identical output, run after run and at any thread
-count. Faces (straight, with holes, with true arcs, an O-grid) and models (polygons, and arcs
-shared between faces) are meshed three times each, the models on 1, 2 and 5 threads; every mesh
-file and the report without its timings (and a model's thread count) must be the same bytes each time.
+"""Determinism: the same input gives byte-identical output, run after run, at any thread count
+and under any load. Faces (straight, with holes, with true arcs, an O-grid) and models (polygons,
+and arcs shared between faces) are meshed three times each, the models on 1, 2 and 5 threads;
+every mesh file and the report without its timings (and a model's thread count) must be the same
+bytes each time. A glyph whose best corner assignment fails at the disjunctive interval
+program's work limit is meshed alone and again beside a busy process per core: the budgets are
+counted in work, not seconds.
 
-usage: test_determinism.py SUBMAP_BINARY CORPUS_DIR MODELS_DIR
+usage: test_determinism.py SUBMAP_BINARY CORPUS_DIR MODELS_DIR REAL_DIR
 """
 import json
 import os
@@ -13,7 +16,7 @@ import sys
 import tempfile
 from script_checks import check, finish
 
-BIN, DATA, MODELS = sys.argv[1], sys.argv[2], sys.argv[3]
+BIN, DATA, MODELS, REAL = sys.argv[1:5]
 TMP = tempfile.mkdtemp()
 
 
@@ -38,27 +41,44 @@ def run(wkt, size, threads, tag):
     return out, ""
 
 
-CASES = [  # (input, size, thread counts)
-    (os.path.join(DATA, "letter_E.wkt"), "0.25", [1, 1, 1]),
-    (os.path.join(DATA, "plate_square_hole.wkt"), "0.25", [1, 1, 1]),
-    (os.path.join(DATA, "ring_100.wkt"), "0.4", [1, 1, 1]),
-    (os.path.join(DATA, "bone_arcs.wkt"), "0.2", [1, 1, 1]),
-    (os.path.join(MODELS, "cells_with_inclusions.wkt"), "0.125", [1, 2, 5]),
-    (os.path.join(MODELS, "pin_in_lug.wkt"), "0.25", [1, 2, 5]),
+def busy():
+    """A process spinning on every core."""
+    return [subprocess.Popen([sys.executable, "-c", "while True: pass"]) for _ in range(os.cpu_count() or 2)]
+
+
+# (input, size, thread counts; "loaded": the run beside busy(), a warning the runs must give)
+CASES = [
+    (os.path.join(DATA, "letter_E.wkt"), "0.25", [1, 1, 1], None),
+    (os.path.join(DATA, "plate_square_hole.wkt"), "0.25", [1, 1, 1], None),
+    (os.path.join(DATA, "ring_100.wkt"), "0.4", [1, 1, 1], None),
+    (os.path.join(DATA, "bone_arcs.wkt"), "0.2", [1, 1, 1], None),
+    (os.path.join(MODELS, "cells_with_inclusions.wkt"), "0.125", [1, 2, 5], None),
+    (os.path.join(MODELS, "pin_in_lug.wkt"), "0.25", [1, 2, 5], None),
+    (os.path.join(REAL, "free_sans_lc_m.wkt"), "20", [1, "loaded"],
+     "the MIP solver did not finish within the work this solve may take"),
 ]
-for wkt, size, threads in CASES:
+for wkt, size, threads, warning in CASES:
     name = os.path.basename(wkt)
     first, error = run(wkt, size, threads[0], "first")
     check(f"{name} meshes", first is not None, error)
     if first is None:
         continue
+    if warning:
+        check(f"{name}: the warning names the work limit", warning in first["report"], first["report"][-400:])
     for i, t in enumerate(threads[1:], 2):
-        again, error = run(wkt, size, t, "again")
-        check(f"{name} run {i} ({t} threads) meshes", again is not None, error)
+        load = busy() if t == "loaded" else []
+        try:
+            again, error = run(wkt, size, 1 if load else t, "again")
+        finally:
+            for p in load:
+                p.kill()
+                p.wait()
+        t = "1 thread, loaded" if load else f"{t} threads"
+        check(f"{name} run {i} ({t}) meshes", again is not None, error)
         if again is None:
             continue
         for key in ("msh", "vtu", "report"):
-            check(f"{name} run {i} ({t} threads): the same {key}", again[key] == first[key],
+            check(f"{name} run {i} ({t}): the same {key}", again[key] == first[key],
                   f"{len(again[key])} vs {len(first[key])} bytes")
 
 finish()

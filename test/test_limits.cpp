@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Limits of a run (issue 8): the MIP solver's status, the time limit, and meshing in local
 // coordinates so that a face far from the origin meshes as it does at the origin; the progress
-// callback and its cancel (issue 12).
+// callback and its cancel, the work count and the solver's work limit (issue 12).
 #include "test_support.h"
 
 #include <CGAL/Submap_2/submap_model_2.h>
@@ -49,6 +49,47 @@ TEST(GLPKTraits, OptimalProgramsAreSolved)
   ASSERT_TRUE(lp.solve());
   EXPECT_NEAR(u->solution_value(), 1.6, 1e-9);
   EXPECT_NEAR(v->solution_value(), 1.2, 1e-9);
+}
+
+// A knapsack of 40 items whose relaxation is fractional: branch and bound takes many subproblems.
+static void knapsack(MIP& program)
+{
+  auto* weight = program.create_constraint(-MIP::Variable::infinity(), 401);
+  auto* value = program.create_objective(MIP::Linear_objective::MAXIMIZE);
+  for(int i = 0; i < 40; ++i) {
+    auto* x = program.create_variable(MIP::Variable::BINARY, 0, 1, "x" + std::to_string(i));
+    const int w = 20 + (i * 37) % 31;
+    weight->add_coefficient(x, w);
+    value->add_coefficient(x, w + (i * 17) % 13);
+  }
+}
+
+TEST(GLPKTraits, TheWorkIsTheSameEachTimeAndItsLimitStopsTheSolve)
+{
+  MIP first, again, limited;
+  knapsack(first);
+  knapsack(again);
+  ASSERT_TRUE(first.solve());
+  ASSERT_TRUE(again.solve());
+  EXPECT_GT(first.work(), 0);
+  EXPECT_EQ(first.work(), again.work());
+  // Half the work it took: stopped, neither optimal nor infeasible.
+  knapsack(limited);
+  limited.set_work_limit(first.work() / 2);
+  EXPECT_FALSE(limited.solve());
+  EXPECT_EQ(limited.status(), S2::Program_status::LIMIT_REACHED);
+  EXPECT_EQ(limited.error_message(), "GLPK reached the work limit");
+  EXPECT_LE(limited.work(), first.work());
+}
+
+TEST(WorkCount, ARunsWorkIsTheSameEachTime)
+{
+  // Not the clock: the solver's iterations and subproblems, the fill's nodes, the smoother's
+  // sweeps, each at a fixed weight, so the package's budgets decide alike under any load.
+  const auto once = [] { return S2::submap_2(read_corpus("plate_square_hole"), SP::element_size(0.25)).work; };
+  const double work = once();
+  EXPECT_GT(work, 0);
+  EXPECT_EQ(once(), work);
 }
 
 TEST(TimeLimit, ReachedBeforeAnyMeshIsARefusalNamingTheStage)

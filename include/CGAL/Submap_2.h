@@ -84,6 +84,12 @@ struct Submap_result_2
   double composite_deviation = 0; ///< the largest distance of a dropped vertex from the mesh's boundary
   /// Wall time of every stage, in pipeline order, in seconds.
   std::vector<std::pair<std::string, double>> seconds;
+  /// The run's work in reference seconds: its MIP solver iterations and subproblems, Newton
+  /// steps, filled nodes and smoothing sweeps, each weighted by its time on the development
+  /// machine. Unlike `seconds` it is the same on every run and under any load; the package's
+  /// own budgets are counted in it (doc/pipeline.md, "Robustness"). A model's face: the work of
+  /// the passes over it (alone, at the model's counts).
+  double work = 0;
 
   /// The sum of `seconds`: the time of the meshing, without reading and writing.
   double meshing_seconds() const
@@ -393,11 +399,12 @@ void classify_and_match(Submap_result_2<K>& r, const Options& parameters, const 
 // The retries of the corner assignment: the first `exactly_cut_attempts` assignments that do
 // not mesh are excluded alone. Past them a fill that stays folded excludes every assignment
 // that agrees with it near the fold (`blamed_for_folds()`), and those later attempts are made
-// only while the run has taken less than `late_attempts_within_seconds`, whatever
-// `corner_attempts` allows: a face whose first six already took that long is refused as soon as
-// it was before, and a later attempt adds at most its own time to that.
+// only while the run's work is less than `late_attempts_within_work` (reference seconds,
+// add_work()), whatever `corner_attempts` allows: a face whose first six already did that much
+// is refused as soon as it was before, and a later attempt adds at most its own work to that.
+// Work, not time, so that a face meshes alike under any load.
 constexpr int exactly_cut_attempts = 6;
-constexpr double late_attempts_within_seconds = 10;
+constexpr double late_attempts_within_work = 10;
 
 // The warning of a mesh made with the `rank`-th best corner assignment, the best having been
 // refused for `first_error`.
@@ -476,15 +483,15 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Option
       if(failed.empty()) first_error = e.what();
       if(!first_fold && t.check.inverted > 0) first_fold = failed.size();
       const bool corners_failed = assigned.types.empty(); // nothing was assigned to exclude
-      const bool spent = attempt >= exactly_cut_attempts && seconds_elapsed() > late_attempts_within_seconds;
+      const bool spent = attempt >= exactly_cut_attempts && work_done() > late_attempts_within_work;
       if(corners_failed || attempt >= parameters.corner_attempts || spent) {
         const int others = corners_failed ? attempt - 2 : attempt - 1; // tried after the best
         const std::string error = attempt == 1 ? std::string(e.what()) :
                                     first_error + " (" +
                                     (others > 0 ? "the next " + std::to_string(others) + " best corner assignments did not mesh either" : "") +
                                     (spent && !corners_failed && attempt > exactly_cut_attempts
-                                       ? " within the " + shortest_text(late_attempts_within_seconds) + " s in which attempts past the " +
-                                           std::to_string(exactly_cut_attempts) + "th are made"
+                                       ? " within the work limit of attempts past the " + std::to_string(exactly_cut_attempts) +
+                                           "th, " + shortest_text(late_attempts_within_work) + " s on the reference machine"
                                        : "") +
                                     (others > 0 && corners_failed ? ", and " : "") +
                                     (corners_failed ? "no other corner assignment is admissible" : "") + ")";
@@ -820,6 +827,7 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& poly
                                          : internal::submap_validated<MIPTraits>(std::move(r), parameters, np);
   internal::check_cancelled("submap_2()");
   internal::to_input_frame(r, frame);
+  r.work = internal::work_done();
   return r;
 }
 
@@ -912,6 +920,7 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const NamedParameter
   if(internal::out_of_time())
     best->warnings.push_back("the time limit ended the comparison of arc samplings; the best mesh found is kept");
   internal::to_input_frame(*best, frame);
+  best->work = internal::work_done();
   return *best;
 }
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Submap_2: the default model of CGAL's MixedIntegerProgramTraits, GLPK with a time limit and a
-// status that tells an infeasible program from one the solver gave up on.
+// Submap_2: the default model of CGAL's MixedIntegerProgramTraits, GLPK with a time limit, a
+// work limit and a status that tells an infeasible program from one the solver gave up on.
 #ifndef CGAL_SUBMAP_2_GLPK_MIXED_INTEGER_PROGRAM_TRAITS_H
 #define CGAL_SUBMAP_2_GLPK_MIXED_INTEGER_PROGRAM_TRAITS_H
 
@@ -23,7 +23,7 @@ namespace Submap_2 {
 enum class Program_status {
   OPTIMAL,       ///< solved to optimality: the solution values are set
   INFEASIBLE,    ///< proven to have no (integer) solution
-  LIMIT_REACHED, ///< the time limit came first
+  LIMIT_REACHED, ///< the time limit or the work limit came first
   FAILED         ///< unbounded, or the solver failed; `error_message()` says how
 };
 
@@ -33,6 +33,8 @@ enum class Program_status {
 /// the package needs to bound and trust its solves:
 /// - `set_time_limit()` bounds the solve: the LP relaxation under GLPK's `tm_lim`, then branch
 ///   and cut from its basis, stopped by a callback at the deadline;
+/// - `set_work_limit()` bounds it by `work()`, a count that, unlike the clock, is the same on
+///   every run and under any load;
 /// - `status()` reports how the solve ended. CGAL 5.5's model returns `true` with the values of
 ///   no solution when `glp_intopt()` ends normally on a program whose relaxation is feasible but
 ///   that has no integer solution (`glp_mip_status()` is then `GLP_NOFEAS`); here `solve()`
@@ -56,8 +58,16 @@ public:
 
   /// Limits every later `solve()` to `seconds` (infinity, the default: no limit).
   void set_time_limit(double seconds) { m_time_limit = seconds; }
+  /// Limits every later `solve()` to `units` of `work()` (infinity, the default: no limit).
+  void set_work_limit(double units) { m_work_limit = units; }
   /// How the last `solve()` ended.
   Program_status status() const { return m_status; }
+  /// The work of the last `solve()`: the matrix's nonzeros times the simplex iterations plus 10
+  /// per branch-and-bound subproblem. A simplex iteration, and GLPK's default branching
+  /// (Driebeck-Tomlin, a tableau row per fractional column) at a subproblem, each read the
+  /// matrix. Over the solves of real faces' programs that took over 20 ms, 80 % took 0.3 to 1.7
+  /// times this count's least-squares fit to their time (doc/pipeline.md, "Robustness").
+  double work() const { return m_work; }
 
   /// Solves the program. \returns `true` if it found an optimal solution, whose values are then
   /// set on the variables (integers rounded to the nearest integer).
@@ -65,6 +75,7 @@ public:
   {
     Base::error_message_.clear();
     m_status = Program_status::FAILED;
+    m_work = 0;
     glp_term_out(GLP_OFF);
     glp_prob* lp = glp_create_prob();
     if(!lp) {
@@ -100,18 +111,21 @@ public:
       c->get_bounds(lb, ub);
       glp_set_row_bnds(lp, r + 1, bound_type(lb, ub), lb, ub);
     }
+    const double nonzeros = std::max<double>(1, double(ia.size()) - 1);
     glp_load_matrix(lp, static_cast<int>(ia.size()) - 1, ia.data(), ja.data(), ar.data());
     for(const auto& [v, a] : Base::objective_->coefficients()) glp_set_obj_coef(lp, v->index() + 1, a);
     glp_set_obj_dir(lp, Base::objective_->sense() == Linear_objective::MINIMIZE ? GLP_MIN : GLP_MAX);
 
     // The relaxation first, by the simplex method under the time limit (without GLPK's
     // presolver, which takes no limit: 5 s for the 10^5-vertex zigzag's corner program), then
-    // branch and cut from its optimal basis, stopped from its callback at the deadline.
+    // branch and cut from its optimal basis, stopped from its callback at the deadline or the
+    // work limit.
     const auto start = std::chrono::steady_clock::now();
-    const auto end = start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                               std::chrono::duration<double>(std::min(m_time_limit, 1e9)));
+    Limits limits{start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(std::min(m_time_limit, 1e9))),
+                  m_work_limit / nonzeros, false};
     const auto milliseconds_left = [&] {
-      const double ms = std::chrono::duration<double, std::milli>(end - std::chrono::steady_clock::now()).count();
+      const double ms = std::chrono::duration<double, std::milli>(limits.end - std::chrono::steady_clock::now()).count();
       return ms >= 2e9 ? std::numeric_limits<int>::max() : static_cast<int>(std::max(1.0, std::ceil(ms)));
     };
     int code = 0, solution = GLP_UNDEF;
@@ -120,22 +134,24 @@ public:
     simplex.msg_lev = GLP_MSG_OFF;
     simplex.presolve = GLP_OFF; // the presolver knows no time limit
     simplex.tm_lim = milliseconds_left();
+    simplex.it_lim = limits.steps >= 2e9 ? std::numeric_limits<int>::max() : static_cast<int>(std::max(1.0, limits.steps));
     code = glp_simplex(lp, &simplex);
+    limits.stopped = code == GLP_EITLIM;
     if(code == 0) solution = glp_get_status(lp);
     if(integer && code == 0 && solution == GLP_OPT) {
       glp_iocp parm;
       glp_init_iocp(&parm);
       parm.msg_lev = GLP_MSG_OFF;
       parm.tm_lim = milliseconds_left();
-      parm.cb_func = &stop_at_deadline;
-      parm.cb_info = const_cast<void*>(static_cast<const void*>(&end));
+      parm.cb_func = &stop_at_limits;
+      parm.cb_info = &limits;
       code = glp_intopt(lp, &parm);
-      if(code == GLP_ESTOP) code = GLP_ETMLIM;
       solution = code == 0 ? glp_mip_status(lp) : GLP_UNDEF;
     }
-    if(code == GLP_ETMLIM) {
+    m_work = nonzeros * (glp_get_it_cnt(lp) + 10.0 * limits.subproblems);
+    if(limits.stopped || code == GLP_ETMLIM || code == GLP_ESTOP) {
       m_status = Program_status::LIMIT_REACHED;
-      Base::error_message_ = "GLPK reached the time limit";
+      Base::error_message_ = limits.stopped ? "GLPK reached the work limit" : "GLPK reached the time limit";
     } else if(code == 0 && (solution == GLP_NOFEAS || solution == GLP_INFEAS)) {
       m_status = Program_status::INFEASIBLE;
       Base::error_message_ = "the program has no feasible solution";
@@ -159,10 +175,27 @@ public:
   }
 
 private:
-  static void stop_at_deadline(glp_tree* tree, void* info)
+  // What stops a solve: the deadline, and the work limit over the nonzeros (simplex iterations
+  // plus 10 per subproblem).
+  struct Limits
   {
-    if(std::chrono::steady_clock::now() >= *static_cast<const std::chrono::steady_clock::time_point*>(info))
+    std::chrono::steady_clock::time_point end;
+    double steps;
+    bool stopped; // by the work limit
+    int subproblems = 0;
+  };
+
+  static void stop_at_limits(glp_tree* tree, void* info)
+  {
+    auto& limits = *static_cast<Limits*>(info);
+    int active, current;
+    glp_ios_tree_size(tree, &active, &current, &limits.subproblems);
+    if(glp_get_it_cnt(glp_ios_get_prob(tree)) + 10.0 * limits.subproblems >= limits.steps) {
+      limits.stopped = true;
       glp_ios_terminate(tree);
+    } else if(std::chrono::steady_clock::now() >= limits.end) {
+      glp_ios_terminate(tree);
+    }
   }
 
   static int bound_type(FT lb, FT ub)
@@ -173,6 +206,8 @@ private:
   }
 
   double m_time_limit = std::numeric_limits<double>::infinity();
+  double m_work_limit = std::numeric_limits<double>::infinity();
+  double m_work = 0;
   Program_status m_status = Program_status::FAILED;
 };
 

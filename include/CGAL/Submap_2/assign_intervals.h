@@ -15,7 +15,6 @@
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -302,10 +301,10 @@ std::vector<Embedding_constraint> edges_touching_near(const Submap_boundary_2<K>
   return found;
 }
 
-// The disjunctive interval program may take this long for one corner assignment, all its solves
-// together (its binaries choose between embedding constraints, and GLPK's branch and bound can
-// run on; the LP-tight program closes at the root).
-constexpr double max_disjunctive_seconds = 3;
+// The disjunctive interval program may do this much work (reference seconds, add_work()) for
+// one corner assignment, all its solves together (its binaries choose between embedding
+// constraints, and GLPK's branch and bound can run on; the LP-tight program closes at the root).
+constexpr double max_disjunctive_work = 3;
 
 // The sizes, as fractions of the given one, at which `assign_intervals()` looks for the
 // constraints that the given size alone does not find.
@@ -589,7 +588,7 @@ bool bounds_at(const Interval_system<K>& system, double z, std::vector<int>& lo,
 // the root. Returns false if infeasible; sets the counts of every face on success.
 template <class MIPTraits, class K>
 bool solve_interval_program(Interval_system<K>& system, const std::vector<int>& lo, const std::vector<int>& hi,
-                            double disjunctive_seconds, bool minimise, Interval_assignment_report& report)
+                            double disjunctive_work, bool minimise, Interval_assignment_report& report)
 {
   using Variable = typename MIPTraits::Variable;
   const std::size_t n = system.number_of_variables();
@@ -620,7 +619,7 @@ bool solve_interval_program(Interval_system<K>& system, const std::vector<int>& 
     if(!minimise || edge.user_fixed || lo[e] == hi[e]) continue;
     deviation(x[e], lo[e], hi[e], edge.goal, 1.0 / edge.goal);
   }
-  const bool disjunctive = disjunctive_seconds > 0;
+  const bool disjunctive = disjunctive_work > 0;
   // Each face's rows, over the variables of its edges.
   std::vector<Variable*> period(system.faces.size(), nullptr);
   std::vector<std::vector<std::array<Variable*, 2>>> origin(system.faces.size());
@@ -690,7 +689,7 @@ bool solve_interval_program(Interval_system<K>& system, const std::vector<int>& 
   std::string message;
   ++report.solver_calls;
   if(!solve_program(program, report.seconds, message, "the interval assignment",
-                    disjunctive ? disjunctive_seconds : std::numeric_limits<double>::infinity()))
+                    disjunctive ? disjunctive_work : std::numeric_limits<double>::infinity()))
     return false;
   for(std::size_t f = 0; f < system.faces.size(); ++f) {
     Submap_boundary_2<K>& boundary = *system.faces[f];
@@ -826,7 +825,7 @@ void solve_closure(Interval_system<K>& system, const std::vector<int>& lo, const
 // polyline disk, 0.32, and GLPK's branch and bound does not finish on 32 symmetric edges.)
 // Returns a negative value if no z is feasible.
 template <class MIPTraits, class K>
-double smallest_feasible_deviation(Interval_system<K>& system, double disjunctive_seconds, Interval_assignment_report& report)
+double smallest_feasible_deviation(Interval_system<K>& system, double disjunctive_work, Interval_assignment_report& report)
 {
   std::vector<double> candidates{0.0};
   for(std::size_t x = 0; x < system.number_of_variables(); ++x) {
@@ -856,31 +855,42 @@ double smallest_feasible_deviation(Interval_system<K>& system, double disjunctiv
   }
   candidates.push_back(1e3); // last resort, for embedding constraints that need far more than 2g
   const auto feasible = [&](double z) {
-    return bounds_at(system, z, lo, hi) && solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_seconds, false, report);
+    return bounds_at(system, z, lo, hi) && solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_work, false, report);
   };
   if(!feasible(candidates.back())) return -1;
   return least_feasible(candidates, feasible);
 }
 
 // The counts of least largest, then least total, relative deviation that meet every face's
-// constraints: false if none do. `disjunctive_seconds()` gives each of the two searches the time
-// the disjunctive program has left (0: the LP-tight program).
+// constraints; returns that largest deviation, or nothing if no counts meet them.
+// `disjunctive_work()` gives each of the two searches the work the disjunctive program has
+// left (0: the LP-tight program).
 template <class MIPTraits, class K, class Budget>
-bool solve_minimax(Interval_system<K>& system, Budget disjunctive_seconds, Interval_assignment_report& report)
+std::optional<double> solve_minimax(Interval_system<K>& system, Budget disjunctive_work, Interval_assignment_report& report)
 {
   std::vector<int> lo, hi;
   // A lower bound that counts can meet is the least deviation: then one solve, of the total,
-  // does both criteria. Where a model's faces agree on their own counts, it is met.
+  // does both criteria. Where a model's faces agree on their own counts, it is met, and so is
+  // mostly the last round's deviation when a round's new constraints did not raise it.
   if(system.lower_bound && bounds_at(system, *system.lower_bound, lo, hi) &&
-     solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_seconds(), true, report))
-    return true;
-  const double z = smallest_feasible_deviation<MIPTraits>(system, disjunctive_seconds(), report);
-  if(!(z >= 0 && bounds_at(system, z, lo, hi))) return false;
+     solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_work(), true, report))
+    return system.lower_bound;
+  const double z = smallest_feasible_deviation<MIPTraits>(system, disjunctive_work(), report);
+  if(!(z >= 0 && bounds_at(system, z, lo, hi))) return std::nullopt;
   if(closure_only(system) && system.faces[0]->embedding != Map_embedding::O_GRID) {
     solve_closure(system, lo, hi);
-    return true;
+    return z;
   }
-  return solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_seconds(), true, report);
+  if(!solve_interval_program<MIPTraits>(system, lo, hi, disjunctive_work(), true, report)) return std::nullopt;
+  return z;
+}
+
+// The rounds of one embedding search add constraints and change nothing else, so no round's
+// least deviation is below the last one's: the next round tries it first (solve_minimax()).
+template <class K>
+void raise_lower_bound(Interval_system<K>& system, double z)
+{
+  system.lower_bound = std::max(system.lower_bound.value_or(z), z);
 }
 
 // One check of the embedding at `ik`, adding the constraints it violates through `add` (which
@@ -956,19 +966,22 @@ Interval_assignment_report assign_intervals(Submap_boundary_2<K>& boundary, cons
     return added;
   };
   const auto embed = [&](bool disjunctive) {
-    const auto start = std::chrono::steady_clock::now();
-    const auto budget = [&] { // seconds left to the disjunctive program (0: the LP-tight one)
+    const double start = work_done();
+    const auto budget = [&] { // work left to the disjunctive program (0: the LP-tight one)
       if(!disjunctive) return 0.0;
-      const double left = max_disjunctive_seconds - std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if(left <= 0) throw Not_submappable("interval assignment: the disjunctive embedding constraints found no embedding within " +
-                                          shortest_text(max_disjunctive_seconds) + " s");
+      const double left = max_disjunctive_work - (work_done() - start);
+      if(left <= 0) throw Not_submappable("interval assignment: the disjunctive embedding constraints found no embedding within their "
+                                          "work limit (" + shortest_text(max_disjunctive_work) + " s on the reference machine)");
       return left;
     };
+    system.lower_bound.reset(); // of another size's, or of the LP-tight program's rounds
     for(report.rounds = 1; report.rounds <= parameters.max_embedding_rounds; ++report.rounds) {
-      if(!solve_minimax<MIPTraits>(system, budget, report))
+      const std::optional<double> z = solve_minimax<MIPTraits>(system, budget, report);
+      if(!z)
         throw Not_submappable("interval assignment is infeasible: no positive interval counts make opposite sides "
                               "match" + std::string(constraints.empty() ? "" : " without the logical polygon overlapping itself") +
                               (parameters.fixed_intervals.empty() ? "" : " with the fixed intervals"));
+      raise_lower_bound(system, *z);
       const auto ik = logical_coordinates(boundary);
       if(add_violated_constraints(boundary, ik, traits, add, "interval assignment")) continue;
       for(std::size_t e = 0; e < n; ++e) boundary.edges[e].logical_source = ik[e];

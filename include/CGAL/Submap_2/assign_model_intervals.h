@@ -53,9 +53,11 @@ Interval_assignment_report assign_model_intervals(Interval_system<K>& system, co
   // The rounds of solves and checks: the reason if they end without an embedding.
   const auto embed = [&]() -> std::string {
     for(report.rounds = 1; report.rounds <= parameters.max_embedding_rounds; ++report.rounds) {
-      if(!solve_minimax<MIPTraits>(system, [] { return 0.0; }, report))
+      const std::optional<double> z = solve_minimax<MIPTraits>(system, [] { return 0.0; }, report);
+      if(!z)
         return "model interval assignment is infeasible: no positive interval counts make opposite sides of every face match" +
                std::string(report.embedding_constraints == 0 ? "" : " without a face's logical polygon overlapping itself");
+      raise_lower_bound(system, *z);
       std::vector<std::vector<std::array<int, 2>>> ik(faces);
       std::vector<std::size_t> added(faces, 0);
       for_each_face([&](std::size_t f) {

@@ -91,6 +91,7 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
     const FT rx = (db * a.x() + da * b.x()) / (da + db), ry = (db * a.y() + da * b.y()) / (da + db);
     mesh.points[n] = Point((wr * rx + wc * cx) / (wr + wc), (wr * ry + wc * cy) / (wr + wc));
   }
+  internal::add_work(double(n_nodes) * 7e-8); // reference seconds a node (the 10^6 square's fill, 67 ms)
   return mesh;
 }
 

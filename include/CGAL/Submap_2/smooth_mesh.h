@@ -27,6 +27,10 @@ struct Smoothing_report
   bool stopped_by_time_limit = false; ///< the run's time limit ended it early (the mesh is valid)
 };
 
+// The work of a node in a sweep and of a node's local optimisation, in reference seconds
+// (internal::add_work()).
+constexpr double seconds_per_node_update = 2.5e-7, seconds_per_node_optimization = 1e-5;
+
 /// Quads with a scaled Jacobian below this get their nodes optimised after the sweeps.
 constexpr double poor_quality = 0.7;
 
@@ -63,6 +67,7 @@ Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const NamedParameters& np = p
     internal::report_progress("smooth", double(report.sweeps) / sweeps); // of the most it may take
     if(internal::out_of_time()) { report.stopped_by_time_limit = true; break; }
     ++report.sweeps;
+    internal::add_work(double(mesh.number_of_nodes()) * seconds_per_node_update);
     double max_move = 0;
     for(std::uint32_t v = 0; v < mesh.number_of_nodes(); ++v) {
       double nx, ny;
@@ -85,8 +90,11 @@ Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const NamedParameters& np = p
     for(std::uint32_t q = 0; q < mesh.number_of_quads() && !report.stopped_by_time_limit; ++q) {
       if(q % 1024 == 0 && internal::out_of_time()) report.stopped_by_time_limit = true;
       if(g.quad_quality(q) >= poor_quality) continue;
-      for(std::uint32_t v : mesh.quads[q])
-        if(g.movable[v] && g.improve_node(v)) { moved = true; ++report.nodes_optimized; }
+      for(std::uint32_t v : mesh.quads[q]) {
+        if(!g.movable[v]) continue;
+        internal::add_work(seconds_per_node_optimization);
+        if(g.improve_node(v)) { moved = true; ++report.nodes_optimized; }
+      }
     }
     if(!moved) break;
   }

@@ -266,7 +266,9 @@ void mesh_planar_model(Submap_model_result_2<K>& r, Stage_timer& time, const cha
       const std::size_t f = faces[k];
       const internal::Deadline_scope face_deadline(model_deadline);
       try {
+        const double before = r.faces[f].work; // the earlier passes' over the face
         mesh_face(f);
+        r.faces[f].work = before + internal::work_done();
       } catch(const Cancelled& e) {
         throw Cancelled(name(f) + ": " + e.what());
       } catch(const Time_limit_reached& e) {
@@ -329,6 +331,7 @@ void mesh_planar_model(Submap_model_result_2<K>& r, Stage_timer& time, const cha
         const internal::Deadline_scope face_deadline(model_deadline);
         try {
           out[faces[k]] = mesh_alone(faces[k], at[faces[k]]);
+          out[faces[k]]->work = internal::work_done();
         } catch(const Submap_error&) { // this sampling does not mesh the face
         }
       }, [] { internal::release_solver_thread<MIPTraits>(); });

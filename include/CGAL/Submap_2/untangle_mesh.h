@@ -60,6 +60,9 @@ public:
   static constexpr double theta = 1.0 / 128; // weight of the area term, as in the paper's code
   static constexpr int max_epsilon_steps = 100;
   static constexpr int max_newton_steps = 5; // per eps: the next eps starts from there anyway
+  // A Newton step's work per quad with a free node (assembly, factorisation, line search), in
+  // reference seconds (internal::add_work()): Liberation Mono "4"'s 510 steps over 1,424 quads.
+  static constexpr double seconds_per_quad_step = 8.6e-6;
 
   Foldover_free_untangler(Grid_stencil<K>& g, const std::vector<std::uint8_t>& free) : m_g(g), m_unknown(g.x.size(), -1)
   {
@@ -159,6 +162,7 @@ private:
     bool analysed = false;
     for(int step = 0; step < max_newton_steps; ++step, ++report.newton_steps) {
       if(out_of_time()) { report.stopped_by_time_limit = true; return; }
+      add_work(double(m_quads.size()) * seconds_per_quad_step);
       Eigen::VectorXd gradient = Eigen::VectorXd::Zero(n);
       std::vector<Eigen::Triplet<double>> entries;
       entries.reserve(m_quads.size() * 4 * 36);

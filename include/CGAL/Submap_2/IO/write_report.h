@@ -149,7 +149,7 @@ void write_report(std::ostream& out, const Submap_result_2<K>& r, std::size_t no
       auto it = std::find_if(totals.begin(), totals.end(), [&](const auto& t) { return t.first == stage; });
       if(it == totals.end()) totals.emplace_back(stage, s); else it->second += s;
     }
-  out << "],\n  \"seconds\": {";
+  out << "],\n  \"work\": " << json_number(r.work) << ",\n  \"seconds\": {";
   for(const auto& [stage, s] : totals) out << json_string(stage) << ": " << json_number(s) << ", ";
   out << "\"meshing_total\": " << json_number(r.meshing_seconds()) << "}\n}\n";
 }

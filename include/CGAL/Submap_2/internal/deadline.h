@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Submap_2: the time limit and the progress callback of a run, seen by every stage that could
-// run long.
+// Submap_2: the time limit, the work count and the progress callback of a run, seen by every
+// stage that could run long.
 #ifndef CGAL_SUBMAP_2_INTERNAL_DEADLINE_H
 #define CGAL_SUBMAP_2_INTERNAL_DEADLINE_H
 
@@ -35,10 +35,10 @@ struct Progress
 // `Deadline_scope`), so that stages called alone, and their signatures, know nothing of it.
 struct Deadline
 {
-  std::chrono::steady_clock::time_point start; // of the outermost run
   std::chrono::steady_clock::time_point end;
   double limit = std::numeric_limits<double>::infinity(); // seconds, as the user gave it
   Progress* progress = nullptr; // none: nothing is reported
+  double* work = nullptr;       // the run's work so far (add_work()), shared with an enclosing run
 
   static const Deadline*& current()
   {
@@ -57,7 +57,6 @@ public:
   {
     m_progress.callback = progress;
     m_deadline.limit = seconds;
-    m_deadline.start = m_previous ? m_previous->start : std::chrono::steady_clock::now();
     // Far enough never to come, without overflowing the clock.
     const double capped = std::min(seconds, 1e9);
     m_deadline.end = std::chrono::steady_clock::now() +
@@ -65,13 +64,14 @@ public:
     // An enclosing run's deadline still holds if it is earlier.
     if(m_previous && m_previous->end < m_deadline.end) m_deadline = *m_previous;
     m_deadline.progress = m_progress.callback ? &m_progress : m_previous ? m_previous->progress : nullptr;
+    m_deadline.work = m_previous ? m_previous->work : &m_work;
     Deadline::current() = &m_deadline;
   }
   // A run on another thread under `outer`, the deadline of the thread that started it: the
-  // same end and limit, and its own start.
+  // same end and limit, and its own work count.
   explicit Deadline_scope(const Deadline& outer) : m_deadline(outer), m_previous(Deadline::current())
   {
-    m_deadline.start = std::chrono::steady_clock::now();
+    m_deadline.work = &m_work;
     Deadline::current() = &m_deadline;
   }
   ~Deadline_scope() { Deadline::current() = m_previous; }
@@ -80,6 +80,7 @@ public:
 
 private:
   Progress m_progress;
+  double m_work = 0;
   Deadline m_deadline;
   const Deadline* m_previous;
 };
@@ -94,11 +95,23 @@ inline double seconds_left()
 
 inline bool out_of_time() { return seconds_left() <= 0; }
 
-// Seconds since the run began (0 outside one).
-inline double seconds_elapsed()
+// The run's work, in reference seconds: counts of what the long stages do (the MIP solver's
+// simplex iterations and branch-and-bound nodes, the untangler's Newton steps, the fill's
+// nodes, the smoother's sweeps), each weighted by its time on the development machine
+// (doc/pipeline.md, "Robustness"). Unlike the clock it is the same on every run and under any
+// load, so the package's own budgets (the disjunctive interval program's, the late corner
+// attempts') are counted in it, and only the user's time limit in seconds.
+inline void add_work(double reference_seconds)
 {
   const Deadline* d = Deadline::current();
-  return d ? std::chrono::duration<double>(std::chrono::steady_clock::now() - d->start).count() : 0.0;
+  if(d && d->work) *d->work += reference_seconds;
+}
+
+// The run's work so far, in reference seconds (0 outside one).
+inline double work_done()
+{
+  const Deadline* d = Deadline::current();
+  return d && d->work ? *d->work : 0.0;
 }
 
 inline Time_limit_reached time_limit_error(const std::string& stage)
