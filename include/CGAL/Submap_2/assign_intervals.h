@@ -212,23 +212,29 @@ std::vector<Embedding_constraint> find_overlaps(const Submap_boundary_2<K>& boun
     // Along an O-grid's i every copy of a vertex inside the range counts: the range is cut
     // into windows of one period each.
     const bool cyclic = period > 0 && along == 0;
+    // The copies of vertices in the band that lie logically on the wrong side of e, or on it:
+    // strictly inside its range, or on an end of e itself (touching it). They are few, and only
+    // they are sorted (a band holds a column of holes: sorting all of it was n^1.5 log n).
     near.clear();
     for(int block = cyclic ? floor_div(lo, period) : 0; block <= (cyclic ? floor_div(hi, period) : 0); ++block) {
       const int offset = cyclic ? block * period : 0;
       const int bottom = (cyclic ? std::max(lo, offset) : lo) - offset, top = (cyclic ? std::min(hi, offset + period - 1) : hi) - offset;
       const auto& by = sorted[along];
-      for(auto it = std::lower_bound(by.begin(), by.end(), std::make_pair(bottom, std::size_t(0))); it != by.end() && it->first <= top; ++it)
-        if(it->second != e && it->second != t) near.emplace_back(it->second, cyclic ? (it->first + offset - ik[it->second][0]) / period : 0);
+      for(auto it = std::lower_bound(by.begin(), by.end(), std::make_pair(bottom, std::size_t(0))); it != by.end() && it->first <= top; ++it) {
+        const std::size_t v = it->second;
+        if(v == e || v == t) continue;
+        const int m = cyclic ? (it->first + offset - ik[v][0]) / period
+                    : period > 0 ? -floor_div(sign * (ik[v][0] - ik[e][0]) + period / 2, period) * sign // nearest, across e
+                    : 0;
+        const int v_along = ik[v][along] + (along == 0 ? m * period : 0);
+        const int v_across = ik[v][across] + (across == 0 ? m * period : 0);
+        const bool inside = v_along > lo && v_along < hi;
+        const bool touching = (v_along == lo || v_along == hi) && v_across == ik[e][across];
+        if((inside || touching) && outward * sign * (v_across - ik[e][across]) < 1) near.emplace_back(v, m);
+      }
     }
     std::sort(near.begin(), near.end());
-    for(auto [v, m] : near) {
-      if(period > 0 && !cyclic) m = -floor_div(sign * (ik[v][0] - ik[e][0]) + period / 2, period) * sign; // nearest, across e
-      const int v_along = ik[v][along] + (along == 0 ? m * period : 0);
-      const int v_across = ik[v][across] + (across == 0 ? m * period : 0);
-      // Strictly inside the range, or on an end of e itself: touching it.
-      const bool inside = v_along > lo && v_along < hi;
-      const bool touching = (v_along == lo || v_along == hi) && v_across == ik[e][across];
-      if(!(inside || touching) || outward * sign * (v_across - ik[e][across]) >= 1) continue;
+    for(const auto& [v, m] : near) {
       if(orientation(boundary.vertices[e].point, boundary.vertices[t].point, boundary.vertices[v].point) != seen_from ||
          !sees_edge(boundary, v, e, traits))
         continue;
