@@ -27,9 +27,11 @@ struct Smoothing_report
   bool stopped_by_time_limit = false; ///< the run's time limit ended it early (the mesh is valid)
 };
 
+namespace internal {
 // The work of a node in a sweep and of a node's local optimisation, in reference seconds
-// (internal::add_work()).
+// (add_work()).
 constexpr double seconds_per_node_update = 2.5e-7, seconds_per_node_optimization = 1e-5;
+} // namespace internal
 
 /// Quads with a scaled Jacobian below this get their nodes optimised after the sweeps.
 constexpr double poor_quality = 0.7;
@@ -67,7 +69,7 @@ Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const NamedParameters& np = p
     internal::report_progress("smooth", double(report.sweeps) / sweeps); // of the most it may take
     if(internal::out_of_time()) { report.stopped_by_time_limit = true; break; }
     ++report.sweeps;
-    internal::add_work(double(mesh.number_of_nodes()) * seconds_per_node_update);
+    internal::add_work(double(mesh.number_of_nodes()) * internal::seconds_per_node_update);
     double max_move = 0;
     for(std::uint32_t v = 0; v < mesh.number_of_nodes(); ++v) {
       double nx, ny;
@@ -92,7 +94,7 @@ Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const NamedParameters& np = p
       if(g.quad_quality(q) >= poor_quality) continue;
       for(std::uint32_t v : mesh.quads[q]) {
         if(!g.movable[v]) continue;
-        internal::add_work(seconds_per_node_optimization);
+        internal::add_work(internal::seconds_per_node_optimization);
         if(g.improve_node(v)) { moved = true; ++report.nodes_optimized; }
       }
     }
