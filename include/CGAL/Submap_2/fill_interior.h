@@ -22,6 +22,11 @@
 namespace CGAL {
 namespace Submap_2 {
 
+namespace internal {
+// The fill's work per node, in reference seconds (add_work()): the 10^6 square's fill, 67 ms.
+constexpr double fill_seconds_per_node = 7e-8;
+} // namespace internal
+
 /// \ingroup PkgSubmap2Stages
 /// Builds the structured mesh of the logical region bounded by `loops` (from
 /// `discretize_boundary()`): one quad per lattice cell inside it, cells glued across every
@@ -91,7 +96,7 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
     const FT rx = (db * a.x() + da * b.x()) / (da + db), ry = (db * a.y() + da * b.y()) / (da + db);
     mesh.points[n] = Point((wr * rx + wc * cx) / (wr + wc), (wr * ry + wc * cy) / (wr + wc));
   }
-  internal::add_work(double(n_nodes) * 7e-8); // reference seconds a node (the 10^6 square's fill, 67 ms)
+  internal::add_work(double(n_nodes) * internal::fill_seconds_per_node);
   return mesh;
 }
 
