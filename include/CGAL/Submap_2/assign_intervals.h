@@ -8,6 +8,7 @@
 #include <CGAL/Submap_2/Submap_error.h>
 #include <CGAL/Submap_2/Submap_traits_2.h>
 #include <CGAL/Submap_2/internal/logical_lattice.h>
+#include <CGAL/Submap_2/internal/overlap_search_tree.h>
 #include <CGAL/Submap_2/internal/resolution.h>
 #include <CGAL/Submap_2/internal/solve_program.h>
 
@@ -189,13 +190,16 @@ std::vector<Embedding_constraint> find_overlaps(const Submap_boundary_2<K>& boun
   if(side == Edge_side::EXTERIOR && period > 0) return {};
   const int outward = side == Edge_side::FACE ? 1 : -1;
   const CGAL::Orientation seen_from = side == Edge_side::FACE ? CGAL::LEFT_TURN : CGAL::RIGHT_TURN;
-  // The vertices sorted by each coordinate (i modulo the period), so that each edge visits only
-  // those within its range: O(n log n) plus the vertices in the edges' bands.
-  std::array<std::vector<std::pair<int, std::size_t>>, 2> sorted;
-  for(int axis = 0; axis < 2; ++axis) {
-    for(std::size_t v = 0; v < ik.size(); ++v) sorted[axis].emplace_back(axis == 0 ? cyclic_index(ik[v][0], period) : ik[v][1], v);
-    std::sort(sorted[axis].begin(), sorted[axis].end());
+  // The vertices in a tree over (i modulo the period, k, x, y), so that each edge visits only
+  // the few that may overlap it (internal::Overlap_query): O(n log n) for a grid of holes.
+  std::vector<internal::Overlap_point> points(ik.size());
+  double reach = 0; // the largest |x| + |y|
+  for(std::size_t v = 0; v < ik.size(); ++v) {
+    const double x = CGAL::to_double(boundary.vertices[v].point.x()), y = CGAL::to_double(boundary.vertices[v].point.y());
+    points[v] = internal::Overlap_point{{double(cyclic_index(ik[v][0], period)), double(ik[v][1]), x, y}, v};
+    reach = std::max(reach, std::abs(x) + std::abs(y));
   }
+  const internal::Overlap_search_tree tree(points);
   std::vector<Embedding_constraint> found;
   std::vector<std::pair<std::size_t, int>> near; // (v, the copy of v in periods), in that order
   for(std::size_t e = 0; e < boundary.edges.size(); ++e) {
@@ -212,18 +216,27 @@ std::vector<Embedding_constraint> find_overlaps(const Submap_boundary_2<K>& boun
     // Along an O-grid's i every copy of a vertex inside the range counts: the range is cut
     // into windows of one period each.
     const bool cyclic = period > 0 && along == 0;
-    // The copies of vertices in the band that lie logically on the wrong side of e, or on it:
-    // strictly inside its range, or on an end of e itself (touching it). They are few, and only
-    // they are sorted (a band holds a column of holes: sorting all of it was n^1.5 log n).
+    internal::Overlap_query query;
+    query.along = along;
+    query.across = across;
+    query.prune_across = period == 0 || across == 1;
+    query.level = ik[e][across];
+    query.wrong = outward * sign;
+    query.from = {points[e].c[2], points[e].c[3]};
+    query.to = {points[t].c[2], points[t].c[3]};
+    query.seen_from = side == Edge_side::FACE ? 1 : -1;
+    query.margin = 1e-9 * (std::abs(query.to[0] - query.from[0]) + std::abs(query.to[1] - query.from[1])) * 4 * reach;
+    // The copies of vertices that lie logically on the wrong side of e, or on it: strictly
+    // inside its range, or on an end of e itself (touching it).
     near.clear();
     for(int block = cyclic ? floor_div(lo, period) : 0; block <= (cyclic ? floor_div(hi, period) : 0); ++block) {
       const int offset = cyclic ? block * period : 0;
-      const int bottom = (cyclic ? std::max(lo, offset) : lo) - offset, top = (cyclic ? std::min(hi, offset + period - 1) : hi) - offset;
-      const auto& by = sorted[along];
-      for(auto it = std::lower_bound(by.begin(), by.end(), std::make_pair(bottom, std::size_t(0))); it != by.end() && it->first <= top; ++it) {
-        const std::size_t v = it->second;
-        if(v == e || v == t) continue;
-        const int m = cyclic ? (it->first + offset - ik[v][0]) / period
+      query.bottom = (cyclic ? std::max(lo, offset) : lo) - offset;
+      query.top = (cyclic ? std::min(hi, offset + period - 1) : hi) - offset;
+      tree.for_each(query, [&](const internal::Overlap_point& point) {
+        const std::size_t v = point.v;
+        if(v == e || v == t) return;
+        const int m = cyclic ? (int(point.c[along]) + offset - ik[v][0]) / period
                     : period > 0 ? -floor_div(sign * (ik[v][0] - ik[e][0]) + period / 2, period) * sign // nearest, across e
                     : 0;
         const int v_along = ik[v][along] + (along == 0 ? m * period : 0);
@@ -231,7 +244,7 @@ std::vector<Embedding_constraint> find_overlaps(const Submap_boundary_2<K>& boun
         const bool inside = v_along > lo && v_along < hi;
         const bool touching = (v_along == lo || v_along == hi) && v_across == ik[e][across];
         if((inside || touching) && outward * sign * (v_across - ik[e][across]) < 1) near.emplace_back(v, m);
-      }
+      });
     }
     std::sort(near.begin(), near.end());
     for(const auto& [v, m] : near) {
