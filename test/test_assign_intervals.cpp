@@ -216,23 +216,34 @@ TEST(AssignIntervals, ConstraintsFoundAtAFinerSizeWhereTheGivenOneFindsNone)
 
 // A face's first program (no embedding constraint) is solved without GLPK: its feasibility by
 // sums per loop and axis (closes()), its optimum by the greedy (solve_closure()). Both against
-// GLPK's program over the same random bounds, on faces with one loop and with holes.
+// GLPK's program over the same random bounds, on faces with one loop, with holes, and as
+// O-grids, whose period ties two loops and places the holes.
 TEST(AssignIntervals, ClosureOnlyProgramAgreesWithGLPK)
 {
   namespace I = S2::internal;
   const S2::Submap_traits_2<K> traits;
   std::mt19937 random(7);
-  int feasible = 0, infeasible = 0;
-  for(const char* name : {"letter_E", "letter_U", "stair4", "plate_square_hole", "plate_triangle_hole", "lug"}) {
-    Boundary b = parameterized(read_corpus(name));
-    if(b.embedding == S2::Map_embedding::O_GRID) continue;
+  int feasible = 0, infeasible = 0, o_grids = 0, o_grid_feasible = 0;
+  const auto o_grid = SP::embedding(S2::Embedding_choice::O_GRID);
+  const std::pair<const char*, bool> faces[] = {{"letter_E", false}, {"letter_U", false}, {"stair4", false}, {"plate_square_hole", false},
+                                                {"plate_triangle_hole", false}, {"lug", false}, {"plate_round_hole", true},
+                                                {"plate_square_hole", true}, {"ring_100", true}};
+  for(const auto& [name, as_o_grid] : faces) {
+    Boundary b = as_o_grid ? parameterized(read_corpus(name), o_grid) : parameterized(read_corpus(name));
+    ASSERT_EQ(b.embedding == S2::Map_embedding::O_GRID, as_o_grid) << name;
+    o_grids += as_o_grid;
     I::measure_edges(b, traits);
     for(double size : {0.13, 0.5, 1.7}) {
       I::set_goals(b, size);
       I::Interval_system<K> system(b);
       system.estimate[0] = I::estimate_origins(b, size, traits);
       ASSERT_TRUE(I::closure_only(system));
+      std::vector<double> goals;
+      for(const auto& e : b.edges) goals.push_back(e.goal);
       for(int trial = 0; trial < 30; ++trial) {
+        // Half an O-grid's trials with goals halfway between integers: the counts then cost the
+        // same over a range of periods, and the holes' placement chooses among them.
+        for(std::size_t e = 0; e < b.edges.size(); ++e) b.edges[e].goal = as_o_grid && trial % 2 ? std::floor(goals[e]) + 0.5 : goals[e];
         std::vector<int> lo, hi;
         for(const auto& e : b.edges) {
           lo.push_back(std::max(1, int(std::round(e.goal)) - int(random() % 3)));
@@ -243,32 +254,41 @@ TEST(AssignIntervals, ClosureOnlyProgramAgreesWithGLPK)
         ASSERT_EQ(closes, I::solve_interval_program<MIP>(system, lo, hi, 0, false, report)) << name << " at " << size;
         if(!closes) { ++infeasible; continue; }
         ++feasible;
-        const auto deviation = [&] { // the program's objective, its hole placement aside
+        o_grid_feasible += as_o_grid;
+        const auto objective = [&] { // the program's: relative deviations, then the holes' placement
           double total = 0;
           for(std::size_t e = 0; e < b.edges.size(); ++e) {
             EXPECT_GE(b.edges[e].intervals, lo[e]);
             EXPECT_LE(b.edges[e].intervals, hi[e]);
             total += std::abs(b.edges[e].intervals - b.edges[e].goal) / b.edges[e].goal;
           }
+          for(std::size_t l = 1; l < b.number_of_loops(); ++l)
+            for(int axis = 0; axis < 2; ++axis) {
+              const double estimate = system.estimate[0][l][axis] * (as_o_grid && axis == 0 ? b.period : 1);
+              total += 1e-3 * std::abs(b.loop_origin[l][axis] - estimate);
+            }
           return total;
         };
         I::solve_closure(system, lo, hi);
-        const double greedy = deviation();
+        const double greedy = objective();
         for(std::size_t l = 0; l < b.number_of_loops(); ++l) {
           int di = 0, dk = 0;
           for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e) {
             di += S2::logical_step(b.edges[e].direction)[0] * b.edges[e].intervals;
             dk += S2::logical_step(b.edges[e].direction)[1] * b.edges[e].intervals;
           }
-          EXPECT_EQ(di, 0);
+          EXPECT_EQ(di, b.is_periodic_loop(l) ? (l == 0 ? b.period : -b.period) : 0) << name;
           EXPECT_EQ(dk, 0);
         }
+        EXPECT_EQ(b.period > 0, as_o_grid);
         ASSERT_TRUE(I::solve_interval_program<MIP>(system, lo, hi, 0, true, report));
-        EXPECT_NEAR(greedy, deviation(), 1e-9) << name << " at " << size;
+        EXPECT_NEAR(greedy, objective(), 1e-9) << name << " at " << size;
       }
     }
   }
-  EXPECT_GT(feasible, 50);
+  EXPECT_EQ(o_grids, 3);
+  EXPECT_GT(o_grid_feasible, 20);
+  EXPECT_GT(feasible, 80);
   EXPECT_GT(infeasible, 10);
 }
 

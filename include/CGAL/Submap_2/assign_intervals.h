@@ -763,79 +763,145 @@ bool closes(const Interval_system<K>& system, const std::vector<int>& lo, const 
 // interpolation of |n - x| leaves its count when nothing pulls it.
 inline int nearest_integer(double x) { return static_cast<int>(std::ceil(x - 0.5)); }
 
-// The optimum of a closure-only program (not an O-grid, whose period ties its loops) without
-// the solver. Each loop and axis is one equality with unit coefficients over counts of its own,
-// a separable convex program: every count starts at the integer nearest its goal within
-// [lo, hi], and the loop's imbalance is removed by the cheapest unit changes of count, cheapest
-// first (at one cost, lowering counts before raising them), changes of one cost and sense shared
-// evenly; the relative deviation's slope is 1 / goal past the first change, so each count offers
-// two runs of changes. No constraint places the holes: each origin
-// is the integer nearest its estimate. Linear after a sort, where GLPK's simplex is quadratic
-// in the edges (5.8 s at 2 x 10^4).
+// The optimum of a closure-only program without the solver. Each loop and axis is one equality
+// with unit coefficients over counts of its own, a separable convex program: every count starts
+// at the integer nearest its goal within [lo, hi], and the loop's imbalance is removed by the
+// cheapest unit changes of count, cheapest first (at one cost, lowering counts before raising
+// them), changes of one cost and sense shared evenly; the relative deviation's slope is 1 / goal
+// past the first change, so each count offers two runs of changes. An O-grid's period P ties its
+// two periodic loops along i (the outer one sums to P, the hole to -P): the cost of each as a
+// function of P is convex, so their sum's least P is found by bisection on its slope, and the
+// integers near it are searched for the least objective with the holes' placement, which in an
+// O-grid is a fraction of P (`solve_interval_program()`: weight 1e-3 times each hole's distance
+// to its estimate; the least such P at a tie). No constraint places the holes otherwise: each
+// origin is the integer nearest its estimate. Linear after a sort, where GLPK's simplex is
+// quadratic in the edges (5.8 s at 2 x 10^4; an O-grid of 10^4 edges whose counts have room:
+// 4.8 s).
 template <class K>
 void solve_closure(Interval_system<K>& system, const std::vector<int>& lo, const std::vector<int>& hi)
 {
-  CGAL_precondition(closure_only(system) && system.faces[0]->embedding != Map_embedding::O_GRID);
+  CGAL_precondition(closure_only(system));
   Submap_boundary_2<K>& b = *system.faces[0];
   const auto& x = system.variable[0];
+  const auto& estimate = system.estimate[0];
   const auto movable = [&](std::size_t e) { return !b.edges[e].user_fixed && lo[x[e]] < hi[x[e]]; };
   for(std::size_t e = 0; e < b.edges.size(); ++e)
     b.edges[e].intervals = std::clamp(movable(e) ? nearest_integer(b.edges[e].goal) : lo[x[e]], lo[x[e]], hi[x[e]]);
-  struct Run { double cost; std::size_t edge; int units; };
-  std::vector<Run> runs;
-  for(std::size_t l = 0; l < b.number_of_loops(); ++l)
-    for(int axis = 0; axis < 2; ++axis) {
-      long long imbalance = 0;
-      for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e)
-        imbalance += logical_step(b.edges[e].direction)[axis] * b.edges[e].intervals;
-      if(imbalance == 0) continue;
-      const auto change = [&](std::size_t e) { // the change of e's count that lowers |imbalance|
-        return (imbalance > 0) == (logical_step(b.edges[e].direction)[axis] > 0) ? -1 : 1;
-      };
-      runs.clear();
-      for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e) {
-        if(logical_step(b.edges[e].direction)[axis] == 0 || !movable(e)) continue;
-        const int n = b.edges[e].intervals, d = change(e), room = d > 0 ? hi[x[e]] - n : n - lo[x[e]];
-        const double g = b.edges[e].goal;
-        if(room > 0) runs.push_back(Run{(std::abs(n + d - g) - std::abs(n - g)) / g, e, 1});
-        if(room > 1) runs.push_back(Run{1 / g, e, room - 1});
-      }
-      // Cheapest first; at one cost, fewer intervals (lowering a count) before more.
-      const auto order = [&](const Run& r) { return std::make_pair(r.cost, change(r.edge)); };
-      std::stable_sort(runs.begin(), runs.end(), [&](const Run& r, const Run& s) { return order(r) < order(s); });
-      long long left = imbalance > 0 ? imbalance : -imbalance;
-      for(std::size_t r = 0; r < runs.size() && left > 0;) {
-        // Runs of one cost and sense share the units as evenly as their room allows (the
-        // remainder to the lower edges), so that a symmetric face's equal edges get equal
-        // counts; an edge whose two runs cost the same is one run here.
-        std::vector<Run> tie;
-        for(const auto key = order(runs[r]); r < runs.size() && order(runs[r]) == key; ++r) {
-          if(!tie.empty() && tie.back().edge == runs[r].edge) tie.back().units += runs[r].units;
-          else tie.push_back(runs[r]);
-        }
-        std::vector<int> room;
-        for(const Run& t : tie) room.push_back(t.units);
-        std::sort(room.begin(), room.end());
-        long long share = left, level = 0; // every run gets min(its room, level), then one more
-        std::size_t full = 0;               // runs whose room is below the level
-        while(full < room.size() && (room[full] - level) * static_cast<long long>(room.size() - full) <= share) {
-          share -= (room[full] - level) * static_cast<long long>(room.size() - full);
-          level = room[full++];
-        }
-        if(full < room.size()) { level += share / static_cast<long long>(room.size() - full); share %= static_cast<long long>(room.size() - full); }
-        for(const Run& t : tie) {
-          long long units = std::min<long long>(t.units, level);
-          if(t.units > level && share > 0) { ++units; --share; }
-          b.edges[t.edge].intervals += change(t.edge) * static_cast<int>(units);
-          left -= units;
-        }
-      }
-      CGAL_assertion(left == 0); // closes() said the bounds allow it
+  const auto sum = [&](std::size_t l, int axis) {
+    long long total = 0;
+    for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e) total += logical_step(b.edges[e].direction)[axis] * b.edges[e].intervals;
+    return total;
+  };
+  // The unit changes of count that move loop l's sum along `axis` by one in `sense` (+-1), as runs
+  // of one cost, sorted: cheapest first, at one cost lowering a count before raising one.
+  struct Run { double cost; std::size_t edge; int units; int change; };
+  const auto runs_of = [&](std::size_t l, int axis, int sense) {
+    std::vector<Run> runs;
+    for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e) {
+      const int step = logical_step(b.edges[e].direction)[axis];
+      if(step == 0 || !movable(e)) continue;
+      const int n = b.edges[e].intervals, d = sense * step, room = d > 0 ? hi[x[e]] - n : n - lo[x[e]];
+      const double g = b.edges[e].goal;
+      if(room > 0) runs.push_back(Run{(std::abs(n + d - g) - std::abs(n - g)) / g, e, 1, d});
+      if(room > 1) runs.push_back(Run{1 / g, e, room - 1, d});
     }
+    std::stable_sort(runs.begin(), runs.end(), [](const Run& r, const Run& s) { return std::make_pair(r.cost, r.change) < std::make_pair(s.cost, s.change); });
+    return runs;
+  };
+  // Moves loop l's sum along `axis` by `amount`.
+  const auto shift = [&](std::size_t l, int axis, long long amount) {
+    if(amount == 0) return;
+    const std::vector<Run> runs = runs_of(l, axis, amount > 0 ? 1 : -1);
+    long long left = amount > 0 ? amount : -amount;
+    for(std::size_t r = 0; r < runs.size() && left > 0;) {
+      // Runs of one cost and sense share the units as evenly as their room allows (the
+      // remainder to the lower edges), so that a symmetric face's equal edges get equal
+      // counts; an edge whose two runs cost the same is one run here.
+      std::vector<Run> tie;
+      for(const auto key = std::make_pair(runs[r].cost, runs[r].change); r < runs.size() && std::make_pair(runs[r].cost, runs[r].change) == key; ++r) {
+        if(!tie.empty() && tie.back().edge == runs[r].edge) tie.back().units += runs[r].units;
+        else tie.push_back(runs[r]);
+      }
+      std::vector<int> room;
+      for(const Run& t : tie) room.push_back(t.units);
+      std::sort(room.begin(), room.end());
+      long long share = left, level = 0; // every run gets min(its room, level), then one more
+      std::size_t full = 0;               // runs whose room is below the level
+      while(full < room.size() && (room[full] - level) * static_cast<long long>(room.size() - full) <= share) {
+        share -= (room[full] - level) * static_cast<long long>(room.size() - full);
+        level = room[full++];
+      }
+      if(full < room.size()) { level += share / static_cast<long long>(room.size() - full); share %= static_cast<long long>(room.size() - full); }
+      for(const Run& t : tie) {
+        long long units = std::min<long long>(t.units, level);
+        if(t.units > level && share > 0) { ++units; --share; }
+        b.edges[t.edge].intervals += t.change * static_cast<int>(units);
+        left -= units;
+      }
+    }
+    CGAL_assertion(left == 0); // closes() said the bounds allow it
+  };
   b.period = 0;
   b.loop_origin.assign(b.number_of_loops(), {{0, 0}});
   for(std::size_t l = 1; l < b.number_of_loops(); ++l)
-    for(int axis = 0; axis < 2; ++axis) b.loop_origin[l][axis] = nearest_integer(system.estimate[0][l][axis]);
+    for(int axis = 0; axis < 2; ++axis) b.loop_origin[l][axis] = nearest_integer(estimate[l][axis]);
+  for(std::size_t l = 0; l < b.number_of_loops(); ++l)
+    for(int axis = 0; axis < 2; ++axis)
+      if(!(axis == 0 && b.is_periodic_loop(l))) shift(l, axis, -sum(l, axis));
+  if(b.embedding != Map_embedding::O_GRID) return;
+  // The cost of moving a periodic loop's sum by t units (either sense), from its runs' prefix sums.
+  struct Curve { std::vector<long long> units; std::vector<double> cost; };
+  const auto curve = [&](std::size_t l, int sense) {
+    Curve c{{0}, {0.0}};
+    for(const Run& r : runs_of(l, 0, sense)) {
+      c.units.push_back(c.units.back() + r.units);
+      c.cost.push_back(c.cost.back() + r.cost * r.units);
+    }
+    return c;
+  };
+  const auto cost_of = [](const Curve& c, long long t) { // t within the curve's units
+    const std::size_t r = std::upper_bound(c.units.begin(), c.units.end(), t) - c.units.begin() - 1;
+    if(r + 1 >= c.units.size()) return c.cost[r];
+    return c.cost[r] + (c.cost[r + 1] - c.cost[r]) / double(c.units[r + 1] - c.units[r]) * double(t - c.units[r]);
+  };
+  const std::size_t h = b.o_grid_hole;
+  const long long outer = sum(0, 0), hole = -sum(h, 0); // each loop's period at its nearest counts
+  const std::array<Curve, 2> outer_curve{curve(0, -1), curve(0, 1)}, hole_curve{curve(h, -1), curve(h, 1)};
+  // The hole's sum is -P: a larger P lowers it.
+  const long long low = std::max({static_cast<long long>(least_period), outer - outer_curve[0].units.back(), hole - hole_curve[1].units.back()});
+  const long long high = std::min({static_cast<long long>(most_intervals), outer + outer_curve[1].units.back(), hole + hole_curve[0].units.back()});
+  CGAL_assertion(low <= high); // closes() said the bounds allow it
+  const auto counts_cost = [&](long long p) {
+    return cost_of(outer_curve[p > outer], p > outer ? p - outer : outer - p) + cost_of(hole_curve[p < hole], p > hole ? p - hole : hole - p);
+  };
+  const auto placement = [&](long long p) {
+    double total = 0;
+    for(std::size_t l = 1; l < b.number_of_loops(); ++l) {
+      const double at = estimate[l][0] * double(p);
+      total += std::abs(at - nearest_integer(at));
+    }
+    return 1e-3 * total;
+  };
+  long long a = std::clamp(std::min(outer, hole), low, high), z = std::clamp(std::max(outer, hole), low, high);
+  while(a < z) { // the least P where the counts' cost stops falling
+    const long long m = a + (z - a) / 2;
+    if(counts_cost(m + 1) - counts_cost(m) >= -1e-12) z = m;
+    else a = m + 1;
+  }
+  // The placement costs at most half of 1e-3 a hole: no P whose counts cost more than that over
+  // the least can be better.
+  const double least = counts_cost(a), reach = 0.5e-3 * double(b.number_of_loops()) + 1e-12;
+  long long best = a;
+  double best_cost = least + placement(a);
+  for(int sense : {-1, 1})
+    for(long long p = a + sense; p >= low && p <= high && counts_cost(p) <= least + reach; p += sense) {
+      const double c = counts_cost(p) + placement(p);
+      if(c < best_cost - 1e-12 || (c <= best_cost + 1e-12 && p < best)) { best = p; best_cost = c; }
+    }
+  shift(0, 0, best - outer);
+  shift(h, 0, hole - best);
+  b.period = static_cast<int>(best);
+  for(std::size_t l = 1; l < b.number_of_loops(); ++l) b.loop_origin[l][0] = nearest_integer(estimate[l][0] * double(best));
 }
 
 // The least z for which counts within z of their goals satisfy the constraints: a binary
@@ -896,7 +962,7 @@ std::optional<double> solve_minimax(Interval_system<K>& system, Budget disjuncti
     return system.lower_bound;
   const double z = smallest_feasible_deviation<MIPTraits>(system, disjunctive_work(), report);
   if(!(z >= 0 && bounds_at(system, z, lo, hi))) return std::nullopt;
-  if(closure_only(system) && system.faces[0]->embedding != Map_embedding::O_GRID) {
+  if(closure_only(system)) {
     solve_closure(system, lo, hi);
     return z;
   }
