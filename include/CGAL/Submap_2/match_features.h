@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -81,17 +82,30 @@ void use_sweep_of_marked_arc(const Submap_boundary_2<K>& b, Feature_2& f)
   f.kind = sweep > 0 ? Feature_kind::ROUND : Feature_kind::FILLET;
 }
 
+// Calls f(i, j) for every i < j from `first` on whose features lie on one loop, i then j in
+// increasing order within each loop. Only such pairs can be a ring's two sides, and a face with
+// many holes has a feature on each: all pairs were quadratic in the holes.
+template <class F>
+void for_each_pair_on_one_loop(const std::vector<Feature_2>& out, std::size_t first, F f)
+{
+  std::vector<std::size_t> order(out.size() - std::min(first, out.size()));
+  std::iota(order.begin(), order.end(), first);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return out[a].loop < out[b].loop; });
+  for(std::size_t a = 0; a < order.size(); ++a)
+    for(std::size_t c = a + 1; c < order.size() && out[order[c]].loop == out[order[a]].loop; ++c) f(order[a], order[c]);
+}
+
 // Concentric arcs of one loop, one convex and one concave, are the two sides of a ring: no
 // virtual vertices (Fig. 7). Among out[first...], centres within `tolerance` of the radius.
 inline void pair_concentric_arcs(std::vector<Feature_2>& out, std::size_t first, double tolerance)
 {
-  for(std::size_t i = first; i < out.size(); ++i)
-    for(std::size_t j = i + 1; j < out.size(); ++j)
-      if(out[i].loop == out[j].loop && out[i].kind != out[j].kind && out[i].kind != Feature_kind::CHAMFER &&
-         out[j].kind != Feature_kind::CHAMFER && out[i].radius > 0 && out[j].radius > 0 &&
-         std::hypot(out[i].center[0] - out[j].center[0], out[i].center[1] - out[j].center[1]) <=
-           tolerance * std::max(out[i].radius, out[j].radius))
-        out[i].kind = out[j].kind = Feature_kind::RING;
+  for_each_pair_on_one_loop(out, first, [&](std::size_t i, std::size_t j) {
+    if(out[i].kind != out[j].kind && out[i].kind != Feature_kind::CHAMFER && out[j].kind != Feature_kind::CHAMFER &&
+       out[i].radius > 0 && out[j].radius > 0 &&
+       std::hypot(out[i].center[0] - out[j].center[0], out[i].center[1] - out[j].center[1]) <=
+         tolerance * std::max(out[i].radius, out[j].radius))
+      out[i].kind = out[j].kind = Feature_kind::RING;
+  });
 }
 
 } // namespace internal
@@ -288,18 +302,17 @@ private:
       for(std::size_t j = 0; j + 1 < f.chain.size(); ++j) total += distance(f.chain[j], f.chain[j + 1]);
       return total;
     };
-    for(std::size_t i = first; i < out.size(); ++i)
-      for(std::size_t j = i + 1; j < out.size(); ++j) {
-        Feature_2& a = out[i];
-        Feature_2& c = out[j];
-        if(a.loop != c.loop || a.whole_loop || c.whole_loop || a.kind == c.kind || a.kind == Feature_kind::RING ||
-           c.kind == Feature_kind::RING || std::abs(std::abs(a.turning_deg) - std::abs(c.turning_deg)) > ring_turning_tolerance_deg)
-          continue;
-        const double near = 0.25 * std::min(length(a), length(c));
-        if(distance(a.chain.front(), c.chain.back()) <= near && distance(a.chain.back(), c.chain.front()) <= near &&
-           distance(a.chain[a.chain.size() / 2], c.chain[c.chain.size() / 2]) <= near)
-          a.kind = c.kind = Feature_kind::RING;
-      }
+    internal::for_each_pair_on_one_loop(out, first, [&](std::size_t i, std::size_t j) {
+      Feature_2& a = out[i];
+      Feature_2& c = out[j];
+      if(a.whole_loop || c.whole_loop || a.kind == c.kind || a.kind == Feature_kind::RING || c.kind == Feature_kind::RING ||
+         std::abs(std::abs(a.turning_deg) - std::abs(c.turning_deg)) > ring_turning_tolerance_deg)
+        return;
+      const double near = 0.25 * std::min(length(a), length(c));
+      if(distance(a.chain.front(), c.chain.back()) <= near && distance(a.chain.back(), c.chain.front()) <= near &&
+         distance(a.chain[a.chain.size() / 2], c.chain[c.chain.size() / 2]) <= near)
+        a.kind = c.kind = Feature_kind::RING;
+    });
   }
 
 public:
