@@ -16,6 +16,7 @@
 #include <CGAL/number_utils.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -731,32 +732,51 @@ bool closure_only(const Interval_system<K>& system)
   return system.faces.size() == 1 && system.constraints[0].empty() && system.number_of_variables() == system.faces[0]->edges.size();
 }
 
-// Whether counts within [lo, hi] close every loop of a closure-only system. A loop's signed
-// steps along an axis sum to every integer between their least and their greatest sum, each
-// count taking every integer in its range and the loops sharing none: the loop closes if 0 is
-// among them; an O-grid's periodic loops along i need one period, at least 3, in every such range.
+// The least and the greatest sum of loop l's signed steps along `axis` with counts within
+// [lo, hi]; every integer between them is a sum too, each count taking every integer in its
+// range.
+template <class K>
+std::array<long long, 2> sum_range(const Interval_system<K>& system, const std::vector<int>& lo, const std::vector<int>& hi,
+                                   std::size_t l, int axis)
+{
+  const Submap_boundary_2<K>& b = *system.faces[0];
+  std::array<long long, 2> range{0, 0};
+  for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e) {
+    const int s = logical_step(b.edges[e].direction)[axis];
+    const std::size_t x = system.variable[0][e];
+    if(s > 0) { range[0] += lo[x]; range[1] += hi[x]; }
+    if(s < 0) { range[0] -= hi[x]; range[1] -= lo[x]; }
+  }
+  return range;
+}
+
+// The periods, at least 3, that an O-grid's two periodic loops can both go round along i with
+// counts within [lo, hi] (the outer loop in +i, the hole in -i); empty if the first passes the
+// second. Any period for a face that is no O-grid.
+template <class K>
+std::array<long long, 2> period_range(const Interval_system<K>& system, const std::vector<int>& lo, const std::vector<int>& hi)
+{
+  const Submap_boundary_2<K>& b = *system.faces[0];
+  std::array<long long, 2> range{least_period, static_cast<long long>(most_intervals)};
+  if(b.embedding != Map_embedding::O_GRID) return range;
+  const auto outer = sum_range(system, lo, hi, 0, 0), hole = sum_range(system, lo, hi, b.o_grid_hole, 0);
+  return {std::max({range[0], outer[0], -hole[1]}), std::min({range[1], outer[1], -hole[0]})};
+}
+
+// Whether counts within [lo, hi] close every loop of a closure-only system: each loop and axis
+// whose sum range holds 0, and an O-grid's periodic loops along i one common period.
 template <class K>
 bool closes(const Interval_system<K>& system, const std::vector<int>& lo, const std::vector<int>& hi)
 {
   const Submap_boundary_2<K>& b = *system.faces[0];
-  long long period_lo = least_period, period_hi = static_cast<long long>(most_intervals);
   for(std::size_t l = 0; l < b.number_of_loops(); ++l)
     for(int axis = 0; axis < 2; ++axis) {
-      long long least = 0, most = 0;
-      for(std::size_t e = b.loop_begin[l]; e < b.loop_begin[l + 1]; ++e) {
-        const int s = logical_step(b.edges[e].direction)[axis];
-        const std::size_t x = system.variable[0][e];
-        if(s > 0) { least += lo[x]; most += hi[x]; }
-        if(s < 0) { least -= hi[x]; most -= lo[x]; }
-      }
-      if(axis == 0 && b.is_periodic_loop(l)) { // the outer loop goes once round in +i, the hole in -i
-        period_lo = std::max(period_lo, l == 0 ? least : -most);
-        period_hi = std::min(period_hi, l == 0 ? most : -least);
-      } else if(least > 0 || most < 0) {
-        return false;
-      }
+      if(axis == 0 && b.is_periodic_loop(l)) continue;
+      const auto range = sum_range(system, lo, hi, l, axis);
+      if(range[0] > 0 || range[1] < 0) return false;
     }
-  return period_lo <= period_hi;
+  const auto periods = period_range(system, lo, hi);
+  return periods[0] <= periods[1];
 }
 
 // The nearest integer to x, a tie to the lower one: where the interval program's
@@ -867,9 +887,8 @@ void solve_closure(Interval_system<K>& system, const std::vector<int>& lo, const
   const std::size_t h = b.o_grid_hole;
   const long long outer = sum(0, 0), hole = -sum(h, 0); // each loop's period at its nearest counts
   const std::array<Curve, 2> outer_curve{curve(0, -1), curve(0, 1)}, hole_curve{curve(h, -1), curve(h, 1)};
-  // The hole's sum is -P: a larger P lowers it.
-  const long long low = std::max({static_cast<long long>(least_period), outer - outer_curve[0].units.back(), hole - hole_curve[1].units.back()});
-  const long long high = std::min({static_cast<long long>(most_intervals), outer + outer_curve[1].units.back(), hole + hole_curve[0].units.back()});
+  const auto periods = period_range(system, lo, hi);
+  const long long low = periods[0], high = periods[1];
   CGAL_assertion(low <= high); // closes() said the bounds allow it
   const auto counts_cost = [&](long long p) {
     return cost_of(outer_curve[p > outer], p > outer ? p - outer : outer - p) + cost_of(hole_curve[p < hole], p > hole ? p - hole : hole - p);
@@ -894,8 +913,10 @@ void solve_closure(Interval_system<K>& system, const std::vector<int>& lo, const
   long long best = a;
   double best_cost = least + placement(a);
   for(int sense : {-1, 1})
-    for(long long p = a + sense; p >= low && p <= high && counts_cost(p) <= least + reach; p += sense) {
-      const double c = counts_cost(p) + placement(p);
+    for(long long p = a + sense; p >= low && p <= high; p += sense) {
+      const double counts = counts_cost(p);
+      if(counts > least + reach) break;
+      const double c = counts + placement(p);
       if(c < best_cost - 1e-12 || (c <= best_cost + 1e-12 && p < best)) { best = p; best_cost = c; }
     }
   shift(0, 0, best - outer);
