@@ -417,39 +417,96 @@ std::string later_assignment_warning(const Submap_result_2<K>& t, const std::str
 }
 
 // What a way's retries leave for a refinement when none of its assignments meshed: the
-// exclusions in force when its best folded assignment came, the first refusal (for the warning)
-// and the whole refusal.
+// assignments excluded in turn, how many of them were excluded when each assignment whose fill
+// folded came (best first), the first refusal (for the warning) and the whole refusal.
 struct Folded_attempt
 {
-  std::vector<Corner_assignment> excluded;
+  std::vector<Corner_assignment> failed;
+  std::vector<std::size_t> folds;
   std::string first_error, error;
 };
 
-// The assignment of `fold` again, its fill tried at 2 and 4 times the counts; the result, or
-// Not_submappable with the refusal of the retries and what the refinement reached.
+// Past each way's first, a folded assignment is refined only while the run's work is below
+// this (reference seconds, add_work()). One refinement may cost tens of seconds: its fill has up
+// to 16 times the quads, and the untangler works where it still folds (FreeMono "m": 68 s for
+// the best assignment, whose fill still folds at 4 times the counts, then its 5th best
+// meshes). A face refused in the end takes at most about one more refinement past this.
+constexpr double later_refinements_within_work = 100;
+
+// The `j`-th folded assignment of `fold` again, its fill tried at 2 and 4 times the counts: the
+// result, or Not_submappable with how far the refinement got.
 template <class MIPTraits, class K, class Traits>
-Submap_result_2<K> submap_refined(const Submap_result_2<K>& r, const Options& parameters, const Traits& traits, const Folded_attempt& fold)
+Submap_result_2<K> submap_refined(const Submap_result_2<K>& r, const Options& parameters, const Traits& traits,
+                                  const Folded_attempt& fold, std::size_t j)
 {
   Submap_result_2<K> t = r;
   Corner_assignment assigned;
-  const std::size_t rank = fold.excluded.size() + 1;
+  const std::vector<Corner_assignment> excluded(fold.failed.begin(), fold.failed.begin() + std::ptrdiff_t(fold.folds[j]));
+  const int rank = int(excluded.size()) + 1;
   try {
-    submap_from_corners<MIPTraits>(t, parameters, traits, fold.excluded, assigned, true);
+    submap_from_corners<MIPTraits>(t, parameters, traits, excluded, assigned, true);
   } catch(const Time_limit_reached&) {
     throw;
   } catch(const Not_submappable&) {
-    if(t.intervals.refinement == 1) throw Not_submappable(fold.error);
-    throw Not_submappable(fold.error + "; the fill of the " + (rank == 1 ? std::string() : std::to_string(rank) + ordinal_suffix(int(rank)) + " ") +
-                          "best assignment still folded at " + std::to_string(t.intervals.refinement) + " times the interval counts");
+    throw Not_submappable(t.intervals.refinement == 1 ? std::string() :
+                          "the fill of the " + (rank == 1 ? std::string() : std::to_string(rank) + ordinal_suffix(rank) + " ") +
+                            "best assignment still folded at " + std::to_string(t.intervals.refinement) + " times the interval counts");
   }
   if(rank > 1)
-    t.warnings.push_back(later_assignment_warning(t, fold.first_error, int(rank)));
+    t.warnings.push_back(later_assignment_warning(t, fold.first_error, rank));
   return t;
 }
 
+// One way of meshing a face, for refining its folds: the result to start from, its options and
+// what its retries left (none if no fill folded).
+template <class K>
+struct Way_to_refine
+{
+  const Submap_result_2<K>& start;
+  const Options& parameters;
+  const std::optional<Folded_attempt>& fold;
+};
+
+// The folded assignments of every way refined in turn: each way's best folded assignment first,
+// as it always was, then the later ones while the run's work is within
+// `later_refinements_within_work`. The mesh and its way's index, or none. `errors` receives
+// each way's refusal with what its refinements reached (empty for a way without folds).
+template <class MIPTraits, class K, class Traits>
+std::optional<std::pair<Submap_result_2<K>, std::size_t>> submap_refined_folds(const std::vector<Way_to_refine<K>>& ways, const Traits& traits,
+                                                                               std::vector<std::string>& errors)
+{
+  errors.assign(ways.size(), std::string());
+  std::vector<std::size_t> refined(ways.size(), 0), reached(ways.size(), 0);
+  for(std::size_t w = 0; w < ways.size(); ++w)
+    if(ways[w].fold) errors[w] = ways[w].fold->error;
+  for(std::size_t j = 0;; ++j) {
+    bool tried = false;
+    for(std::size_t w = 0; w < ways.size(); ++w) {
+      const auto& fold = ways[w].fold;
+      if(!fold || j >= fold->folds.size() || (j > 0 && work_done() > later_refinements_within_work)) continue;
+      tried = true;
+      ++refined[w];
+      try {
+        return std::make_pair(submap_refined<MIPTraits>(ways[w].start, ways[w].parameters, traits, *fold, j), w);
+      } catch(const Not_submappable& e) {
+        if(*e.what()) errors[w] += (reached[w]++ == 0 ? "; " : ", and ") + std::string(e.what());
+      }
+    }
+    if(tried) continue;
+    for(std::size_t w = 0; w < ways.size(); ++w) {
+      const std::size_t left = ways[w].fold ? ways[w].fold->folds.size() - refined[w] : 0;
+      if(left > 0)
+        errors[w] += " (" + std::to_string(left) + " later folded assignment" + (left > 1 ? "s were" : " was") +
+                     " not refined: the run's work passed the limit of refinements after the first, " +
+                     shortest_text(later_refinements_within_work) + " s on the reference machine)";
+    }
+    return std::nullopt;
+  }
+}
+
 // Stages 3 to 7 from the classified boundary in `r`, with the retries of the corner assignment.
-// When none meshes, the best assignment whose fill folded is refined (submap_refined()), or,
-// with `deferred`, left there for the caller to refine if no other way meshes.
+// When none meshes, the assignments whose fills folded are refined (submap_refined_folds()),
+// or, with `deferred`, left there for the caller to refine if no other way meshes.
 template <class MIPTraits, class K, class Traits>
 Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Options& parameters, const Traits& traits,
                                        std::optional<Folded_attempt>* deferred = nullptr)
@@ -460,7 +517,7 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Option
   // last, so that a face that meshes at the program's counts keeps that mesh.
   std::vector<Corner_assignment> failed;
   std::string first_error;
-  std::optional<std::size_t> first_fold; // how many were excluded when the first fold came
+  std::vector<std::size_t> folds; // how many were excluded when each fold came
   // Every attempt's time: the stage times of those that did not mesh are gone with them.
   std::vector<std::pair<std::string, double>> attempts;
   for(int attempt = 1;; ++attempt) {
@@ -481,7 +538,7 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Option
       throw;
     } catch(const Not_submappable& e) {
       if(failed.empty()) first_error = e.what();
-      if(!first_fold && t.check.inverted > 0) first_fold = failed.size();
+      if(t.check.inverted > 0) folds.push_back(failed.size());
       const bool corners_failed = assigned.types.empty(); // nothing was assigned to exclude
       const bool spent = attempt >= exactly_cut_attempts && work_done() > late_attempts_within_work;
       if(corners_failed || attempt >= parameters.corner_attempts || spent) {
@@ -495,13 +552,16 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Option
                                        : "") +
                                     (others > 0 && corners_failed ? ", and " : "") +
                                     (corners_failed ? "no other corner assignment is admissible" : "") + ")";
-        if(!first_fold) throw Not_submappable(error);
-        Folded_attempt fold{std::vector<Corner_assignment>(failed.begin(), failed.begin() + std::ptrdiff_t(*first_fold)), first_error, error};
+        if(folds.empty()) throw Not_submappable(error);
+        std::optional<Folded_attempt> fold = Folded_attempt{std::move(failed), std::move(folds), first_error, error};
         if(deferred) {
           *deferred = std::move(fold);
           throw Not_submappable(error);
         }
-        return submap_refined<MIPTraits>(r, parameters, traits, fold);
+        std::vector<std::string> errors;
+        auto refined = submap_refined_folds<MIPTraits>(std::vector<Way_to_refine<K>>{{r, parameters, fold}}, traits, errors);
+        if(!refined) throw Not_submappable(errors.front());
+        return std::move(refined->first);
       }
       if(attempt < exactly_cut_attempts) assigned.blamed.clear();
       failed.push_back(assigned);
@@ -624,20 +684,17 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Options& paramet
     with->seconds.insert(with->seconds.end(), own_time.begin(), own_time.end());
     return *with;
   }
-  if(!own && !with) { // neither way meshed: the best folded assignment at finer counts, templates' first
-    for(auto* way : {&with_fold, &own_fold}) {
-      if(!*way) continue;
-      try {
-        Submap_result_2<K> refined = way == &with_fold ? submap_refined<MIPTraits>(r, parameters, traits, **way)
-                                                       : submap_refined<MIPTraits>(plain, without, traits, **way);
-        refined.seconds.insert(refined.seconds.end(), with_time.begin(), with_time.end());
-        refined.seconds.insert(refined.seconds.end(), own_time.begin(), own_time.end());
-        if(way == &own_fold) refined.warnings.push_back("meshed without the feature templates, whose corners did not mesh (" + with_error + ")");
-        return refined;
-      } catch(const Not_submappable& e) {
-        (way == &with_fold ? with_error : own_error) = e.what();
-      }
+  if(!own && !with) { // neither way meshed: the folded assignments at finer counts, templates' first
+    std::vector<std::string> errors;
+    auto refined = submap_refined_folds<MIPTraits>(std::vector<Way_to_refine<K>>{{r, parameters, with_fold}, {plain, without, own_fold}}, traits, errors);
+    if(refined) {
+      refined->first.seconds.insert(refined->first.seconds.end(), with_time.begin(), with_time.end());
+      refined->first.seconds.insert(refined->first.seconds.end(), own_time.begin(), own_time.end());
+      if(refined->second == 1) refined->first.warnings.push_back("meshed without the feature templates, whose corners did not mesh (" + (with_fold ? errors[0] : with_error) + ")");
+      return std::move(refined->first);
     }
+    if(with_fold) with_error = errors[0];
+    if(own_fold) own_error = errors[1];
   }
   if(!own) throw Not_submappable(with_error + "; without the feature templates: " + own_error);
   own->seconds.insert(own->seconds.end(), with_time.begin(), with_time.end());
