@@ -14,7 +14,6 @@
 #include <CGAL/assertions.h>
 
 #include <algorithm>
-#include <climits>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -51,7 +50,8 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
   const std::vector<std::uint8_t> full = internal::lattice_topology(
     loops, period, mesh, [](const std::array<int, 2>& ik) { return internal::overlap_error(ik[0], ik[1]); });
   const std::size_t n_nodes = mesh.logical.size();
-  internal::assign_in_huge_pages(mesh.points, n_nodes, Point(0, 0));
+  internal::reserve_in_huge_pages(mesh.points, n_nodes);
+  mesh.points.resize(n_nodes); // every node is a boundary node or an interior one, each placed below
   internal::assign_in_huge_pages(mesh.boundary_vertex, n_nodes, -1L);
   for(std::size_t l = 0; l < loops.size(); ++l)
     for(std::size_t s = 0; s < loops[l].size(); ++s) {
@@ -64,10 +64,11 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
   // (+i, +k, -i, -k), how many steps away read off the logical coordinates. Quads come row by
   // row, corners counter-clockwise from the lower left: an interior node is the lower right
   // corner of the quad on its left and the upper left of the one below, whose lower left corner
-  // is done before it, and so on backwards for +i and +k.
-  constexpr std::uint32_t none = UINT32_MAX;
+  // is done before it, and so on backwards for +i and +k. Every interior node is the lower left
+  // corner of one quad, where the backward pass completes it and places it.
   std::vector<std::array<std::uint32_t, 4>> hit;
-  internal::assign_in_huge_pages(hit, n_nodes, std::array<std::uint32_t, 4>{{none, none, none, none}});
+  internal::reserve_in_huge_pages(hit, n_nodes);
+  hit.resize(n_nodes); // each entry is written before it is read
   for(std::size_t n = 0; n < n_nodes; ++n)
     if(mesh.on_boundary[n]) hit[n] = {{std::uint32_t(n), std::uint32_t(n), std::uint32_t(n), std::uint32_t(n)}};
   const bool rows = period <= 0; // an O-grid's rows may run round the hole: columns only
@@ -75,23 +76,23 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
     if(rows && !mesh.on_boundary[q[1]]) hit[q[1]][2] = hit[q[0]][2];
     if(!mesh.on_boundary[q[3]]) hit[q[3]][3] = hit[q[0]][3];
   }
-  for(auto q = mesh.quads.rbegin(); q != mesh.quads.rend(); ++q) {
-    if(mesh.on_boundary[(*q)[0]]) continue;
-    if(rows) hit[(*q)[0]][0] = hit[(*q)[1]][0];
-    hit[(*q)[0]][1] = hit[(*q)[3]][1];
-  }
   const auto steps = [&](std::uint32_t from, std::uint32_t to, int axis) {
     return FT(std::abs(mesh.logical[to][axis] - mesh.logical[from][axis]));
   };
-  for(std::size_t n = 0; n < n_nodes; ++n) {
-    if(n % (1 << 18) == 0) internal::report_progress("fill", double(n) / double(n_nodes)); // about every 10 ms
+  const std::size_t n_quads = mesh.quads.size();
+  for(std::size_t back = 0; back < n_quads; ++back) {
+    if(back % (1 << 18) == 0) internal::report_progress("fill", double(back) / double(n_quads)); // about every 10 ms
+    const auto& q = mesh.quads[n_quads - 1 - back];
+    const std::uint32_t n = q[0];
     if(mesh.on_boundary[n]) continue;
+    if(rows) hit[n][0] = hit[q[1]][0];
+    hit[n][1] = hit[q[3]][1];
     const Point& c = mesh.points[hit[n][3]]; const Point& d = mesh.points[hit[n][1]]; // column ends
-    const FT dc = steps(hit[n][3], std::uint32_t(n), 1), dd = steps(std::uint32_t(n), hit[n][1], 1);
+    const FT dc = steps(hit[n][3], n, 1), dd = steps(n, hit[n][1], 1);
     const FT cx = (dd * c.x() + dc * d.x()) / (dc + dd), cy = (dd * c.y() + dc * d.y()) / (dc + dd);
     if(!rows) { mesh.points[n] = Point(cx, cy); continue; }
     const Point& a = mesh.points[hit[n][2]]; const Point& b = mesh.points[hit[n][0]]; // row ends (-i, +i)
-    const FT da = steps(hit[n][2], std::uint32_t(n), 0), db = steps(std::uint32_t(n), hit[n][0], 0);
+    const FT da = steps(hit[n][2], n, 0), db = steps(n, hit[n][0], 0);
     const FT wr = FT(1) / ((da + db) * (da + db)), wc = FT(1) / ((dc + dd) * (dc + dd));
     const FT rx = (db * a.x() + da * b.x()) / (da + db), ry = (db * a.y() + da * b.y()) / (da + db);
     mesh.points[n] = Point((wr * rx + wc * cx) / (wr + wc), (wr * ry + wc * cy) / (wr + wc));

@@ -115,15 +115,27 @@ Logical_lattice rasterize(const Loops& loops, int period, Location location)
                           : dk == 1 ? &L.v_plus[L.v_edge(i, k)] : &L.v_minus[L.v_edge(i, k - 1)];
       if(++*count > 1) throw location(std::array<int, 2>{{at[0], at[1]}}); // an edge walked twice the same way
     }
-  // Winding number of every cell, from the horizontal steps below it (k is never periodic).
+  // Winding number of every cell, from the horizontal steps below it (k is never periodic),
+  // row by row. Where a winding number is not 0 or 1, the first such cell column by column is
+  // named, as the region's lowest-leftmost fault.
   assign_in_huge_pages(L.inside, std::size_t(L.width) * L.height, std::uint8_t(0));
-  for(int i = 0; i < L.width; ++i) {
+  std::vector<int> winding(std::size_t(L.width), 0);
+  bool faulty = false;
+  for(int k = 0; k <= L.height; ++k) {
+    const std::uint8_t* plus = &L.h_plus[L.h_edge(0, k)];
+    const std::uint8_t* minus = &L.h_minus[L.h_edge(0, k)];
+    std::uint8_t* inside = k < L.height ? &L.inside[L.cell(0, k)] : nullptr;
+    for(int i = 0; i < L.width; ++i) {
+      const int w = winding[std::size_t(i)] += plus[i] - minus[i];
+      if(inside) { faulty |= w != 0 && w != 1; inside[i] = static_cast<std::uint8_t>(w); }
+      else faulty |= w != 0;
+    }
+  }
+  for(int i = 0; faulty && i < L.width; ++i) {
     int w = 0;
     for(int k = 0; k <= L.height; ++k) {
       w += L.h_plus[L.h_edge(i, k)] - L.h_minus[L.h_edge(i, k)];
-      if(k == L.height) { if(w != 0) throw location(std::array<int, 2>{{i + L.min_i, k + L.min_k}}); break; }
-      if(w != 0 && w != 1) throw location(std::array<int, 2>{{i + L.min_i, k + L.min_k}});
-      L.inside[L.cell(i, k)] = static_cast<std::uint8_t>(w);
+      if(k == L.height ? w != 0 : w != 0 && w != 1) throw location(std::array<int, 2>{{i + L.min_i, k + L.min_k}});
     }
   }
   // Every step has the face on its left, and on its right only where it is walked both ways.
@@ -167,6 +179,19 @@ std::vector<std::uint8_t> lattice_topology(const Loops& loops, int period, Quad_
   const int last_i = L.periodic ? W - 1 : W; // lattice points per row: a period, or W + 1
   for(int k = 0; k <= H; ++k)
     for(int i = 0; i <= last_i; ++i) {
+      // Most lattice points are inside four cells with no boundary step around them: one
+      // interior node, found from the rows' arrays without the general case's tests.
+      if(k > 0 && k < H && i > 0 && i < W) {
+        const std::size_t c = std::size_t(k) * W + i, b = c - W, v = std::size_t(k) * (W + 1) + i;
+        if(L.inside[c] & L.inside[c - 1] & L.inside[b - 1] & L.inside[b] &
+           !(L.v_plus[v] | L.v_minus[v] | L.v_plus[v - W - 1] | L.v_minus[v - W - 1] | L.h_plus[c] | L.h_minus[c] | L.h_plus[c - 1] | L.h_minus[c - 1])) {
+          mesh.logical.push_back({{i + L.min_i, k + L.min_k}});
+          full.push_back(1);
+          const std::uint32_t n = static_cast<std::uint32_t>(mesh.logical.size() - 1);
+          corner[c][0] = n; corner[c - 1][1] = n; corner[b - 1][2] = n; corner[b][3] = n;
+          continue;
+        }
+      }
       const std::array<std::array<int, 2>, 4> around{{{i, k}, {i - 1, k}, {i - 1, k - 1}, {i, k - 1}}};
       const bool in[4] = {L.in(i, k), L.in(i - 1, k), L.in(i - 1, k - 1), L.in(i, k - 1)};
       if(!(in[0] || in[1] || in[2] || in[3])) continue;
@@ -208,8 +233,16 @@ std::vector<std::uint8_t> lattice_topology(const Loops& loops, int period, Quad_
   mesh.neighbors.resize(mesh.quads.size());
   for(int k = 0; k < H; ++k)
     for(int i = 0; i < W; ++i) {
-      const std::int32_t q = quad_of[L.cell(i, k)];
+      const std::size_t c = L.cell(i, k);
+      const std::int32_t q = quad_of[c];
       if(q < 0) continue;
+      if(k > 0 && k + 1 < H && i > 0 && i + 1 < W) { // no wrap, and quad_of is -1 outside
+        const std::size_t v = std::size_t(k) * (W + 1) + i;
+        const auto across = [&](std::size_t cc, bool boundary) { return boundary ? Quad_mesh_2<K>::no_neighbor : quad_of[cc]; };
+        mesh.neighbors[q] = {{across(c - W, L.h_plus[c] | L.h_minus[c]), across(c + 1, L.v_plus[v + 1] | L.v_minus[v + 1]),
+                              across(c + W, L.h_plus[c + W] | L.h_minus[c + W]), across(c - 1, L.v_plus[v] | L.v_minus[v])}};
+        continue;
+      }
       const auto across = [&](int ci, int ck, bool boundary) {
         return L.in(ci, ck) && !boundary ? quad_of[L.cell(ci, ck)] : Quad_mesh_2<K>::no_neighbor;
       };
