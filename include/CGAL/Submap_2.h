@@ -477,6 +477,7 @@ std::optional<std::pair<Submap_result_2<K>, std::size_t>> submap_refined_folds(c
 {
   errors.assign(ways.size(), std::string());
   std::vector<std::size_t> refined(ways.size(), 0), reached(ways.size(), 0);
+  double failed_seconds = 0; // the refinements that folded still, for the kept mesh's stage times
   for(std::size_t w = 0; w < ways.size(); ++w)
     if(ways[w].fold) errors[w] = ways[w].fold->error;
   for(std::size_t j = 0;; ++j) {
@@ -486,9 +487,13 @@ std::optional<std::pair<Submap_result_2<K>, std::size_t>> submap_refined_folds(c
       if(!fold || j >= fold->folds.size() || (j > 0 && work_done() > later_refinements_within_work)) continue;
       tried = true;
       ++refined[w];
+      const auto start = std::chrono::steady_clock::now();
       try {
-        return std::make_pair(submap_refined<MIPTraits>(ways[w].start, ways[w].parameters, traits, *fold, j), w);
+        auto meshed = std::make_pair(submap_refined<MIPTraits>(ways[w].start, ways[w].parameters, traits, *fold, j), w);
+        if(failed_seconds > 0) meshed.first.seconds.emplace_back("failed_refinements", failed_seconds);
+        return meshed;
       } catch(const Not_submappable& e) {
+        failed_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         if(*e.what()) errors[w] += (reached[w]++ == 0 ? "; " : ", and ") + std::string(e.what());
       }
     }
