@@ -51,8 +51,11 @@ struct Logical_lattice
     if(std::abs(di) + std::abs(dk) != 1) return {{0, 0}};
     return {{di, dk}};
   }
-  bool h_boundary(int i, int k) const { return h_plus[h_edge(i, k)] || h_minus[h_edge(i, k)]; }
-  bool v_boundary(int i, int k) const { return v_plus[v_edge(i, k)] || v_minus[v_edge(i, k)]; }
+  // Whether a lattice edge, by its index, is a boundary step either way.
+  bool h_step(std::size_t e) const { return h_plus[e] | h_minus[e]; }
+  bool v_step(std::size_t e) const { return v_plus[e] | v_minus[e]; }
+  bool h_boundary(int i, int k) const { return h_step(h_edge(i, k)); }
+  bool v_boundary(int i, int k) const { return v_step(v_edge(i, k)); }
 };
 
 inline Not_submappable overlap_error(int i, int k)
@@ -184,7 +187,7 @@ std::vector<std::uint8_t> lattice_topology(const Loops& loops, int period, Quad_
       if(k > 0 && k < H && i > 0 && i < W) {
         const std::size_t c = std::size_t(k) * W + i, b = c - W, v = std::size_t(k) * (W + 1) + i;
         if(L.inside[c] & L.inside[c - 1] & L.inside[b - 1] & L.inside[b] &
-           !(L.v_plus[v] | L.v_minus[v] | L.v_plus[v - W - 1] | L.v_minus[v - W - 1] | L.h_plus[c] | L.h_minus[c] | L.h_plus[c - 1] | L.h_minus[c - 1])) {
+           !(L.v_step(v) | L.v_step(v - W - 1) | L.h_step(c) | L.h_step(c - 1))) {
           mesh.logical.push_back({{i + L.min_i, k + L.min_k}});
           full.push_back(1);
           const std::uint32_t n = static_cast<std::uint32_t>(mesh.logical.size() - 1);
@@ -239,8 +242,8 @@ std::vector<std::uint8_t> lattice_topology(const Loops& loops, int period, Quad_
       if(k > 0 && k + 1 < H && i > 0 && i + 1 < W) { // no wrap, and quad_of is -1 outside
         const std::size_t v = std::size_t(k) * (W + 1) + i;
         const auto across = [&](std::size_t cc, bool boundary) { return boundary ? Quad_mesh_2<K>::no_neighbor : quad_of[cc]; };
-        mesh.neighbors[q] = {{across(c - W, L.h_plus[c] | L.h_minus[c]), across(c + 1, L.v_plus[v + 1] | L.v_minus[v + 1]),
-                              across(c + W, L.h_plus[c + W] | L.h_minus[c + W]), across(c - 1, L.v_plus[v] | L.v_minus[v])}};
+        mesh.neighbors[q] = {{across(c - W, L.h_step(c)), across(c + 1, L.v_step(v + 1)), across(c + W, L.h_step(c + W)),
+                              across(c - 1, L.v_step(v))}};
         continue;
       }
       const auto across = [&](int ci, int ck, bool boundary) {
