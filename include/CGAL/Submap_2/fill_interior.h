@@ -22,7 +22,8 @@ namespace CGAL {
 namespace Submap_2 {
 
 namespace internal {
-// The fill's work per node, in reference seconds (add_work()): the 10^6 square's fill, 67 ms.
+// The fill's work per node, in reference seconds (add_work()): fitted when the 10^6 square's
+// fill took 67 ms, and kept since, so that the work budgets cut where they did.
 constexpr double fill_seconds_per_node = 7e-8;
 } // namespace internal
 
@@ -47,8 +48,22 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
   using FT = typename K::FT;
   using Point = typename K::Point_2;
   Quad_mesh_2<K> mesh;
-  const std::vector<std::uint8_t> full = internal::lattice_topology(
-    loops, period, mesh, [](const std::array<int, 2>& ik) { return internal::overlap_error(ik[0], ik[1]); });
+  // Interior nodes: the nearest boundary node along each of the four logical directions
+  // (+i, +k, -i, -k), how many steps away read off the logical coordinates. Nodes are made row
+  // by row, so -i and -k come from the nodes one step back as each node is made. Quads come in
+  // the same order, corners counter-clockwise from the lower left: every interior node is the
+  // lower left corner of one quad, whose right and upper corners a backward pass over the quads
+  // completes first; there +i and +k come, and the node is placed.
+  const bool rows = period <= 0; // an O-grid's rows may run round the hole: columns only
+  std::vector<std::array<std::uint32_t, 4>> hit;
+  internal::reserve_in_huge_pages(hit, internal::lattice_nodes_bound(loops, period));
+  internal::lattice_topology(
+    loops, period, mesh, [](const std::array<int, 2>& ik) { return internal::overlap_error(ik[0], ik[1]); },
+    [&](std::uint32_t n, std::uint32_t left, std::uint32_t below) {
+      auto& h = hit.emplace_back(); // entry by entry: a 16-byte temporary would stall the store
+      if(n == below) { h[0] = n; h[1] = n; h[2] = n; h[3] = n; }
+      else { h[2] = hit[left][2]; h[3] = hit[below][3]; }
+    });
   const std::size_t n_nodes = mesh.logical.size();
   internal::reserve_in_huge_pages(mesh.points, n_nodes);
   mesh.points.resize(n_nodes); // every node is a boundary node or an interior one, each placed below
@@ -59,23 +74,6 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
       mesh.points[n] = loops[l][s].point;
       mesh.boundary_vertex[n] = loops[l][s].vertex;
     }
-
-  // Interior nodes: the nearest boundary node along each of the four logical directions
-  // (+i, +k, -i, -k), how many steps away read off the logical coordinates. Quads come row by
-  // row, corners counter-clockwise from the lower left: an interior node is the lower right
-  // corner of the quad on its left and the upper left of the one below, whose lower left corner
-  // is done before it, and so on backwards for +i and +k. Every interior node is the lower left
-  // corner of one quad, where the backward pass completes it and places it.
-  std::vector<std::array<std::uint32_t, 4>> hit;
-  internal::reserve_in_huge_pages(hit, n_nodes);
-  hit.resize(n_nodes); // each entry is written before it is read
-  for(std::size_t n = 0; n < n_nodes; ++n)
-    if(mesh.on_boundary[n]) hit[n] = {{std::uint32_t(n), std::uint32_t(n), std::uint32_t(n), std::uint32_t(n)}};
-  const bool rows = period <= 0; // an O-grid's rows may run round the hole: columns only
-  for(const auto& q : mesh.quads) {
-    if(rows && !mesh.on_boundary[q[1]]) hit[q[1]][2] = hit[q[0]][2];
-    if(!mesh.on_boundary[q[3]]) hit[q[3]][3] = hit[q[0]][3];
-  }
   const auto steps = [&](std::uint32_t from, std::uint32_t to, int axis) {
     return FT(std::abs(mesh.logical[to][axis] - mesh.logical[from][axis]));
   };

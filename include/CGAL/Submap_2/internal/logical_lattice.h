@@ -157,105 +157,160 @@ Logical_lattice rasterize(const Loops& loops, int period, Location location)
   return L;
 }
 
+// At least as many as the nodes lattice_topology() makes from valid loops: an interior node is
+// the lower left corner of one inside cell, a boundary node the start of a boundary step. The
+// cells are counted by the loops' area (signed, so holes count against it), or in an O-grid by
+// the strip between its loops.
+template <class Loops>
+std::size_t lattice_nodes_bound(const Loops& loops, int period)
+{
+  std::int64_t twice_area = 0, steps = 0, min_k = INT_MAX, max_k = INT_MIN;
+  for(const auto& loop : loops)
+    for(std::size_t s = 0; s < loop.size(); ++s) {
+      const auto& a = logical_of(loop[s]);
+      const auto& b = logical_of(loop[(s + 1) % loop.size()]);
+      twice_area += std::int64_t(a[0]) * b[1] - std::int64_t(b[0]) * a[1];
+      min_k = std::min<std::int64_t>(min_k, a[1]);
+      max_k = std::max<std::int64_t>(max_k, a[1]);
+      ++steps;
+    }
+  const std::int64_t cells = period > 0 ? std::int64_t(period) * (max_k - min_k) : twice_area / 2;
+  return std::size_t(std::max<std::int64_t>(cells, 0) + steps);
+}
+
 // The structured mesh of the logical region bounded by `loops` (sequences of lattice points,
 // each one unit step from the next, the face on the left), without positions: nodes (one per
-// group of inside cells glued around a lattice point), quads, neighbours and the boundary
-// loops, `on_boundary`, and for each node whether it is interior (`full`). Node `n` of loop `l`
-// is `mesh.boundary_loops[l][n]`. The fill meshes the real lattice with it; the interval stage
-// runs it on a compressed one, so that it finds an overlapping embedding before the fill does.
+// group of inside cells glued around a lattice point), quads (one per inside cell, row by row),
+// neighbours, the boundary loops and `on_boundary`. Node `n` of loop `l` is
+// `mesh.boundary_loops[l][n]`. Nodes are made row by row, and `made(n, left, below)` is told of
+// each as it is, n = 0, 1, ...: for an interior node (four glued cells, no boundary step),
+// `left` and `below` are the nodes one step along -i and -k, made before it; for a boundary
+// node both are n, and so is `left` in a periodic lattice, whose rows may run round without
+// meeting the boundary. The fill meshes the real lattice with it; the interval stage runs it on
+// a compressed one, so that it finds an overlapping embedding before the fill does.
 // \throws Not_submappable (overlap_error, at `location(i, k)`) if the loops bound no valid region.
-template <class K, class Loops, class Location>
-std::vector<std::uint8_t> lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Location location)
+template <class K, class Loops, class Location, class Made>
+void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Location location, Made made)
 {
   const Logical_lattice L = rasterize(loops, period, location);
   const int W = L.width, H = L.height;
-  // Nodes: at each lattice point, one per group of inside cells glued around it.
-  std::vector<std::array<std::uint32_t, 4>> corner;
-  assign_in_huge_pages(corner, std::size_t(W) * H, std::array<std::uint32_t, 4>{});
-  std::vector<std::uint8_t> full; // 1 = the node has 4 glued cells and no boundary step: interior
-  std::size_t cells = 0, steps = 0;
-  for(std::uint8_t c : L.inside) cells += c;
+  // Quads are numbered before the nodes are made, so that each node is written into the
+  // corners of its cells' quads at once.
+  std::vector<std::int32_t> quad_of;
+  assign_in_huge_pages(quad_of, std::size_t(W) * H, std::int32_t(-1));
+  std::int32_t cells = 0;
+  for(std::size_t c = 0; c < L.inside.size(); ++c)
+    if(L.inside[c]) quad_of[c] = cells++;
+  std::size_t steps = 0;
   for(const auto& loop : loops) steps += loop.size();
-  reserve_in_huge_pages(mesh.logical, cells + steps);
-  reserve_in_huge_pages(full, cells + steps);
-  reserve_in_huge_pages(mesh.quads, cells);
+  reserve_in_huge_pages(mesh.quads, std::size_t(cells));
+  mesh.quads.resize(std::size_t(cells)); // every corner is written by the node at it
+  const auto corner = [&](int i, int k, int slot) -> std::uint32_t& { return mesh.quads[quad_of[L.cell(i, k)]][slot]; };
+
+  // Nodes: at each lattice point, one per group of inside cells glued around it. Its four
+  // cells, counter-clockwise from the one above right, and whether each is glued to the next
+  // across the lattice edge between them:
+  struct Around { bool in[4], glue[4]; };
+  const auto around_point = [&L, W, H](int i, int k) {
+    Around a{{L.in(i, k), L.in(i - 1, k), L.in(i - 1, k - 1), L.in(i, k - 1)}, {}};
+    const bool edge_free[4] = {k < H && !L.v_boundary(i, k), (L.periodic || i > 0) && !L.h_boundary(i - 1, k),
+                               k > 0 && !L.v_boundary(i, k - 1), (L.periodic || i < W) && !L.h_boundary(i, k)};
+    for(int c = 0; c < 4; ++c) a.glue[c] = a.in[c] && a.in[(c + 1) % 4] && edge_free[c];
+    return a;
+  };
+  // A point glued all round has one node, interior; every other node is a boundary node.
+  const auto interior = [&around_point](int i, int k) {
+    const Around a = around_point(i, k);
+    return a.glue[0] && a.glue[1] && a.glue[2] && a.glue[3];
+  };
+  reserve_in_huge_pages(mesh.logical, std::size_t(cells) + steps);
+  std::size_t boundary_nodes = 0;
+  std::vector<std::uint8_t> fast(std::size_t(W) + 1, 0);
   const int last_i = L.periodic ? W - 1 : W; // lattice points per row: a period, or W + 1
-  for(int k = 0; k <= H; ++k)
+  for(int k = 0; k <= H; ++k) {
+    // Most lattice points are inside four cells with no boundary step around them: one
+    // interior node, found for a whole row at once from the rows' arrays.
+    if(k > 0 && k < H) {
+      const std::uint8_t *in = &L.inside[L.cell(0, k)], *in_below = in - W;
+      const std::uint8_t *hp = &L.h_plus[L.h_edge(0, k)], *hm = &L.h_minus[L.h_edge(0, k)];
+      const std::uint8_t *vp = &L.v_plus[L.v_edge(0, k)], *vm = &L.v_minus[L.v_edge(0, k)];
+      const std::uint8_t *vp_below = vp - (W + 1), *vm_below = vm - (W + 1);
+      for(int i = 1; i < W; ++i)
+        fast[std::size_t(i)] = in[i] & in[i - 1] & in_below[i - 1] & in_below[i] &
+                               ((vp[i] | vm[i] | vp_below[i] | vm_below[i] | hp[i] | hm[i] | hp[i - 1] | hm[i - 1]) == 0);
+    } else
+      std::fill(fast.begin(), fast.end(), std::uint8_t(0));
     for(int i = 0; i <= last_i; ++i) {
-      // Most lattice points are inside four cells with no boundary step around them: one
-      // interior node, found from the rows' arrays without the general case's tests.
-      if(k > 0 && k < H && i > 0 && i < W) {
-        const std::size_t c = std::size_t(k) * W + i, b = c - W, v = std::size_t(k) * (W + 1) + i;
-        if(L.inside[c] & L.inside[c - 1] & L.inside[b - 1] & L.inside[b] &
-           !(L.v_step(v) | L.v_step(v - W - 1) | L.h_step(c) | L.h_step(c - 1))) {
-          mesh.logical.push_back({{i + L.min_i, k + L.min_k}});
-          full.push_back(1);
-          const std::uint32_t n = static_cast<std::uint32_t>(mesh.logical.size() - 1);
-          corner[c][0] = n; corner[c - 1][1] = n; corner[b - 1][2] = n; corner[b][3] = n;
-          continue;
-        }
-      }
-      const std::array<std::array<int, 2>, 4> around{{{i, k}, {i - 1, k}, {i - 1, k - 1}, {i, k - 1}}};
-      const bool in[4] = {L.in(i, k), L.in(i - 1, k), L.in(i - 1, k - 1), L.in(i, k - 1)};
-      if(!(in[0] || in[1] || in[2] || in[3])) continue;
-      const bool edge_free[4] = {k < H && !L.v_boundary(i, k), (L.periodic || i > 0) && !L.h_boundary(i - 1, k),
-                                 k > 0 && !L.v_boundary(i, k - 1), (L.periodic || i < W) && !L.h_boundary(i, k)};
-      bool glue[4];
-      for(int c = 0; c < 4; ++c) glue[c] = in[c] && in[(c + 1) % 4] && edge_free[c];
-      const auto new_node = [&](bool interior) {
+      const auto new_node = [&] {
         mesh.logical.push_back({{i + L.min_i, k + L.min_k}});
-        full.push_back(interior);
         return static_cast<std::uint32_t>(mesh.logical.size() - 1);
       };
-      if(glue[0] && glue[1] && glue[2] && glue[3]) {
-        const std::uint32_t n = new_node(true);
-        for(int c = 0; c < 4; ++c) corner[L.cell(around[c][0], around[c][1])][c] = n;
+      if(fast[std::size_t(i)]) { // inside cells side by side in a row are consecutive quads
+        const std::uint32_t n = new_node();
+        const std::size_t c = std::size_t(k) * W + i; // 0 < i < W: no wrap
+        const std::int32_t q = quad_of[c], qb = quad_of[c - W];
+        mesh.quads[q][0] = n; mesh.quads[q - 1][1] = n; mesh.quads[qb - 1][2] = n; mesh.quads[qb][3] = n;
+        made(n, L.periodic ? n : mesh.quads[q - 1][0], mesh.quads[qb][0]);
+        continue;
+      }
+      const Around a = around_point(i, k);
+      if(!(a.in[0] || a.in[1] || a.in[2] || a.in[3])) continue;
+      const std::array<std::array<int, 2>, 4> cell{{{i, k}, {i - 1, k}, {i - 1, k - 1}, {i, k - 1}}};
+      if(a.glue[0] && a.glue[1] && a.glue[2] && a.glue[3]) {
+        const std::uint32_t n = new_node();
+        for(int c = 0; c < 4; ++c) corner(cell[c][0], cell[c][1], c) = n;
+        made(n, L.periodic ? n : corner(i - 1, k, 0), corner(i, k - 1, 0));
         continue;
       }
       int start = 0;
-      while(!(in[start] && !glue[(start + 3) % 4])) ++start; // a cell that begins a group
+      while(!(a.in[start] && !a.glue[(start + 3) % 4])) ++start; // a cell that begins a group
       std::uint32_t current = 0;
       for(int c = start, seen = 0; seen < 4; ++seen, c = (c + 1) % 4) {
-        if(!in[c]) continue;
-        if(c == start || !glue[(c + 3) % 4]) current = new_node(false);
-        corner[L.cell(around[c][0], around[c][1])][c] = current;
+        if(!a.in[c]) continue;
+        if(c == start || !a.glue[(c + 3) % 4]) {
+          current = new_node();
+          ++boundary_nodes;
+          made(current, current, current);
+        }
+        corner(cell[c][0], cell[c][1], c) = current;
       }
     }
+  }
   const std::size_t n_nodes = mesh.logical.size();
 
-  // Quads and their neighbours.
-  std::vector<std::int32_t> quad_of;
-  assign_in_huge_pages(quad_of, std::size_t(W) * H, std::int32_t(-1));
-  for(int k = 0; k < H; ++k)
-    for(int i = 0; i < W; ++i)
-      if(L.inside[L.cell(i, k)]) {
-        quad_of[L.cell(i, k)] = static_cast<std::int32_t>(mesh.quads.size());
-        mesh.quads.push_back(corner[L.cell(i, k)]);
-      }
+  // Neighbours, in the quads' order. Most cells have four inside neighbours and no boundary
+  // step around them, found for a whole row at once as above.
   reserve_in_huge_pages(mesh.neighbors, mesh.quads.size());
-  mesh.neighbors.resize(mesh.quads.size());
-  for(int k = 0; k < H; ++k)
+  for(int k = 0; k < H; ++k) {
+    std::fill(fast.begin(), fast.end(), std::uint8_t(0));
+    if(k > 0 && k + 1 < H) {
+      const std::uint8_t *in = &L.inside[L.cell(0, k)], *hp = &L.h_plus[L.h_edge(0, k)], *hm = &L.h_minus[L.h_edge(0, k)];
+      const std::uint8_t *vp = &L.v_plus[L.v_edge(0, k)], *vm = &L.v_minus[L.v_edge(0, k)];
+      for(int i = 1; i + 1 < W; ++i)
+        fast[std::size_t(i)] = in[i - W] & in[i + W] & in[i - 1] & in[i + 1] &
+                               ((hp[i] | hm[i] | hp[i + W] | hm[i + W] | vp[i] | vm[i] | vp[i + 1] | vm[i + 1]) == 0);
+    }
     for(int i = 0; i < W; ++i) {
       const std::size_t c = L.cell(i, k);
       const std::int32_t q = quad_of[c];
       if(q < 0) continue;
-      if(k > 0 && k + 1 < H && i > 0 && i + 1 < W) { // no wrap, and quad_of is -1 outside
-        const std::size_t v = std::size_t(k) * (W + 1) + i;
-        const auto across = [&](std::size_t cc, bool boundary) { return boundary ? Quad_mesh_2<K>::no_neighbor : quad_of[cc]; };
-        mesh.neighbors[q] = {{across(c - W, L.h_step(c)), across(c + 1, L.v_step(v + 1)), across(c + W, L.h_step(c + W)),
-                              across(c - 1, L.v_step(v))}};
+      auto& across = mesh.neighbors.emplace_back(); // entry by entry: a 16-byte temporary would stall the store
+      if(fast[std::size_t(i)]) { // no wrap, and cells side by side are consecutive quads
+        across[0] = quad_of[c - W]; across[1] = q + 1; across[2] = quad_of[c + W]; across[3] = q - 1;
         continue;
       }
-      const auto across = [&](int ci, int ck, bool boundary) {
+      const auto quad_across = [&](int ci, int ck, bool boundary) {
         return L.in(ci, ck) && !boundary ? quad_of[L.cell(ci, ck)] : Quad_mesh_2<K>::no_neighbor;
       };
-      mesh.neighbors[q] = {{across(i, k - 1, L.h_boundary(i, k)), across(i + 1, k, L.v_boundary(i + 1, k)),
-                            across(i, k + 1, L.h_boundary(i, k + 1)), across(i - 1, k, L.v_boundary(i, k))}};
+      across[0] = quad_across(i, k - 1, L.h_boundary(i, k)); across[1] = quad_across(i + 1, k, L.v_boundary(i + 1, k));
+      across[2] = quad_across(i, k + 1, L.h_boundary(i, k + 1)); across[3] = quad_across(i - 1, k, L.v_boundary(i, k));
     }
+  }
 
   // Boundary nodes, from the walk of every loop: each step must leave the node the previous one
   // reached, and no node may be walked twice or be interior.
   assign_in_huge_pages(mesh.on_boundary, n_nodes, std::uint8_t(0));
+  std::size_t walked = 0;
   for(const auto& loop : loops) {
     std::vector<std::uint32_t> ids;
     std::uint32_t expected = 0;
@@ -263,19 +318,23 @@ std::vector<std::uint8_t> lattice_topology(const Loops& loops, int period, Quad_
       const auto [i, k] = L.local(logical_of(loop[s]));
       const int d = step_direction(L.step(logical_of(loop[s]), logical_of(loop[(s + 1) % loop.size()])));
       const auto left = left_cell(i, k, d);
-      const auto& cell_corners = corner[L.cell(left[0], left[1])];
+      const auto& cell_corners = mesh.quads[quad_of[L.cell(left[0], left[1])]];
       const std::uint32_t n = cell_corners[left[2]];
-      if((s > 0 && n != expected) || mesh.on_boundary[n] || full[n]) throw location(logical_of(loop[s]));
+      if((s > 0 && n != expected) || mesh.on_boundary[n] || interior(i, k)) throw location(logical_of(loop[s]));
       expected = cell_corners[(left[2] + 1) % 4];
       mesh.on_boundary[n] = 1;
       ids.push_back(n);
     }
     if(expected != ids.front()) throw location(logical_of(loop[0]));
+    walked += ids.size();
     mesh.boundary_loops.push_back(std::move(ids));
   }
-  for(std::size_t n = 0; n < n_nodes; ++n)
-    if(!full[n] && !mesh.on_boundary[n]) throw location(mesh.logical[n]);
-  return full;
+  // Walked nodes are distinct and not interior: all others are walked if their counts agree.
+  if(walked != boundary_nodes)
+    for(std::size_t n = 0; n < n_nodes; ++n) {
+      const auto [i, k] = L.local(mesh.logical[n]);
+      if(!mesh.on_boundary[n] && !interior(i, k)) throw location(mesh.logical[n]);
+    }
 }
 
 } // namespace internal
