@@ -86,14 +86,19 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
     if(rows) hit[n][0] = hit[q[1]][0];
     hit[n][1] = hit[q[3]][1];
     const Point& c = mesh.points[hit[n][3]]; const Point& d = mesh.points[hit[n][1]]; // column ends
-    const FT dc = steps(hit[n][3], n, 1), dd = steps(n, hit[n][1], 1);
-    const FT cx = (dd * c.x() + dc * d.x()) / (dc + dd), cy = (dd * c.y() + dc * d.y()) / (dc + dd);
-    if(!rows) { mesh.points[n] = Point(cx, cy); continue; }
+    const FT dc = steps(hit[n][3], n, 1), dd = steps(n, hit[n][1], 1), sc = dc + dd;
+    if(!rows) {
+      const FT w = FT(1) / sc;
+      mesh.points[n] = Point((dd * c.x() + dc * d.x()) * w, (dd * c.y() + dc * d.y()) * w);
+      continue;
+    }
     const Point& a = mesh.points[hit[n][2]]; const Point& b = mesh.points[hit[n][0]]; // row ends (-i, +i)
-    const FT da = steps(hit[n][2], n, 0), db = steps(n, hit[n][0], 0);
-    const FT wr = FT(1) / ((da + db) * (da + db)), wc = FT(1) / ((dc + dd) * (dc + dd));
-    const FT rx = (db * a.x() + da * b.x()) / (da + db), ry = (db * a.y() + da * b.y()) / (da + db);
-    mesh.points[n] = Point((wr * rx + wc * cx) / (wr + wc), (wr * ry + wc * cy) / (wr + wc));
+    const FT da = steps(hit[n][2], n, 0), db = steps(n, hit[n][0], 0), sr = da + db;
+    // The row's and the column's interpolations, (db a + da b) / sr and (dd c + dc d) / sc,
+    // weighted 1 / sr^2 and 1 / sc^2, with the denominators multiplied out: one division, not eight.
+    const FT wr = sc * sc * sc, wc = sr * sr * sr, w = FT(1) / (sr * sc * (sr * sr + sc * sc));
+    mesh.points[n] = Point((wr * (db * a.x() + da * b.x()) + wc * (dd * c.x() + dc * d.x())) * w,
+                           (wr * (db * a.y() + da * b.y()) + wc * (dd * c.y() + dc * d.y())) * w);
   }
   internal::add_work(double(n_nodes) * internal::fill_seconds_per_node);
   return mesh;
