@@ -79,7 +79,17 @@ TEST(FillInterior, SmoothingNeverInvertsAndUntanglingRepairsFolds)
       if(!r.mesh.on_boundary[v]) r.mesh.points[v] = Point(r.mesh.points[v].x() + jitter(rng), r.mesh.points[v].y() + jitter(rng));
     const auto folded = S2::check_mesh(r.mesh, r.boundary);
     ASSERT_GT(folded.inverted, 0u) << name;
+    // The overloads that take the quality measured on the mesh find the same.
+    const auto quality = S2::measure_quality(r.mesh);
+    const auto from_quality = S2::check_mesh(r.mesh, r.boundary, quality);
+    EXPECT_EQ(from_quality.inverted, folded.inverted) << name;
+    EXPECT_EQ(from_quality.failures(), folded.failures()) << name;
+    auto copy = r.mesh;
     const auto u = S2::untangle_mesh(r.mesh);
+    const auto u_from_quality = S2::untangle_mesh(copy, quality);
+    EXPECT_EQ(u_from_quality.inverted_before, u.inverted_before) << name;
+    EXPECT_EQ(u_from_quality.inverted_after, u.inverted_after) << name;
+    EXPECT_EQ(copy.points, r.mesh.points) << name; // the same untangling
     EXPECT_EQ(u.inverted_before, folded.inverted);
     EXPECT_FALSE(u.pinned_by_boundary) << name; // only interior nodes moved
     EXPECT_EQ(u.inverted_after, 0u) << name;

@@ -321,11 +321,19 @@ void mesh_at_counts(Submap_result_2<K>& r, const Options& parameters, std::vecto
   Stage_timer time(seconds);
   const auto nodes = time("discretize", [&] { return discretize_boundary(r.boundary); });
   r.mesh = time("fill", [&] { return fill_interior(nodes, r.boundary.period); });
-  r.untangling = time("untangle", [&] { return untangle_mesh(r.mesh); });
+  // The fill's quality counts its inverted quads, and stays the mesh's unless the untangler or
+  // the smoothing moves its nodes: each measure costs a pass over the quads with four square
+  // roots each, most of what the stages after a valid fill take.
+  Quality_report fill_quality;
+  r.untangling = time("untangle", [&] {
+    fill_quality = measure_quality(r.mesh);
+    return untangle_mesh(r.mesh, fill_quality);
+  });
   r.smoothing = Smoothing_report();
   if(parameters.do_smooth) r.smoothing = time("smooth", [&] { return smooth_mesh(r.mesh, parameters); });
-  r.quality = time("measure_quality", [&] { return measure_quality(r.mesh); });
-  r.check = time("check", [&] { return check_mesh(r.mesh, r.boundary); });
+  const bool moved = r.untangling.inverted_before > 0 || parameters.do_smooth;
+  r.quality = time("measure_quality", [&] { return moved ? measure_quality(r.mesh) : std::move(fill_quality); });
+  r.check = time("check", [&] { return check_mesh(r.mesh, r.boundary, r.quality); });
   if(!r.check.valid() && r.untangling.stopped_by_time_limit) throw time_limit_error("the untangling of a folded fill");
 }
 
@@ -783,7 +791,7 @@ void to_input_frame(Submap_result_2<K>& r, const Local_frame_2<K>& frame)
     for(auto& c : r.boundary.circles) { c.cx += frame.dx; c.cy += frame.dy; }
     for(auto& p : r.mesh.points) p = frame.to_input(p);
     r.quality = measure_quality(r.mesh);
-    r.check = check_mesh(r.mesh, r.boundary);
+    r.check = check_mesh(r.mesh, r.boundary, r.quality);
   });
   if(!r.check.valid())
     throw Not_submappable("the mesh is valid in local coordinates, but not once moved back to the input's (by (" +

@@ -7,6 +7,7 @@
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/internal/huge_pages.h>
 #include <CGAL/Submap_2/internal/quad_geometry.h>
+#include <CGAL/Submap_2/measure_quality.h>
 
 #include <CGAL/assertions.h>
 
@@ -64,7 +65,20 @@ struct Mesh_check
 /// carry nodes, the area inside the boundary nodes. Positive quads whose
 /// areas add up to the face's, with a conforming boundary, cannot overlap.
 template <class K>
-Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary)
+Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary);
+
+/// \ingroup PkgSubmap2Stages
+/// The same check, with the quads' scaled Jacobians taken from `quality`, which
+/// `measure_quality()` measured on `mesh` as it is: `submap_2()` measures them anyway, and they
+/// are most of the check's arithmetic.
+template <class K>
+Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary, const Quality_report& quality);
+
+namespace internal {
+
+// check_mesh(), a quad inverted where `inverted(q, x, y)` says, from its corners' coordinates.
+template <class K, class Inverted>
+Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary, const Inverted& inverted)
 {
   CGAL_precondition(mesh.has_consistent_arrays() && boundary.has_consistent_loops());
   Mesh_check r;
@@ -83,7 +97,7 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
   for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
     std::array<double, 4> x, y;
     internal::quad_coordinates(mesh, q, x, y);
-    if(internal::scaled_jacobian(x, y) <= 0) ++r.inverted;
+    if(inverted(q, x, y)) ++r.inverted;
     const double area = 0.5 * internal::twice_area(x, y), t = mesh_area + area;
     compensation += std::abs(mesh_area) >= std::abs(area) ? (mesh_area - t) + area : (area - t) + mesh_area;
     mesh_area = t;
@@ -156,6 +170,25 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
   }
   r.area_relative_error = polygon_area > 0 ? std::abs(mesh_area - polygon_area) / polygon_area : 1.0;
   return r;
+}
+
+} // namespace internal
+
+template <class K>
+Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary)
+{
+  return internal::check_mesh(mesh, boundary, [](std::size_t, const std::array<double, 4>& x, const std::array<double, 4>& y) {
+    return internal::scaled_jacobian(x, y) <= 0;
+  });
+}
+
+template <class K>
+Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary, const Quality_report& quality)
+{
+  CGAL_precondition(quality.scaled_jacobian.size() == mesh.number_of_quads());
+  return internal::check_mesh(mesh, boundary, [&quality](std::size_t q, const std::array<double, 4>&, const std::array<double, 4>&) {
+    return quality.scaled_jacobian[q] <= 0;
+  });
 }
 
 } // namespace Submap_2

@@ -6,6 +6,7 @@
 #include <CGAL/Submap_2/Quad_mesh_2.h>
 #include <CGAL/Submap_2/internal/deadline.h>
 #include <CGAL/Submap_2/internal/grid_stencil.h>
+#include <CGAL/Submap_2/measure_quality.h>
 
 #include <CGAL/assertions.h>
 
@@ -310,15 +311,24 @@ std::vector<std::uint8_t> nodes_near_inverted(const Grid_stencil<K>& g, std::siz
 /// placement with this topology, or the time limit); the self-check then refuses it. Inside
 /// `submap_2()`, it stops when the run's time limit is reached.
 template <class K>
-Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh)
+Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh);
+
+/// \ingroup PkgSubmap2Stages
+/// The same, with the inverted quads counted from `quality`, which `measure_quality()` measured
+/// on `mesh` as it is: `submap_2()` measures the fill's quality first, and keeps it as the
+/// mesh's where nothing moves a node afterwards.
+template <class K>
+Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, const Quality_report& quality);
+
+namespace internal {
+
+// untangle_mesh() of a mesh with `inverted` inverted quads.
+template <class K>
+Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, std::size_t inverted_quads)
 {
   CGAL_precondition(mesh.has_consistent_arrays());
   Untangling_report report;
-  for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
-    std::array<double, 4> x, y;
-    internal::quad_coordinates(mesh, q, x, y);
-    report.inverted_before += internal::scaled_jacobian(x, y) <= 0;
-  }
+  report.inverted_before = inverted_quads;
   report.inverted_after = report.inverted_before;
   if(report.inverted_before == 0) return report;
   internal::Grid_stencil<K> g(mesh);
@@ -348,6 +358,29 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh)
   report.inverted_after = inverted;
   g.write_back(mesh);
   return report;
+}
+
+} // namespace internal
+
+template <class K>
+Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh)
+{
+  std::size_t inverted = 0;
+  for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
+    std::array<double, 4> x, y;
+    internal::quad_coordinates(mesh, q, x, y);
+    inverted += internal::scaled_jacobian(x, y) <= 0;
+  }
+  return internal::untangle_mesh(mesh, inverted);
+}
+
+template <class K>
+Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, const Quality_report& quality)
+{
+  CGAL_precondition(quality.scaled_jacobian.size() == mesh.number_of_quads());
+  std::size_t inverted = 0;
+  for(const double sj : quality.scaled_jacobian) inverted += sj <= 0;
+  return internal::untangle_mesh(mesh, inverted);
 }
 
 } // namespace Submap_2
