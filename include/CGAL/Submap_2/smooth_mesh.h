@@ -74,7 +74,9 @@ Smoothing_report smooth_mesh(Quad_mesh_2<K>& mesh, const NamedParameters& np = p
     for(std::uint32_t v = 0; v < mesh.number_of_nodes(); ++v) {
       double nx, ny;
       if(!g.movable[v] || !g.winslow_target(v, nx, ny)) continue;
-      const double move = std::hypot(nx - g.x[v], ny - g.y[v]);
+      // Not std::hypot: glibc's, exact and guarded against overflow, was a quarter of the
+      // smoothing's time, and validated coordinates (at most 1e100) cannot overflow the squares.
+      const double dx = nx - g.x[v], dy = ny - g.y[v], move = std::sqrt(dx * dx + dy * dy);
       if(!(move >= 1e-3 * tolerance)) continue;
       const double before = g.patch_quality(v), ox = g.x[v], oy = g.y[v];
       g.x[v] = nx; g.y[v] = ny;
