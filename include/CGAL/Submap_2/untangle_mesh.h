@@ -322,7 +322,7 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, const Quality_report& qual
 
 namespace internal {
 
-// untangle_mesh() of a mesh with `inverted` inverted quads.
+// untangle_mesh() of a mesh with `inverted_quads` inverted quads, counted by the caller.
 template <class K>
 Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, std::size_t inverted_quads)
 {
