@@ -63,24 +63,25 @@ struct Mesh_check
 /// plus four units of rounding at the polygon's coordinates), and the mesh area equal to the
 /// polygon area (to `1e-9`, relative; summed with compensation), or, where chords of circles
 /// carry nodes, the area inside the boundary nodes. Positive quads whose
-/// areas add up to the face's, with a conforming boundary, cannot overlap.
-template <class K>
-Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary);
-
-/// \ingroup PkgSubmap2Stages
-/// The same check, with the quads' scaled Jacobians taken from `quality`, which
-/// `measure_quality()` measured on `mesh` as it is: `submap_2()` measures them anyway, and they
-/// are most of the check's arithmetic.
+/// areas add up to the face's, with a conforming boundary, cannot overlap. A quad's inversion is
+/// read from `quality`, which `measure_quality()` measured on `mesh` as it is: `submap_2()`
+/// measures it anyway, and the scaled Jacobians are most of the check's arithmetic.
 template <class K>
 Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary, const Quality_report& quality);
 
-namespace internal {
-
-// check_mesh(), a quad inverted where `inverted(q, x, y)` says, from its corners' coordinates.
-template <class K, class Inverted>
-Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary, const Inverted& inverted)
+/// \ingroup PkgSubmap2Stages
+/// The same check, with the quads' scaled Jacobians measured here.
+template <class K>
+Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary)
 {
-  CGAL_precondition(mesh.has_consistent_arrays() && boundary.has_consistent_loops());
+  return check_mesh(mesh, boundary, measure_quality(mesh));
+}
+
+template <class K>
+Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary, const Quality_report& quality)
+{
+  CGAL_precondition(mesh.has_consistent_arrays() && boundary.has_consistent_loops() &&
+                    quality.scaled_jacobian.size() == mesh.number_of_quads());
   Mesh_check r;
   const std::size_t n = mesh.number_of_nodes();
   constexpr std::uint32_t none = UINT32_MAX;
@@ -97,7 +98,7 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
   for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
     std::array<double, 4> x, y;
     internal::quad_coordinates(mesh, q, x, y);
-    if(inverted(q, x, y)) ++r.inverted;
+    if(quality.scaled_jacobian[q] <= 0) ++r.inverted;
     const double area = 0.5 * internal::twice_area(x, y), t = mesh_area + area;
     compensation += std::abs(mesh_area) >= std::abs(area) ? (mesh_area - t) + area : (area - t) + mesh_area;
     mesh_area = t;
@@ -170,25 +171,6 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
   }
   r.area_relative_error = polygon_area > 0 ? std::abs(mesh_area - polygon_area) / polygon_area : 1.0;
   return r;
-}
-
-} // namespace internal
-
-template <class K>
-Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary)
-{
-  return internal::check_mesh(mesh, boundary, [](std::size_t, const std::array<double, 4>& x, const std::array<double, 4>& y) {
-    return internal::scaled_jacobian(x, y) <= 0;
-  });
-}
-
-template <class K>
-Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary, const Quality_report& quality)
-{
-  CGAL_precondition(quality.scaled_jacobian.size() == mesh.number_of_quads());
-  return internal::check_mesh(mesh, boundary, [&quality](std::size_t q, const std::array<double, 4>&, const std::array<double, 4>&) {
-    return quality.scaled_jacobian[q] <= 0;
-  });
 }
 
 } // namespace Submap_2

@@ -309,26 +309,15 @@ std::vector<std::uint8_t> nodes_near_inverted(const Grid_stencil<K>& g, std::siz
 /// fill costs one pass over its quads, nor to one where an inverted corner has three boundary
 /// nodes (`Untangling_report::pinned_by_boundary`). The mesh may remain folded (no valid
 /// placement with this topology, or the time limit); the self-check then refuses it. Inside
-/// `submap_2()`, it stops when the run's time limit is reached.
+/// `submap_2()`, it stops when the run's time limit is reached. The inverted quads are counted
+/// from `quality`, which `measure_quality()` measured on `mesh` as it is: `submap_2()` measures
+/// the fill's quality first, and keeps it as the mesh's where nothing moves a node afterwards.
 template <class K>
-Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh);
-
-/// \ingroup PkgSubmap2Stages
-/// The same, with the inverted quads counted from `quality`, which `measure_quality()` measured
-/// on `mesh` as it is: `submap_2()` measures the fill's quality first, and keeps it as the
-/// mesh's where nothing moves a node afterwards.
-template <class K>
-Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, const Quality_report& quality);
-
-namespace internal {
-
-// untangle_mesh() of a mesh with `inverted_quads` inverted quads, counted by the caller.
-template <class K>
-Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, std::size_t inverted_quads)
+Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, const Quality_report& quality)
 {
-  CGAL_precondition(mesh.has_consistent_arrays());
+  CGAL_precondition(mesh.has_consistent_arrays() && quality.scaled_jacobian.size() == mesh.number_of_quads());
   Untangling_report report;
-  report.inverted_before = inverted_quads;
+  for(const double sj : quality.scaled_jacobian) report.inverted_before += sj <= 0;
   report.inverted_after = report.inverted_before;
   if(report.inverted_before == 0) return report;
   internal::Grid_stencil<K> g(mesh);
@@ -360,27 +349,12 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, std::size_t inverted_quads
   return report;
 }
 
-} // namespace internal
-
+/// \ingroup PkgSubmap2Stages
+/// The same, with the fill's quality measured here.
 template <class K>
 Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh)
 {
-  std::size_t inverted = 0;
-  for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
-    std::array<double, 4> x, y;
-    internal::quad_coordinates(mesh, q, x, y);
-    inverted += internal::scaled_jacobian(x, y) <= 0;
-  }
-  return internal::untangle_mesh(mesh, inverted);
-}
-
-template <class K>
-Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, const Quality_report& quality)
-{
-  CGAL_precondition(quality.scaled_jacobian.size() == mesh.number_of_quads());
-  std::size_t inverted = 0;
-  for(const double sj : quality.scaled_jacobian) inverted += sj <= 0;
-  return internal::untangle_mesh(mesh, inverted);
+  return untangle_mesh(mesh, measure_quality(mesh));
 }
 
 } // namespace Submap_2
