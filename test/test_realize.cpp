@@ -222,6 +222,43 @@ TEST(Realize, AFoldPinnedByTheBoundaryMeshesAtTwiceTheCountsWithTheSameCorners)
   EXPECT_LT(folded - r.seconds.begin(), std::find_if(r.seconds.begin(), r.seconds.end(), [](const auto& s) { return s.first == "fill"; }) - r.seconds.begin());
 }
 
+TEST(Realize, AFoldPinnedByTheBoundaryIsNeitherUntangledNorSmoothed)
+{
+  // FreeMono's "S" again, at the program's counts: the refined boundary of its mesh with every
+  // count halved. Smoothing a pinned fold used to push the inverted corner's free nodes far away
+  // (other faces' refusals quoted relative area errors above 1e35) before the self-check refused
+  // it anyway; now the fill is left as it is, and the refusal names only the fold.
+  S2::Curve_polygon_2<K> face;
+  S2::IO::read_curve_polygon_WKT_file(std::string(SUBMAP_TEST_CORPUS) + "/../real/free_mono_S.wkt", face);
+  const auto params = SP::element_size(20).corner_attempts(1);
+  const auto meshed = S2::submap_2(S2::polygon_with_holes(face), params);
+  ASSERT_EQ(meshed.intervals.refinement, 2);
+  S2::Submap_result_2<K> r;
+  r.boundary = meshed.boundary;
+  for(auto& e : r.boundary.edges) {
+    e.intervals /= 2;
+    for(int& c : e.logical_source) c /= 2;
+  }
+  for(auto& origin : r.boundary.loop_origin)
+    for(int& c : origin) c /= 2;
+  r.boundary.period /= 2;
+  const auto options = S2::internal::options(params);
+  ASSERT_TRUE(options.do_smooth);
+  std::vector<std::pair<std::string, double>> seconds;
+  S2::internal::mesh_at_counts(r, options, seconds);
+
+  EXPECT_TRUE(r.untangling.pinned_by_boundary);
+  EXPECT_EQ(r.smoothing.sweeps, 0);
+  EXPECT_TRUE(std::none_of(seconds.begin(), seconds.end(), [](const auto& s) { return s.first == "smooth"; }));
+  const auto fill = S2::fill_interior(S2::discretize_boundary(r.boundary), r.boundary.period);
+  ASSERT_EQ(r.mesh.points.size(), fill.points.size());
+  EXPECT_TRUE(std::equal(fill.points.begin(), fill.points.end(), r.mesh.points.begin())); // no node moved
+  const auto sj = S2::measure_quality(fill).scaled_jacobian;
+  const auto inverted = std::size_t(std::count_if(sj.begin(), sj.end(), [](double j) { return j <= 0; }));
+  EXPECT_GT(inverted, 0u);
+  EXPECT_EQ(r.check.failures(), std::to_string(inverted) + " inverted quads"); // and no area error
+}
+
 TEST(Realize, AFaceWhoseTemplateCornersDoNotMeshMeshesWithItsOwnCorners)
 {
   // A circular segment of 150 degrees in 5 chords: the run turns too little for a second

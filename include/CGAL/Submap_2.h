@@ -329,9 +329,13 @@ void mesh_at_counts(Submap_result_2<K>& r, const Options& parameters, std::vecto
     fill_quality = measure_quality(r.mesh);
     return untangle_mesh(r.mesh, fill_quality);
   });
+  // The untangler leaves a fold pinned by the boundary as it is, and the self-check refuses it:
+  // smoothing it would only cost time, its pattern search pushing the inverted corner's free
+  // nodes far away.
+  const bool pinned = r.untangling.pinned_by_boundary, smooth = parameters.do_smooth && !pinned;
   r.smoothing = Smoothing_report();
-  if(parameters.do_smooth) r.smoothing = time("smooth", [&] { return smooth_mesh(r.mesh, parameters); });
-  const bool moved = r.untangling.inverted_before > 0 || parameters.do_smooth;
+  if(smooth) r.smoothing = time("smooth", [&] { return smooth_mesh(r.mesh, parameters); });
+  const bool moved = (r.untangling.inverted_before > 0 && !pinned) || smooth;
   r.quality = time("measure_quality", [&] { return moved ? measure_quality(r.mesh) : std::move(fill_quality); });
   r.check = time("check", [&] { return check_mesh(r.mesh, r.boundary, r.quality); });
   if(!r.check.valid() && r.untangling.stopped_by_time_limit) throw time_limit_error("the untangling of a folded fill");
