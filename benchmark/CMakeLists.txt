@@ -11,3 +11,4 @@ find_package(benchmark REQUIRED)
 add_executable(submap_benchmarks stage_benchmarks.cpp scaling_benchmarks.cpp model_benchmarks.cpp writer_benchmarks.cpp
                                  ${PROJECT_SOURCE_DIR}/src/allocation.cpp)
 target_link_libraries(submap_benchmarks PRIVATE Submap_2 benchmark::benchmark)
+target_compile_definitions(submap_benchmarks PRIVATE SUBMAP_BENCHMARK_REAL="${PROJECT_SOURCE_DIR}/test/real")

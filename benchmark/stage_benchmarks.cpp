@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Submap_2 benchmarks: every stage of the pipeline, and the whole of submap_2(), on the letter
 // E at an element size that divides none of its edge lengths, so that the interval MIP has to
-// round, the fill is not a uniform grid and smoothing moves nodes (~28k quads).
+// round, the fill is not a uniform grid and smoothing moves nodes (~28k quads); and the
+// untangler on a fill that folds, which the E's does not.
 #include "submap_benchmark.h"
+
+#include <CGAL/Submap_2/IO/read_curve_WKT.h>
 
 #include <memory>
 #include <string>
@@ -139,6 +142,37 @@ void BM_untangle_mesh(benchmark::State& state)
   count_quads(state, *p);
 }
 
+// FreeSans "4" (test/real) at its corpus size 20: its fill at the program's counts folds (9 of
+// 721 quads inverted), and the untangler's Newton steps are most of its meshing time.
+void BM_untangle_folded_fill(benchmark::State& state)
+{
+  static std::string error;
+  static const Mesh folded = []() -> Mesh {
+    try {
+      S2::Curve_polygon_2<K> face;
+      S2::IO::read_curve_polygon_WKT_file(SUBMAP_BENCHMARK_REAL "/free_sans_4.wkt", face);
+      const auto r = S2::submap_2<MIP>(S2::polygon_with_holes(face), S2::parameters::element_size(20).do_smooth(false));
+      Mesh m = S2::fill_interior(S2::discretize_boundary(r.boundary), r.boundary.period);
+      if(S2::measure_quality(m).min > 0) error = "the fill of FreeSans \"4\" no longer folds";
+      return m;
+    } catch(const S2::Submap_error& x) {
+      error = x.what();
+      return Mesh();
+    }
+  }();
+  if(!error.empty()) return state.SkipWithError(error.c_str());
+  S2::Untangling_report report;
+  for(auto _ : state) {
+    state.PauseTiming();
+    Mesh m = folded;
+    state.ResumeTiming();
+    report = S2::untangle_mesh(m);
+  }
+  state.counters["quads"] = double(folded.number_of_quads());
+  state.counters["newton_steps"] = double(report.newton_steps);
+  state.counters["inverted_after"] = double(report.inverted_after);
+}
+
 void BM_smooth_mesh(benchmark::State& state)
 {
   const E_pipeline* p = e(state);
@@ -208,6 +242,7 @@ BENCHMARK(BM_assign_intervals)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_discretize_boundary)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_fill_interior)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_untangle_mesh)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_untangle_folded_fill)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_smooth_mesh)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_measure_quality)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_check_mesh)->Unit(benchmark::kMicrosecond);

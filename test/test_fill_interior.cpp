@@ -2,6 +2,8 @@
 // Stages 5-7: fill, untangling, smoothing and the self-check, on every kind of shape.
 #include "test_support.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 #include <random>
 
@@ -260,4 +262,46 @@ TEST(FillInterior, CollinearRunsAndNearlyStraightVertices)
     expect_valid_structured_mesh(r);
     EXPECT_EQ(r.boundary.vertices[1].type, 0);
   }
+}
+
+TEST(FillInterior, TheUntanglersCornerHessianIsTheClampedSecondDerivative)
+{
+  // corner_energy() projects a corner's Hessian onto the positive semi-definite matrices in
+  // closed form. Against central differences of its own gradient and energy, and Eigen's
+  // eigensolver clamping that difference quotient's eigenvalues, on random corners and on the
+  // special ones: a square corner (u on one of the determinant's eigenspaces), a mirrored one
+  // (on the other), a flat one, an inverted one.
+  using Untangler = S2::internal::Foldover_free_untangler<K>;
+  using V4 = Eigen::Matrix<double, 4, 1>;
+  using M4 = Eigen::Matrix<double, 4, 4>;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> normal(0, 1);
+  std::vector<V4> corners{V4(1, 0, 0, 1), V4(1, 0, 0, -1), V4(1, 0, 2, 0), V4(0.3, 0.9, 1.1, -0.2), V4(2, 0.5, 0.5, 2)};
+  for(int t = 0; t < 200; ++t) corners.push_back(V4(normal(rng), normal(rng), normal(rng), normal(rng)));
+  double worst_h = 0, worst_g = 0, most_negative = 0;
+  for(const V4& u : corners)
+    for(double eps : {1.0, 0.3, 0.1}) {
+      V4 g;
+      M4 H;
+      Untangler::corner_energy(u, eps, g, H);
+      const double step = 1e-5;
+      M4 second;
+      for(int k = 0; k < 4; ++k) {
+        V4 up = u, down = u, g_up, g_down;
+        up[k] += step;
+        down[k] -= step;
+        M4 ignored;
+        const double e_up = Untangler::corner_energy(up, eps, g_up, ignored), e_down = Untangler::corner_energy(down, eps, g_down, ignored);
+        worst_g = std::max(worst_g, std::abs((e_up - e_down) / (2 * step) - g[k]) / (1 + g.norm()));
+        second.col(k) = (g_up - g_down) / (2 * step);
+      }
+      const Eigen::SelfAdjointEigenSolver<M4> eigen(0.5 * (second + second.transpose()));
+      const M4 clamped = eigen.eigenvectors() * eigen.eigenvalues().cwiseMax(0.0).asDiagonal() * eigen.eigenvectors().transpose();
+      worst_h = std::max(worst_h, (clamped - H).norm() / (1 + clamped.norm()));
+      EXPECT_LT((H - H.transpose()).norm(), 1e-12 * (1 + H.norm()));
+      most_negative = std::min(most_negative, Eigen::SelfAdjointEigenSolver<M4>(H).eigenvalues().minCoeff() / (1 + H.norm()));
+    }
+  EXPECT_LT(worst_g, 1e-6);
+  EXPECT_LT(worst_h, 1e-5);
+  EXPECT_GT(most_negative, -1e-12);
 }

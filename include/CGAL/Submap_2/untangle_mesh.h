@@ -10,7 +10,7 @@
 
 #include <CGAL/assertions.h>
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
@@ -106,6 +106,53 @@ public:
     return detmin > 0;
   }
 
+  // The energy of one corner (u: its two edges over the size), its gradient g and its Hessian H
+  // in u, projected onto the positive semi-definite matrices (tested against an eigensolver's).
+  // H = a I + b HD + beta (u dD' + dD u') + gamma dD dD', with HD the Hessian of the
+  // determinant: its eigenspaces E+ and E- (eigenvalues 1 and -1) do not depend on u, so H's
+  // eigenvectors are known but for one angle. With u = (P, M) in them, dD = HD u = (P, -M):
+  // across P in E+ the eigenvalue is a + b, across M in E- it is a - b, and the plane of P and
+  // M holds a symmetric 2 x 2 block. Clamping the four eigenvalues in closed form is the same
+  // projection as an iterative eigensolver's, to rounding, at a tenth of its cost (it was most
+  // of the untangler's time).
+  static double corner_energy(const Vector4& u, double eps, Vector4& g, Matrix4& H)
+  {
+    const double D = det(u);
+    const double s = std::sqrt(eps * eps + D * D);
+    const double c = chi(D, eps), c1 = 0.5 * (1 + D / s), c2 = 0.5 * eps * eps / (s * s * s);
+    const double N = (1 - theta) * u.squaredNorm() + theta * (1 + D * D);
+    Vector4 dD;
+    dD << u[3], -u[2], -u[1], u[0];
+    const Vector4 dN = 2 * (1 - theta) * u + 2 * theta * D * dD;
+    g = dN / c - N * c1 / (c * c) * dD;
+    const double a = 2 * (1 - theta) / c, b = 2 * theta * D / c - N * c1 / (c * c);
+    const double beta = -2 * (1 - theta) * c1 / (c * c);
+    const double gamma = 2 * theta / c - 4 * theta * D * c1 / (c * c) - N * c2 / (c * c) + 2 * N * c1 * c1 / (c * c * c);
+    // E+ has the orthonormal basis (1, 0, 0, 1) r, (0, 1, -1, 0) r; E- (1, 0, 0, -1) r, (0, 1, 1, 0) r.
+    const double r = std::sqrt(0.5);
+    const double P0 = r * (u[0] + u[3]), P1 = r * (u[1] - u[2]), M0 = r * (u[0] - u[3]), M1 = r * (u[1] + u[2]);
+    const double p = std::sqrt(P0 * P0 + P1 * P1), m = std::sqrt(M0 * M0 + M1 * M1);
+    const double pc = p > 0 ? P0 / p : 1, ps = p > 0 ? P1 / p : 0, mc = m > 0 ? M0 / m : 1, ms = m > 0 ? M1 / m : 0;
+    Vector4 along_p, across_p, along_m, across_m;
+    along_p << r * pc, r * ps, -r * ps, r * pc;
+    across_p << -r * ps, r * pc, -r * pc, -r * ps;
+    along_m << r * mc, r * ms, r * ms, -r * mc;
+    across_m << -r * ms, r * mc, r * mc, r * ms;
+    // The block on (along_p, along_m), its larger eigenvalue's eigenvector from the better
+    // conditioned of its two rows.
+    const double x = a + b + (2 * beta + gamma) * p * p, y = a - b + (gamma - 2 * beta) * m * m, z = -gamma * p * m;
+    const double mid = 0.5 * (x + y), half = std::sqrt(0.25 * (x - y) * (x - y) + z * z);
+    const double l1 = mid + half, l2 = mid - half;
+    double e0 = z, e1 = l1 - x;
+    if(std::abs(l1 - y) >= std::abs(l1 - x)) { e0 = l1 - y; e1 = z; }
+    const double e = std::sqrt(e0 * e0 + e1 * e1);
+    if(e > 0) { e0 /= e; e1 /= e; } else { e0 = 1; e1 = 0; }
+    const Vector4 v1 = e0 * along_p + e1 * along_m, v2 = e0 * along_m - e1 * along_p;
+    H = std::max(a + b, 0.0) * across_p * across_p.transpose() + std::max(a - b, 0.0) * across_m * across_m.transpose() +
+        std::max(l1, 0.0) * v1 * v1.transpose() + std::max(l2, 0.0) * v2 * v2.transpose();
+    return N / c;
+  }
+
 private:
   static double chi(double D, double eps)
   {
@@ -159,14 +206,12 @@ private:
       0, -1, 0, 1, 0, 0,
       -1, 0, 0, 0, 1, 0,
       0, -1, 0, 0, 0, 1).finished();
-    Eigen::SimplicialLDLT<Sparse> solver;
-    bool analysed = false;
     for(int step = 0; step < max_newton_steps; ++step, ++report.newton_steps) {
       if(out_of_time()) { report.stopped_by_time_limit = true; return; }
       add_work(double(m_quads.size()) * seconds_per_quad_step);
       Eigen::VectorXd gradient = Eigen::VectorXd::Zero(n);
       std::vector<Eigen::Triplet<double>> entries;
-      entries.reserve(m_quads.size() * 4 * 36);
+      entries.reserve(m_quads.size() * 4 * 21);
       double total = 0;
       std::array<std::uint32_t, 3> nodes;
       for(std::uint32_t q : m_quads)
@@ -181,19 +226,19 @@ private:
             const long ui = m_unknown[nodes[i / 2]];
             if(ui < 0) continue;
             gradient[2 * ui + i % 2] += gx[i];
-            for(int j = 0; j < 6; ++j) {
+            for(int j = 0; j < 6; ++j) { // the lower triangle, the factorisation's
               const long uj = m_unknown[nodes[j / 2]];
-              if(uj >= 0) entries.emplace_back(2 * ui + i % 2, 2 * uj + j % 2, Hx(i, j));
+              if(uj >= 0 && 2 * uj + j % 2 <= 2 * ui + i % 2) entries.emplace_back(2 * ui + i % 2, 2 * uj + j % 2, Hx(i, j));
             }
           }
         }
       for(Eigen::Index i = 0; i < n; ++i) entries.emplace_back(i, i, 1e-12); // keeps the factorisation definite
       Sparse hessian(n, n);
       hessian.setFromTriplets(entries.begin(), entries.end());
-      if(!analysed) { solver.analyzePattern(hessian); analysed = true; }
-      solver.factorize(hessian);
-      if(solver.info() != Eigen::Success) return;
-      const Eigen::VectorXd d = solver.solve(-gradient);
+      if(!m_analysed) { m_solver.analyzePattern(hessian); m_analysed = true; } // the pattern never changes
+      m_solver.factorize(hessian);
+      if(m_solver.info() != Eigen::Success) return;
+      const Eigen::VectorXd d = m_solver.solve(-gradient);
       const double slope = gradient.dot(d);
       if(!(slope < 0) || -slope <= 1e-7 * total) return; // converged
       // Backtracking: the energy is finite everywhere (eps > 0), so any step can be tried.
@@ -212,35 +257,13 @@ private:
     }
   }
 
-  // The energy of one corner, its gradient g and its Hessian H (projected onto the positive
-  // semi-definite matrices) in u.
-  static double corner_energy(const Vector4& u, double eps, Vector4& g, Matrix4& H)
-  {
-    const double D = det(u);
-    const double s = std::sqrt(eps * eps + D * D);
-    const double c = chi(D, eps), c1 = 0.5 * (1 + D / s), c2 = 0.5 * eps * eps / (s * s * s);
-    const double N = (1 - theta) * u.squaredNorm() + theta * (1 + D * D);
-    Vector4 dD;
-    dD << u[3], -u[2], -u[1], u[0];
-    Matrix4 HD = Matrix4::Zero();
-    HD(0, 3) = HD(3, 0) = 1;
-    HD(1, 2) = HD(2, 1) = -1;
-    const Vector4 dN = 2 * (1 - theta) * u + 2 * theta * D * dD;
-    const Matrix4 HN = 2 * (1 - theta) * Matrix4::Identity() + 2 * theta * (dD * dD.transpose() + D * HD);
-    g = dN / c - N * c1 / (c * c) * dD;
-    H = HN / c - c1 / (c * c) * (dN * dD.transpose() + dD * dN.transpose()) - N / (c * c) * (c2 * dD * dD.transpose() + c1 * HD) +
-        2 * N * c1 * c1 / (c * c * c) * dD * dD.transpose();
-    const Eigen::SelfAdjointEigenSolver<Matrix4> eigen(H);
-    const Vector4 lambda = eigen.eigenvalues().cwiseMax(0.0);
-    H = eigen.eigenvectors() * lambda.asDiagonal() * eigen.eigenvectors().transpose();
-    return N / c;
-  }
-
   Grid_stencil<K>& m_g;
   std::vector<long> m_unknown; // index of a node's unknowns, or -1 for a fixed node
   long m_unknowns = 0;
   std::vector<std::uint32_t> m_quads; // those with a free node
   double m_h = 0;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> m_solver; // of the Newton steps' Hessians, lower triangles
+  bool m_analysed = false;
 };
 
 template <class K>
