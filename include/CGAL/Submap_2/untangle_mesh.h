@@ -113,8 +113,8 @@ public:
   // eigenvectors are known but for one angle. With u = (P, M) in them, dD = HD u = (P, -M):
   // across P in E+ the eigenvalue is a + b, across M in E- it is a - b, and the plane of P and
   // M holds a symmetric 2 x 2 block. Clamping the four eigenvalues in closed form is the same
-  // projection as an iterative eigensolver's, to rounding, at a tenth of its cost (it was most
-  // of the untangler's time).
+  // projection as an iterative eigensolver's, to rounding, at a tenth of its cost (with the
+  // eigensolver, the corners' Hessians were a third of the untangler's time).
   static double corner_energy(const Vector4& u, double eps, Vector4& g, Matrix4& H)
   {
     const double D = det(u);
