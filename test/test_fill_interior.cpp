@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
+#include <cstring>
 #include <random>
 
 using namespace submap_test;
@@ -304,4 +305,43 @@ TEST(FillInterior, TheUntanglersCornerHessianIsTheClampedSecondDerivative)
   EXPECT_LT(worst_g, 1e-6);
   EXPECT_LT(worst_h, 1e-5);
   EXPECT_GT(most_negative, -1e-12);
+}
+
+TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoCornersAtATime)
+{
+  // scaled_jacobian() works two corners at a time where SSE2 is there; every mesh's quality and
+  // every smoothing move rest on it giving scaled_jacobian_by_corner()'s bits exactly. Random
+  // quads at scales from 1e-150 to 1e150, inverted and bow-tied ones among them, and the
+  // special ones: a side of no length, a flat corner, a corner whose cross product is -0.
+  using Q = std::array<double, 4>;
+  std::vector<std::pair<Q, Q>> quads{{{0, 1, 1, 0}, {0, 0, 1, 1}},          // the unit square: 1
+                                     {{0, 1, 1.5, 0.5}, {0, 0, 0.8660254037844386, 0.8660254037844386}}, // a rhombus of 60 degrees
+                                     {{0, 1, 1, 1}, {0, 0, 1, 1}},          // corners 2 and 3 coincide: -1
+                                     {{0, 0, 0, 0}, {0, 0, 0, 0}},          // a point
+                                     {{0, 1, 2, 1}, {0, 0, 0, 1}},          // corner 1 flat: 0
+                                     {{0, 0, 1, 1}, {0, 1, 1, 0}},          // clockwise: -1
+                                     {{-0.0, 1, 1, -0.0}, {0, -0.0, 1, 1}}}; // signed zeros
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coordinate(-1, 1);
+  for(double scale : {1e-150, 1e-8, 1.0, 3e5, 1e150})
+    for(int t = 0; t < 2000; ++t) {
+      Q x, y;
+      for(int c = 0; c < 4; ++c) { x[c] = scale * coordinate(rng); y[c] = scale * coordinate(rng); }
+      quads.emplace_back(x, y);
+    }
+  std::size_t inverted = 0;
+  for(const auto& [x, y] : quads) {
+    const double fast = S2::internal::scaled_jacobian(x, y), reference = S2::internal::scaled_jacobian_by_corner(x, y);
+    EXPECT_EQ(std::memcmp(&fast, &reference, sizeof(double)), 0) << fast << " against " << reference;
+    EXPECT_GE(fast, -1.0);
+    EXPECT_LE(fast, 1.0);
+    inverted += fast <= 0;
+  }
+  EXPECT_EQ(S2::internal::scaled_jacobian(quads[0].first, quads[0].second), 1.0);
+  EXPECT_NEAR(S2::internal::scaled_jacobian(quads[1].first, quads[1].second), std::sqrt(3.0) / 2, 1e-15);
+  EXPECT_EQ(S2::internal::scaled_jacobian(quads[2].first, quads[2].second), -1.0);
+  EXPECT_EQ(S2::internal::scaled_jacobian(quads[3].first, quads[3].second), -1.0);
+  EXPECT_EQ(S2::internal::scaled_jacobian(quads[4].first, quads[4].second), 0.0);
+  EXPECT_EQ(S2::internal::scaled_jacobian(quads[5].first, quads[5].second), -1.0);
+  EXPECT_GT(inverted, 1000u); // random corners: most quads have an inverted corner
 }
