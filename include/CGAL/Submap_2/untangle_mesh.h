@@ -81,6 +81,24 @@ public:
       area += 0.5 * twice_area(x, y);
     }
     m_h = std::sqrt(std::abs(area) / std::max<std::size_t>(1, mesh.number_of_quads()));
+    // The Hessian's pattern is the same at every Newton step: made and ordered once, with the
+    // place in its values of each entry the assembly adds, in the order it adds them.
+    std::vector<Eigen::Triplet<double>> pattern;
+    pattern.reserve(m_quads.size() * 4 * 21 + 2 * m_unknowns);
+    for(std::uint32_t q : m_quads)
+      for(int c = 0; c < 4; ++c)
+        for_each_lower_entry(unknowns_of(corner_nodes(q, c)), [&](int, int, long row, long col) { pattern.emplace_back(row, col, 0.0); });
+    for(long i = 0; i < 2 * m_unknowns; ++i) pattern.emplace_back(i, i, 0.0);
+    m_hessian.resize(2 * m_unknowns, 2 * m_unknowns);
+    m_hessian.setFromTriplets(pattern.begin(), pattern.end());
+    m_place.reserve(pattern.size());
+    for(const auto& t : pattern) {
+      const int* rows = m_hessian.innerIndexPtr();
+      const int* first = rows + m_hessian.outerIndexPtr()[t.col()];
+      const int* last = rows + m_hessian.outerIndexPtr()[t.col() + 1];
+      m_place.push_back(static_cast<std::uint32_t>(std::lower_bound(first, last, t.row()) - rows));
+    }
+    if(m_unknowns > 0) m_solver.analyzePattern(m_hessian);
   }
 
   // Untangles the stencil's coordinates in place, in at most `rounds` rounds of eps; returns
@@ -160,11 +178,17 @@ private:
     return D > 0 ? 0.5 * (D + s) : 0.5 * eps * eps / (s - D); // the same, without cancellation
   }
 
+  // A corner's node, then the next and the previous around its quad.
+  std::array<std::uint32_t, 3> corner_nodes(std::uint32_t q, int c) const
+  {
+    const auto& quad = m_g.mesh.quads[q];
+    return {{quad[c], quad[(c + 1) % 4], quad[(c + 3) % 4]}};
+  }
+
   // The corner's edges (a, b), divided by the size, from its node; its three nodes.
   Vector4 corner(std::uint32_t q, int c, std::array<std::uint32_t, 3>& nodes) const
   {
-    const auto& quad = m_g.mesh.quads[q];
-    nodes = {{quad[c], quad[(c + 1) % 4], quad[(c + 3) % 4]}};
+    nodes = corner_nodes(q, c);
     Vector4 u;
     u << (m_g.x[nodes[1]] - m_g.x[nodes[0]]) / m_h, (m_g.y[nodes[1]] - m_g.y[nodes[0]]) / m_h,
          (m_g.x[nodes[2]] - m_g.x[nodes[0]]) / m_h, (m_g.y[nodes[2]] - m_g.y[nodes[0]]) / m_h;
@@ -172,6 +196,28 @@ private:
   }
 
   static double det(const Vector4& u) { return u[0] * u[3] - u[1] * u[2]; }
+
+  // The unknowns of a corner's six coordinates (its nodes' x and y), -1 where a node is fixed.
+  std::array<long, 6> unknowns_of(const std::array<std::uint32_t, 3>& nodes) const
+  {
+    std::array<long, 6> k;
+    for(int i = 0; i < 6; ++i) {
+      const long u = m_unknown[nodes[i / 2]];
+      k[i] = u < 0 ? -1 : 2 * u + i % 2;
+    }
+    return k;
+  }
+
+  // f(i, j, row, col) for each of a corner's Hessian entries in the lower triangle, the
+  // factorisation's (row >= col), in the order the assembly adds them.
+  template <class F>
+  static void for_each_lower_entry(const std::array<long, 6>& k, F f)
+  {
+    for(int i = 0; i < 6; ++i)
+      if(k[i] >= 0)
+        for(int j = 0; j < 6; ++j)
+          if(k[j] >= 0 && k[j] <= k[i]) f(i, j, k[i], k[j]);
+  }
 
   double min_det() const
   {
@@ -198,7 +244,6 @@ private:
   // Newton steps on the energy at this eps, with a backtracking line search.
   void minimise(double eps, Untangling_report& report)
   {
-    using Sparse = Eigen::SparseMatrix<double>;
     const Eigen::Index n = 2 * static_cast<Eigen::Index>(m_unknowns);
     // u = A p / h for the corner's nodes p = (p0, p1, p2): a = p1 - p0, b = p2 - p0.
     static const Eigen::Matrix<double, 4, 6> A = (Eigen::Matrix<double, 4, 6>() <<
@@ -210,8 +255,11 @@ private:
       if(out_of_time()) { report.stopped_by_time_limit = true; return; }
       add_work(double(m_quads.size()) * seconds_per_quad_step);
       Eigen::VectorXd gradient = Eigen::VectorXd::Zero(n);
-      std::vector<Eigen::Triplet<double>> entries;
-      entries.reserve(m_quads.size() * 4 * 21);
+      // -0 + x is x, so each entry is the sum, in the same order, that Eigen's
+      // setFromTriplets() would make of the same entries: the same bits.
+      double* value = m_hessian.valuePtr();
+      std::fill(value, value + m_hessian.nonZeros(), -0.0);
+      std::size_t added = 0;
       double total = 0;
       std::array<std::uint32_t, 3> nodes;
       for(std::uint32_t q : m_quads)
@@ -222,21 +270,13 @@ private:
           total += corner_energy(u, eps, g, H);
           const Eigen::Matrix<double, 6, 1> gx = A.transpose() * g / m_h;
           const Eigen::Matrix<double, 6, 6> Hx = A.transpose() * H * A / (m_h * m_h);
-          for(int i = 0; i < 6; ++i) {
-            const long ui = m_unknown[nodes[i / 2]];
-            if(ui < 0) continue;
-            gradient[2 * ui + i % 2] += gx[i];
-            for(int j = 0; j < 6; ++j) { // the lower triangle, the factorisation's
-              const long uj = m_unknown[nodes[j / 2]];
-              if(uj >= 0 && 2 * uj + j % 2 <= 2 * ui + i % 2) entries.emplace_back(2 * ui + i % 2, 2 * uj + j % 2, Hx(i, j));
-            }
-          }
+          const std::array<long, 6> k = unknowns_of(nodes);
+          for(int i = 0; i < 6; ++i)
+            if(k[i] >= 0) gradient[k[i]] += gx[i];
+          for_each_lower_entry(k, [&](int i, int j, long, long) { value[m_place[added++]] += Hx(i, j); });
         }
-      for(Eigen::Index i = 0; i < n; ++i) entries.emplace_back(i, i, 1e-12); // keeps the factorisation definite
-      Sparse hessian(n, n);
-      hessian.setFromTriplets(entries.begin(), entries.end());
-      if(!m_analysed) { m_solver.analyzePattern(hessian); m_analysed = true; } // the pattern never changes
-      m_solver.factorize(hessian);
+      for(Eigen::Index i = 0; i < n; ++i) value[m_place[added++]] += 1e-12; // keeps the factorisation definite
+      m_solver.factorize(m_hessian);
       if(m_solver.info() != Eigen::Success) return;
       const Eigen::VectorXd d = m_solver.solve(-gradient);
       const double slope = gradient.dot(d);
@@ -262,8 +302,9 @@ private:
   long m_unknowns = 0;
   std::vector<std::uint32_t> m_quads; // those with a free node
   double m_h = 0;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> m_solver; // of the Newton steps' Hessians, lower triangles
-  bool m_analysed = false;
+  Eigen::SparseMatrix<double> m_hessian;   // a Newton step's, its lower triangle
+  std::vector<std::uint32_t> m_place;      // where in its values each added entry goes
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> m_solver; // ordered once, for m_hessian's pattern
 };
 
 template <class K>
