@@ -43,8 +43,8 @@ inline double scaled_jacobian_by_corner(const std::array<double, 4>& x, const st
 #ifdef __SSE2__
 // The same operations two corners at a time, so the same bits: IEEE rounds a square root,
 // product or quotient alike in any lane, x[p] - x[c] is exactly -(x[c] - x[p]), and the
-// corners are taken in the same order for the least. Scalar square roots were half the
-// quality's time (they also test for errno); this is 1.7x faster over a 10^6-quad mesh.
+// corners are taken in the same order for the least. The scalar square roots (which also test
+// for errno) were most of the quality's time; measure_quality() is 1.5x faster for this.
 inline double scaled_jacobian(const std::array<double, 4>& x, const std::array<double, 4>& y)
 {
   const __m128d x01 = _mm_loadu_pd(&x[0]), x23 = _mm_loadu_pd(&x[2]);
