@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Submap_2 benchmarks: how the corner MIP, the interval MIP, the fill with its Surface_mesh and
-// the smoothing scale with the size of the problem; and Surface_mesh::add_face() for comparison.
+// Submap_2 benchmarks: how the corner MIP, the interval MIP, the fill with its Surface_mesh, the
+// quality and the smoothing scale with the size of the problem; and Surface_mesh::add_face() for
+// comparison.
 #include "submap_benchmark.h"
 
 #include <CGAL/Polyhedron_3.h>
@@ -181,6 +182,24 @@ void BM_fill_interior_grid(benchmark::State& state)
     n_quads = mesh.number_of_quads();
   }
   set_throughput(state, n_nodes, n_quads, faults);
+}
+
+// The scaled Jacobians of the n x n grid's fill, its interior nodes moved by up to 0.3 (a fixed
+// seed) so that the quads differ: the pass over the quads that submap_2() makes once a mesh.
+void BM_measure_quality_grid(benchmark::State& state)
+{
+  Boundary b;
+  Boundary_nodes nodes;
+  if(!prepare_grid(state, b, nodes)) return;
+  Mesh mesh = S2::fill_interior(nodes);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  for(std::size_t v = 0; v < mesh.number_of_nodes(); ++v)
+    if(!mesh.on_boundary[v]) mesh.points[v] = Point(mesh.points[v].x() + jitter(rng), mesh.points[v].y() + jitter(rng));
+  double min = 0;
+  for(auto _ : state) min = S2::measure_quality(mesh).min;
+  state.counters["quads"] = double(mesh.number_of_quads());
+  state.counters["sj_min"] = min;
 }
 
 // The output graph built from the n x n grid's fill by `build(mesh, boundary)`, which returns
@@ -377,6 +396,7 @@ BENCHMARK(BM_assign_intervals_comb)->Arg(10)->Arg(20)->Arg(50)->Arg(100)->Arg(20
 // At least 1 s each, so that the 10^6-quad cases average several iterations, not one cold one.
 BENCHMARK(BM_fill_and_surface_mesh)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_fill_interior_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
+BENCHMARK(BM_measure_quality_grid)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_submap_2_square)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_copy_output_arrays)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
 BENCHMARK(BM_build_surface_mesh_grid)->Arg(100)->Arg(316)->Arg(1000)->Unit(benchmark::kMillisecond)->MinTime(1);
