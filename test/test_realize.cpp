@@ -259,6 +259,116 @@ TEST(Realize, AFoldPinnedByTheBoundaryIsNeitherUntangledNorSmoothed)
   EXPECT_EQ(r.check.failures(), std::to_string(inverted) + " inverted quads"); // and no area error
 }
 
+namespace {
+
+// A real outline of test/real, at its corpus size unless `np` says otherwise.
+template <class NamedParameters = SP::Default_named_parameters>
+S2::Submap_result_2<K> mesh_real(const std::string& name, const NamedParameters& np = SP::default_values())
+{
+  S2::Curve_polygon_2<K> face;
+  S2::IO::read_curve_polygon_WKT_file(std::string(SUBMAP_TEST_CORPUS) + "/../real/" + name + ".wkt", face);
+  return S2::submap_2(S2::polygon_with_holes(face), np.element_size(20));
+}
+
+// The warning that starts with `start`, or an empty string.
+std::string warning_starting(const S2::Submap_result_2<K>& r, const std::string& start)
+{
+  for(const auto& w : r.warnings)
+    if(w.rfind(start, 0) == 0) return w;
+  return {};
+}
+
+// The mesh quality a warning quotes after `after`: "min scaled Jacobian X, mean Y".
+std::pair<double, double> quoted_quality(const std::string& w, const std::string& after)
+{
+  const auto at = w.find(after + "min scaled Jacobian ");
+  EXPECT_NE(at, std::string::npos) << w;
+  if(at == std::string::npos) return {0, 0};
+  std::size_t read = 0;
+  const std::string rest = w.substr(at + after.size() + 20);
+  const double min = std::stod(rest, &read);
+  EXPECT_EQ(rest.compare(read, 7, ", mean "), 0) << w;
+  return {min, std::stod(rest.substr(read + 7))};
+}
+
+bool ends_with(const std::string& s, const std::string& end)
+{
+  return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
+bool has_stage(const S2::Submap_result_2<K>& r, const std::string& name)
+{
+  return std::any_of(r.seconds.begin(), r.seconds.end(), [&](const auto& s) { return s.first == name; });
+}
+
+} // namespace
+
+TEST(Realize, AFoldedBestAssignmentRefinedIsKeptWhereItsMeshIsBetterThanALaterOnes)
+{
+  // FreeMono's "U": the best assignment's fill folds at a stroke end one interval across; the
+  // 2nd best meshes at the program's counts, min scaled Jacobian 0.115. The best at twice the
+  // counts has a better worst quad (0.138) and mean, so it is kept, with its optimal corners.
+  const auto r = mesh_real("free_mono_U");
+  expect_valid_structured_mesh(r);
+  EXPECT_EQ(r.corners.status, S2::Corner_status::OPTIMAL);
+  EXPECT_EQ(r.intervals.refinement, 2);
+  const auto best = mesh_real("free_mono_U", SP::corner_attempts(1)); // the best alone, refined
+  EXPECT_EQ(r.mesh.quads, best.mesh.quads);
+  EXPECT_EQ(r.quality.min, best.quality.min);
+  EXPECT_EQ(types(r.boundary), types(best.boundary));
+
+  const std::string w = warning_starting(r, "the 2nd best corner assignment meshed at the interval program's counts, with ");
+  ASSERT_FALSE(w.empty());
+  EXPECT_TRUE(ends_with(w, ", and was not kept")) << w;
+  const auto later = quoted_quality(w, "counts, with ");
+  EXPECT_LT(later.first, r.quality.min); // the later mesh is not the better: its worst quad is worse
+  EXPECT_TRUE(has_stage(r, "later_assignment_not_kept"));
+  EXPECT_TRUE(has_stage(r, "folded_fills"));
+}
+
+TEST(Realize, ALaterAssignmentIsKeptWhereItsMeshIsBetterThanTheFoldedBestRefined)
+{
+  // FreeSans' "3" without the templates (with them it gets these corners too, by stage 3's
+  // choice between the ways): the best assignment's fill folds; refined 2x it meshes with min
+  // scaled Jacobian 0.16, where the 2nd best at the program's counts gives 0.70, and a better mean.
+  const auto r = mesh_real("free_sans_3", SP::use_feature_templates(false));
+  expect_valid_structured_mesh(r);
+  EXPECT_EQ(r.corners.status, S2::Corner_status::OPTIMAL_AMONG_NOT_EXCLUDED);
+  EXPECT_EQ(r.intervals.refinement, 1);
+  const auto best = mesh_real("free_sans_3", SP::use_feature_templates(false).corner_attempts(1));
+  ASSERT_EQ(best.intervals.refinement, 2);
+  EXPECT_GT(r.corners.max_deviation_deg, best.corners.max_deviation_deg + 1);
+
+  const std::string w = warning_starting(r, "the best corner assignment did not mesh (the structured mesh failed the self-check (");
+  ASSERT_FALSE(w.empty());
+  EXPECT_NE(w.find("); meshed with the 2nd best (beta "), std::string::npos) << w;
+  const auto refined = quoted_quality(w, "; the best refined 2 times meshed too, with ");
+  EXPECT_TRUE(ends_with(w, ", and was not kept")) << w;
+  EXPECT_NEAR(refined.first, best.quality.min, 5e-4); // what the warning quotes is that mesh's
+  EXPECT_NEAR(refined.second, best.quality.mean, 5e-4);
+  EXPECT_TRUE(S2::internal::better_mesh(r, best));
+  EXPECT_TRUE(has_stage(r, "refinement_not_kept"));
+  EXPECT_EQ(types(mesh_real("free_sans_3").boundary), types(r.boundary));
+}
+
+TEST(Realize, TheMeanScaledJacobianDecidesOnlyBetweenMeshesAtTheSameRefinement)
+{
+  // Liberation Sans "d"'s two ways (measured 2026-12-24): its own corners at the program's
+  // counts against its templates' best at 4 times the counts, whose mean the interior quads lift.
+  S2::Submap_result_2<K> own, with;
+  own.quality.min = 0.140;
+  own.quality.mean = 0.703;
+  with.quality.min = 0.058;
+  with.quality.mean = 0.761;
+  with.intervals.refinement = 4;
+  EXPECT_TRUE(S2::internal::better_mesh(own, with));
+  EXPECT_FALSE(S2::internal::better_mesh(with, own)); // the worst quad decides first
+  with.intervals.refinement = 1;
+  EXPECT_FALSE(S2::internal::better_mesh(own, with)); // at the same counts the mean is 0.058 lower
+  with.quality.mean = 0.75;
+  EXPECT_TRUE(S2::internal::better_mesh(own, with));
+}
+
 TEST(Realize, AFaceWhoseTemplateCornersDoNotMeshMeshesWithItsOwnCorners)
 {
   // A circular segment of 150 degrees in 5 chords: the run turns too little for a second

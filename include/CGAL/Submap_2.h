@@ -40,6 +40,7 @@
 
 #include <algorithm>
 #include <array>
+#include <charconv>
 #include <chrono>
 #include <climits>
 #include <iterator>
@@ -438,11 +439,12 @@ struct Folded_attempt
   std::string first_error, error;
 };
 
-// Past each way's first, a folded assignment is refined only while the run's work is below
-// this (reference seconds, add_work()). One refinement may cost tens of seconds: its fill has up
-// to 16 times the quads, and the untangler works where it still folds (FreeMono "m": 68 s for
-// the best assignment, whose fill still folds at 4 times the counts, then its 5th best
-// meshes). A face refused in the end takes at most about one more refinement past this.
+// Past each way's first, and beside a later assignment that meshed (later_or_refined()), a
+// folded assignment is refined only while the run's work is below this (reference seconds,
+// add_work()). One refinement may cost tens of seconds: its fill has up to 16 times the quads,
+// and the untangler works where it still folds (FreeMono "m": 68 s for the best assignment,
+// whose fill still folds at 4 times the counts, then its 5th best meshes). A face refused in
+// the end takes at most about one more refinement past this.
 constexpr double later_refinements_within_work = 100;
 
 // The `j`-th folded assignment of `fold` again, its fill tried at 2 and 4 times the counts: the
@@ -467,6 +469,71 @@ Submap_result_2<K> submap_refined(const Submap_result_2<K>& r, const Options& pa
   if(rank > 1)
     t.warnings.push_back(later_assignment_warning(t, fold.first_error, rank));
   return t;
+}
+
+// Whether the mesh `other` is better than `kept`, the one of the corners preferred (the
+// templates', or the smaller beta): a better worst quad, and, at the same refinement of the
+// counts, a mean scaled Jacobian at most `mean_slack` lower. The worst quad alone is not
+// enough: on the paper's Fig. 14 face (a chamfer, a fillet and a round), the face's own
+// corners make the L a 4-sided map, worst quad 0.64 against the templates' 0.26 but mean 0.895
+// against 0.984, visibly distorted. A refined mesh's mean counts more interior quads, near 1,
+// and is no measure against a coarser one's: Liberation Sans "d" with its templates' corners at
+// 4 times the counts has mean 0.761 and worst quad 0.058, its own corners 0.703 and 0.140.
+template <class K>
+bool better_mesh(const Submap_result_2<K>& other, const Submap_result_2<K>& kept)
+{
+  constexpr double mean_slack = 0.05;
+  return other.quality.min > kept.quality.min &&
+         (other.intervals.refinement != kept.intervals.refinement || other.quality.mean >= kept.quality.mean - mean_slack);
+}
+
+// A mesh's quality as a warning quotes it: "min scaled Jacobian 0.162, mean 0.808".
+inline std::string quality_text(const Quality_report& q)
+{
+  const auto fixed = [](double x) {
+    char buffer[32];
+    return std::string(buffer, std::to_chars(buffer, buffer + sizeof(buffer), x, std::chars_format::fixed, 3).ptr);
+  };
+  return "min scaled Jacobian " + fixed(q.min) + ", mean " + fixed(q.mean);
+}
+
+// `later`, a later assignment, meshed at the program's counts, but the fill of a better one
+// (the first of `fold`) folded. That one is refined (submap_refined()) and kept unless the later
+// mesh is better (better_mesh()): the best corners do not always make the better mesh (FreeSans
+// "3": its 2nd best assignment gives a worst quad of 0.70, its best refined 2x 0.16), nor the
+// program's counts (FreeMono "U": 0.115 against the best refined's 0.138). The kept mesh's
+// warning says what the other gave; `later`'s last warning is its later_assignment_warning().
+template <class MIPTraits, class K, class Traits>
+Submap_result_2<K> later_or_refined(Submap_result_2<K> later, const Submap_result_2<K>& r, const Options& parameters, const Traits& traits,
+                                    const Folded_attempt& fold)
+{
+  const int rank = int(fold.folds.front()) + 1;
+  const std::string best = rank == 1 ? "best" : std::to_string(rank) + ordinal_suffix(rank) + " best";
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<Submap_result_2<K>> refined;
+  try {
+    refined = submap_refined<MIPTraits>(r, parameters, traits, fold, 0);
+  } catch(const Time_limit_reached&) { // the later mesh is valid, and is kept
+    later.warnings.back() += "; the time limit was reached refining the " + best;
+  } catch(const Not_submappable& e) {
+    if(*e.what()) later.warnings.back() += "; " + std::string(e.what());
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if(!refined || better_mesh(later, *refined)) {
+    if(refined)
+      later.warnings.back() += "; the " + best + " refined " + std::to_string(refined->intervals.refinement) +
+                               " times meshed too, with " + quality_text(refined->quality) + ", and was not kept";
+    later.seconds.emplace_back(refined ? "refinement_not_kept" : "failed_refinements", seconds);
+    return later;
+  }
+  double later_seconds = 0; // every attempt after the classification, up to the later mesh
+  for(std::size_t s = r.seconds.size(); s < later.seconds.size(); ++s) later_seconds += later.seconds[s].second;
+  refined->seconds.emplace_back("later_assignment_not_kept", later_seconds);
+  const int later_rank = int(fold.failed.size()) + 1;
+  refined->warnings.push_back("the " + std::to_string(later_rank) + ordinal_suffix(later_rank) +
+                              " best corner assignment meshed at the interval program's counts, with " + quality_text(later.quality) +
+                              ", and was not kept");
+  return std::move(*refined);
 }
 
 // One way of meshing a face, for refining its folds: the result to start from, its options and
@@ -530,11 +597,14 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Option
 {
   // The corner objective does not see the later stages: when the best assignment does not mesh
   // (no embedding of the intervals, a fold the untangler cannot undo, an O-grid whose loops
-  // cannot share one period), it is excluded and the next best is tried. The refinement comes
-  // last, so that a face that meshes at the program's counts keeps that mesh.
+  // cannot share one period), it is excluded and the next best is tried. A fold is refined
+  // only after a later assignment meshed at the program's counts (later_or_refined()), or none
+  // did (submap_refined_folds()): refining at the first fold would lose the better meshes the
+  // program's counts give some faces.
   std::vector<Corner_assignment> failed;
   std::string first_error;
   std::vector<std::size_t> folds; // how many were excluded when each fold came
+  double best_folded_beta = 0;    // of the first fold
   // Every attempt's time: the stage times of those that did not mesh are gone with them.
   std::vector<std::pair<std::string, double>> attempts;
   for(int attempt = 1;; ++attempt) {
@@ -549,13 +619,18 @@ Submap_result_2<K> submap_with_retries(const Submap_result_2<K>& r, const Option
         for(const auto& a : attempts) failed_seconds += a.second;
         t.seconds.emplace(t.seconds.begin() + std::ptrdiff_t(r.seconds.size()), attempts.front().first, failed_seconds); // before its own stages
         t.warnings.push_back(later_assignment_warning(t, first_error, attempt));
+        if(!folds.empty() && !within_beta(t.corners.max_deviation_deg, best_folded_beta) && work_done() <= later_refinements_within_work)
+          return later_or_refined<MIPTraits>(std::move(t), r, parameters, traits, Folded_attempt{std::move(failed), std::move(folds), first_error, {}});
       }
       return t;
     } catch(const Time_limit_reached&) {
       throw;
     } catch(const Not_submappable& e) {
       if(failed.empty()) first_error = e.what();
-      if(t.check.inverted > 0) folds.push_back(failed.size());
+      if(t.check.inverted > 0) {
+        if(folds.empty()) best_folded_beta = t.corners.max_deviation_deg;
+        folds.push_back(failed.size());
+      }
       const bool corners_failed = assigned.types.empty(); // nothing was assigned to exclude
       const bool spent = attempt >= exactly_cut_attempts && work_done() > late_attempts_within_work;
       if(corners_failed || attempt >= parameters.corner_attempts || spent) {
@@ -637,17 +712,6 @@ bool crowds_a_feature(const Submap_boundary_2<K>& own, const Submap_boundary_2<K
   return false;
 }
 
-// Whether a mesh without the templates is better than the one with them: a better worst quad,
-// and a mean scaled Jacobian at most `mean_slack` lower. The worst quad alone is not enough: on
-// the paper's Fig. 14 face (a chamfer, a fillet and a round), the face's own corners make the L a
-// 4-sided map, worst quad 0.64 against 0.26 but mean 0.895 against 0.984, visibly distorted.
-template <class K>
-bool better_without_templates(const Submap_result_2<K>& own, const Submap_result_2<K>& with)
-{
-  constexpr double mean_slack = 0.05;
-  return own.quality.min > with.quality.min && own.quality.mean >= with.quality.mean - mean_slack;
-}
-
 // Stages 1 to 7 from the validated boundary in `r`. Where the templates found features, the
 // face is also classified without them, and meshed that way when the templates' mesh fails or
 // may lose: on a polyline a template's corners are vertices of its run and keep their angles
@@ -697,7 +761,7 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Options& paramet
   } catch(const Not_submappable& e) {
     own_error = e.what();
   }
-  if(with && !(own && better_without_templates(*own, *with))) {
+  if(with && !(own && better_mesh(*own, *with))) {
     with->seconds.insert(with->seconds.end(), own_time.begin(), own_time.end());
     return *with;
   }
