@@ -63,10 +63,13 @@ public:
   /// How the last `solve()` ended.
   Program_status status() const { return m_status; }
   /// The work of the last `solve()`: the matrix's nonzeros times the simplex iterations plus 10
-  /// per branch-and-bound subproblem. A simplex iteration, and GLPK's default branching
-  /// (Driebeck-Tomlin, a tableau row per fractional column) at a subproblem, each read the
-  /// matrix. Over the solves of real faces' programs that took over 20 ms, 80 % took 0.3 to 1.7
-  /// times this count's least-squares fit to their time (doc/pipeline.md, "Robustness").
+  /// per branch-and-bound subproblem. A simplex iteration reads the matrix, and so does the
+  /// branching at a subproblem. The branching is by pseudocosts, whose first estimate for a
+  /// column is at most 30 dual simplex iterations on a copy of the program for each branch:
+  /// those are not in the count, at most 60 iterations a column in a solve. Over the solves of
+  /// real faces' programs that took over 20 ms, 80 % took 0.3 to 1.7 times this count's
+  /// least-squares fit to their time under GLPK's default branching, and pseudocosts take less
+  /// than half of that (doc/pipeline.md, "Robustness").
   double work() const { return m_work; }
 
   /// Solves the program. \returns `true` if it found an optimal solution, whose values are then
@@ -142,6 +145,10 @@ public:
       glp_iocp parm;
       glp_init_iocp(&parm);
       parm.msg_lev = GLP_MSG_OFF;
+      // Pseudocosts, not GLPK's default Driebeck-Tomlin rule, whose tableau row per fractional
+      // column at every branching was most of the time of the hard faces (doc/benchmarks.md,
+      // "GLPK's branching rule"): the same work counted, under half the time.
+      parm.br_tech = GLP_BR_PCH;
       parm.tm_lim = milliseconds_left();
       parm.cb_func = &stop_at_limits;
       parm.cb_info = &limits;
