@@ -303,7 +303,7 @@ bool has_stage(const S2::Submap_result_2<K>& r, const std::string& name)
 
 } // namespace
 
-TEST(Realize, AFoldedBestAssignmentRefinedIsKeptWhereItsMeshIsBetterThanALaterOnes)
+TEST(Realize, AFoldedBestAssignmentRefinedIsKeptWhereItsMeshIsBetterThanTheLaterOne)
 {
   // FreeMono's "U": the best assignment's fill folds at a stroke end one interval across; the
   // 2nd best meshes at the program's counts, min scaled Jacobian 0.115. The best at twice the
