@@ -206,9 +206,7 @@ TEST(Realize, AFoldPinnedByTheBoundaryMeshesAtTwiceTheCountsWithTheSameCorners)
   // FreeMono's "S" (test/real): the fill of its best corner assignment has an inverted quad
   // corner whose three nodes are boundary nodes, at a stroke end one interval across, which no
   // interior node can repair. The same corners at twice the counts mesh; it used to be refused.
-  S2::Curve_polygon_2<K> face;
-  S2::IO::read_curve_polygon_WKT_file(std::string(SUBMAP_TEST_CORPUS) + "/../real/free_mono_S.wkt", face);
-  const auto r = S2::submap_2(S2::polygon_with_holes(face), SP::element_size(20).corner_attempts(1));
+  const auto r = mesh_wkt("../real/free_mono_S", 20);
   expect_valid_structured_mesh(r);
   EXPECT_EQ(r.corners.status, S2::Corner_status::OPTIMAL);
   EXPECT_EQ(r.intervals.refinement, 2);

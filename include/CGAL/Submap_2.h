@@ -308,6 +308,9 @@ std::vector<std::uint8_t> blamed_for_folds(const Submap_result_2<K>& r, const st
 
 inline const char* ordinal_suffix(int n) { return n % 100 / 10 == 1 ? "th" : n % 10 == 1 ? "st" : n % 10 == 2 ? "nd" : n % 10 == 3 ? "rd" : "th"; }
 
+// The `rank`-th best as messages name a corner assignment: "best", "2nd best", ...
+inline std::string ranked_best(int rank) { return rank == 1 ? "best" : std::to_string(rank) + ordinal_suffix(rank) + " best"; }
+
 // The refinements tried when the fill at the program's counts folds (refine_intervals()), each
 // twice the last, while the refined mesh has at most `max_refined_quads` quads and fits the
 // memory limit: beyond that one would cost more than every corner attempt together.
@@ -424,9 +427,9 @@ constexpr double late_attempts_within_work = 10;
 template <class K>
 std::string later_assignment_warning(const Submap_result_2<K>& t, const std::string& first_error, int rank)
 {
-  return "the best corner assignment did not mesh (" + first_error + "); meshed with the " + std::to_string(rank) +
-         ordinal_suffix(rank) + " best (" + (t.boundary.number_of_holes() > 0 ? t.corners.embedding + ", " : std::string()) +
-         "beta " + std::to_string(t.corners.max_deviation_deg) + " deg)";
+  return "the best corner assignment did not mesh (" + first_error + "); meshed with the " + ranked_best(rank) + " (" +
+         (t.boundary.number_of_holes() > 0 ? t.corners.embedding + ", " : std::string()) + "beta " +
+         std::to_string(t.corners.max_deviation_deg) + " deg)";
 }
 
 // What a way's retries leave for a refinement when none of its assignments meshed: the
@@ -463,8 +466,8 @@ Submap_result_2<K> submap_refined(const Submap_result_2<K>& r, const Options& pa
     throw;
   } catch(const Not_submappable&) {
     throw Not_submappable(t.intervals.refinement == 1 ? std::string() :
-                          "the fill of the " + (rank == 1 ? std::string() : std::to_string(rank) + ordinal_suffix(rank) + " ") +
-                            "best assignment still folded at " + std::to_string(t.intervals.refinement) + " times the interval counts");
+                          "the fill of the " + ranked_best(rank) + " assignment still folded at " + std::to_string(t.intervals.refinement) +
+                            " times the interval counts");
   }
   if(rank > 1)
     t.warnings.push_back(later_assignment_warning(t, fold.first_error, rank));
@@ -508,7 +511,7 @@ Submap_result_2<K> later_or_refined(Submap_result_2<K> later, const Submap_resul
                                     const Folded_attempt& fold)
 {
   const int rank = int(fold.folds.front()) + 1;
-  const std::string best = rank == 1 ? "best" : std::to_string(rank) + ordinal_suffix(rank) + " best";
+  const std::string best = ranked_best(rank);
   const auto start = std::chrono::steady_clock::now();
   std::optional<Submap_result_2<K>> refined;
   try {
@@ -530,9 +533,8 @@ Submap_result_2<K> later_or_refined(Submap_result_2<K> later, const Submap_resul
   for(std::size_t s = r.seconds.size(); s < later.seconds.size(); ++s) later_seconds += later.seconds[s].second;
   refined->seconds.emplace_back("later_assignment_not_kept", later_seconds);
   const int later_rank = int(fold.failed.size()) + 1;
-  refined->warnings.push_back("the " + std::to_string(later_rank) + ordinal_suffix(later_rank) +
-                              " best corner assignment meshed at the interval program's counts, with " + quality_text(later.quality) +
-                              ", and was not kept");
+  refined->warnings.push_back("the " + ranked_best(later_rank) + " corner assignment meshed at the interval program's counts, with " +
+                              quality_text(later.quality) + ", and was not kept");
   return std::move(*refined);
 }
 
