@@ -7,6 +7,10 @@
 #include <CGAL/Submap_2/submap_model_2.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <chrono>
+#include <optional>
+#include <thread>
+
 using namespace submap_test;
 
 TEST(GLPKTraits, AnIntegerInfeasibleProgramIsInfeasible)
@@ -101,6 +105,41 @@ TEST(TimeLimit, ReachedBeforeAnyMeshIsARefusalNamingTheStage)
     EXPECT_EQ(std::string(e.what()),
               "the time limit of 1e-09 s was reached in the corner assignment; allow more time (--time-limit) or use a larger size");
     EXPECT_EQ(e.code(), S2::Error_code::TIME_LIMIT_REACHED);
+  }
+}
+
+// The limit reached after the feature templates' mesh is made, while the face's own corners are
+// assigned to compare with it: the templates' mesh passed the self-check and is returned, with a
+// warning, not dropped for a refusal. A cancel there still ends the run as Cancelled. The
+// callback sleeps past the limit once the templates' way has meshed (well within the limit).
+TEST(TimeLimit, ReachedComparingWithTheOwnCornersKeepsTheTemplatesMesh)
+{
+  const Polygon_with_holes face = read_corpus("fillet_quarter");
+  const auto limit = std::chrono::seconds(2);
+  std::optional<std::chrono::steady_clock::time_point> start;
+  const auto r = S2::submap_2(face, SP::element_size(0.4).time_limit(double(limit.count())).progress([&](const std::string& stage, double fraction) {
+    if(!start) start = std::chrono::steady_clock::now(); // after the deadline's start
+    if(stage == "mesh_with_templates" && fraction == 1) std::this_thread::sleep_until(*start + limit + std::chrono::milliseconds(50));
+    return true;
+  }));
+  EXPECT_TRUE(r.templates_used);
+  EXPECT_TRUE(r.check.valid()) << r.check.failures();
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_EQ(r.warnings.back(), "the time limit was reached before the face's own corners were compared with the feature templates'");
+  // The same mesh as the templates' way gives alone, with no time limit.
+  const auto alone = S2::submap_2(face, SP::element_size(0.4));
+  EXPECT_TRUE(alone.templates_used);
+  EXPECT_EQ(r.mesh.points, alone.mesh.points);
+  EXPECT_EQ(r.mesh.quads, alone.mesh.quads);
+
+  int classified = 0;
+  try {
+    S2::submap_2(face, SP::element_size(0.4).progress([&](const std::string& stage, double) {
+      return !(stage == "classify" && ++classified == 2); // the face's own classification
+    }));
+    FAIL();
+  } catch(const S2::Cancelled& e) {
+    EXPECT_EQ(std::string(e.what()), "the run was cancelled by its progress callback in classify");
   }
 }
 

@@ -747,13 +747,21 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Options& paramet
 
   Options without = parameters;
   without.use_feature_templates = false;
-  classify_and_match(plain, without, np);
-  if(with) { // the face's own corners may only win where they deviate less and crowd no feature
-    const auto own_corners = best_corners<MIPTraits>(plain.boundary, without, traits);
-    if(!own_corners || within_beta(realized_deviation_deg(with->boundary), realized_deviation_deg(*own_corners)) ||
-       crowds_a_feature(*own_corners, with->boundary, with->features))
-      return *with;
+  std::optional<Submap_boundary_2<K>> own_corners;
+  try {
+    classify_and_match(plain, without, np);
+    if(with) own_corners = best_corners<MIPTraits>(plain.boundary, without, traits);
+  } catch(const Cancelled&) {
+    throw;
+  } catch(const Time_limit_reached&) { // the templates' mesh passed the self-check, and is kept
+    if(!with) throw;
+    with->warnings.push_back("the time limit was reached before the face's own corners were compared with the feature templates'");
+    return *with;
   }
+  // The face's own corners may only win where they deviate less and crowd no feature.
+  if(with && (!own_corners || within_beta(realized_deviation_deg(with->boundary), realized_deviation_deg(*own_corners)) ||
+              crowds_a_feature(*own_corners, with->boundary, with->features)))
+    return *with;
   std::optional<Submap_result_2<K>> own;
   std::string own_error;
   try {
