@@ -109,32 +109,37 @@ TEST(TimeLimit, ReachedBeforeAnyMeshIsARefusalNamingTheStage)
 }
 
 // The limit reached after the feature templates' mesh is made, while the face's own corners are
-// assigned to compare with it: the templates' mesh passed the self-check and is returned, with a
-// warning, not dropped for a refusal. A cancel there still ends the run as Cancelled. The
-// callback sleeps past the limit once the templates' way has meshed (well within the limit).
+// assigned, or meshed, to compare with it: the templates' mesh passed the self-check and is
+// returned, with a warning, not dropped for a refusal. A cancel there still ends the run as
+// Cancelled. The callback sleeps past the limit once the run is there (well within the limit).
 TEST(TimeLimit, ReachedComparingWithTheOwnCornersKeepsTheTemplatesMesh)
 {
-  const Polygon_with_holes face = read_corpus("fillet_quarter");
-  const auto limit = std::chrono::seconds(2);
-  std::optional<std::chrono::steady_clock::time_point> start;
-  const auto r = S2::submap_2(face, SP::element_size(0.4).time_limit(double(limit.count())).progress([&](const std::string& stage, double fraction) {
-    if(!start) start = std::chrono::steady_clock::now(); // after the deadline's start
-    if(stage == "mesh_with_templates" && fraction == 1) std::this_thread::sleep_until(*start + limit + std::chrono::milliseconds(50));
-    return true;
-  }));
-  EXPECT_TRUE(r.templates_used);
-  EXPECT_TRUE(r.check.valid()) << r.check.failures();
-  ASSERT_FALSE(r.warnings.empty());
-  EXPECT_EQ(r.warnings.back(), "the time limit was reached before the face's own corners were compared with the feature templates'");
-  // The same mesh as the templates' way gives alone, with no time limit.
-  const auto alone = S2::submap_2(face, SP::element_size(0.4));
-  EXPECT_TRUE(alone.templates_used);
-  EXPECT_EQ(r.mesh.points, alone.mesh.points);
-  EXPECT_EQ(r.mesh.quads, alone.mesh.quads);
-
+  struct Case { const char* face; double size; const char* stage; double fraction; const char* warning; };
+  for(const Case& c : {Case{"fillet_quarter", 0.4, "mesh_with_templates", 1,
+                            "the time limit was reached before the face's own corners were compared with the feature templates'"},
+                       Case{"../real/gmsh_simple3_s1", 1, "mesh_without_templates", 0,
+                            "the time limit was reached meshing with the face's own corners, to compare with the feature templates'"}}) {
+    const Polygon_with_holes face = read_corpus(c.face);
+    const auto limit = std::chrono::seconds(2);
+    std::optional<std::chrono::steady_clock::time_point> start;
+    const auto r = S2::submap_2(face, SP::element_size(c.size).time_limit(double(limit.count())).progress([&](const std::string& stage, double fraction) {
+      if(!start) start = std::chrono::steady_clock::now(); // after the deadline's start
+      if(stage == c.stage && fraction == c.fraction) std::this_thread::sleep_until(*start + limit + std::chrono::milliseconds(50));
+      return true;
+    }));
+    EXPECT_TRUE(r.templates_used) << c.face;
+    EXPECT_TRUE(r.check.valid()) << c.face << ": " << r.check.failures();
+    ASSERT_FALSE(r.warnings.empty()) << c.face;
+    EXPECT_EQ(r.warnings.back(), c.warning);
+    // The mesh the run without a limit keeps: the templates' here.
+    const auto unlimited = S2::submap_2(face, SP::element_size(c.size));
+    EXPECT_TRUE(unlimited.templates_used) << c.face;
+    EXPECT_EQ(r.mesh.points, unlimited.mesh.points) << c.face;
+    EXPECT_EQ(r.mesh.quads, unlimited.mesh.quads) << c.face;
+  }
   int classified = 0;
   try {
-    S2::submap_2(face, SP::element_size(0.4).progress([&](const std::string& stage, double) {
+    S2::submap_2(read_corpus("fillet_quarter"), SP::element_size(0.4).progress([&](const std::string& stage, double) {
       return !(stage == "classify" && ++classified == 2); // the face's own classification
     }));
     FAIL();

@@ -766,8 +766,11 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Options& paramet
   std::string own_error;
   try {
     own = Stage_timer(own_time)("mesh_without_templates", [&] { return submap_with_retries<MIPTraits>(plain, without, traits, &own_fold); });
+  } catch(const Cancelled&) {
+    throw;
   } catch(const Time_limit_reached&) {
     if(!with) throw;
+    with->warnings.push_back("the time limit was reached meshing with the face's own corners, to compare with the feature templates'");
   } catch(const Not_submappable& e) {
     own_error = e.what();
   }
