@@ -12,6 +12,9 @@
 #ifdef __SSE2__
 #include <emmintrin.h>
 #endif
+#if defined(__GNUC__) && defined(__x86_64__)
+#include <immintrin.h>
+#endif
 
 namespace CGAL {
 namespace Submap_2 {
@@ -76,6 +79,39 @@ inline double scaled_jacobian(const std::array<double, 4>& x, const std::array<d
 inline double scaled_jacobian(const std::array<double, 4>& x, const std::array<double, 4>& y)
 {
   return scaled_jacobian_by_corner(x, y);
+}
+#endif
+
+#if defined(__GNUC__) && defined(__x86_64__)
+#define CGAL_SUBMAP_2_HAS_AVX2_PATH 1
+// The same operations four corners at a time, with AVX2, so again the same bits (no FMA: AVX2
+// does not enable it, and a fused multiply-add would round once where the definition rounds
+// twice). Compiled for AVX2 whatever the build's flags, and called only where the processor has
+// it (has_avx2()), from a loop compiled for AVX2 too, so that it is inlined there.
+[[gnu::target("avx2")]] inline double scaled_jacobian_avx2(const std::array<double, 4>& x, const std::array<double, 4>& y)
+{
+  const __m256d xs = _mm256_loadu_pd(x.data()), ys = _mm256_loadu_pd(y.data());
+  // Side c runs from corner c to c + 1: lanes (1, 2, 3, 0) minus lanes (0, 1, 2, 3).
+  const __m256d dx = _mm256_sub_pd(_mm256_permute4x64_pd(xs, 0x39), xs), dy = _mm256_sub_pd(_mm256_permute4x64_pd(ys, 0x39), ys);
+  const __m256d l = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
+  // Corner c's other side is side c - 1 reversed: lanes (3, 0, 1, 2), negated.
+  const __m256d zero = _mm256_setzero_pd();
+  const __m256d bx = _mm256_sub_pd(zero, _mm256_permute4x64_pd(dx, 0x93)), by = _mm256_sub_pd(zero, _mm256_permute4x64_pd(dy, 0x93));
+  const __m256d lb = _mm256_permute4x64_pd(l, 0x93);
+  const __m256d j = _mm256_div_pd(_mm256_sub_pd(_mm256_mul_pd(dx, by), _mm256_mul_pd(dy, bx)), _mm256_mul_pd(l, lb));
+  const __m256d ok = _mm256_and_pd(_mm256_cmp_pd(l, zero, _CMP_GT_OQ), _mm256_cmp_pd(lb, zero, _CMP_GT_OQ));
+  alignas(32) double js[4];
+  _mm256_store_pd(js, _mm256_blendv_pd(_mm256_set1_pd(-1.0), j, ok));
+  double worst = 1.0;
+  for(int c = 0; c < 4; ++c) worst = std::min(worst, js[c]);
+  return worst;
+}
+
+// Whether the processor runs AVX2 (read once, by the C library's start-up probe).
+inline bool has_avx2()
+{
+  static const bool avx2 = __builtin_cpu_supports("avx2");
+  return avx2;
 }
 #endif
 
