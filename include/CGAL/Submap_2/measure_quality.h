@@ -37,7 +37,7 @@ template <class K, class ScaledJacobian>
 [[gnu::always_inline]] inline void measure_quads(const Quad_mesh_2<K>& mesh, Quality_report& r, ScaledJacobian sj)
 {
   // The running values are locals: a member of `r` might alias the stores of the Jacobians, and
-  // would go to memory at each quad (a chain of stores and loads, 2 ms a 10^6 quads).
+  // went to memory at each quad (a chain of stores and loads, 1 ms in 8.6 at 10^6 quads).
   double min = 1, sum = 0;
   std::array<std::size_t, 10> histogram{};
   double* const jacobians = r.scaled_jacobian.data();

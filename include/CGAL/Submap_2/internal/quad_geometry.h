@@ -107,7 +107,7 @@ inline double scaled_jacobian(const std::array<double, 4>& x, const std::array<d
   return worst;
 }
 
-// Whether the processor runs AVX2 (read once, by the C library's start-up probe).
+// Whether the processor and the system run AVX2 (the compiler runtime's probe at start-up).
 inline bool has_avx2()
 {
   static const bool avx2 = __builtin_cpu_supports("avx2");
