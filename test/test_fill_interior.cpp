@@ -307,11 +307,11 @@ TEST(FillInterior, TheUntanglersCornerHessianIsTheClampedSecondDerivative)
   EXPECT_GT(most_negative, -1e-12);
 }
 
-TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoAndFourCornersAtATime)
+TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoCornersFourCornersAndFourQuadsAtATime)
 {
   // scaled_jacobian() works two corners at a time where SSE2 is there, scaled_jacobian_avx2()
-  // four where AVX2 is; every mesh's quality and every smoothing move rest on them giving
-  // scaled_jacobian_by_corner()'s bits exactly. Random
+  // four, and measure_quality() four quads at a time where AVX2 is; every mesh's quality and
+  // every smoothing move rest on them giving scaled_jacobian_by_corner()'s bits exactly. Random
   // quads at scales from 1e-150 to 1e150, inverted and bow-tied ones among them, and the
   // special ones: a side of no length, a flat corner, a corner whose cross product is -0.
   using Q = std::array<double, 4>;
@@ -321,7 +321,11 @@ TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoAndFourCornersAtATime)
                                      {{0, 0, 0, 0}, {0, 0, 0, 0}},          // a point
                                      {{0, 1, 2, 1}, {0, 0, 0, 1}},          // corner 1 flat: 0
                                      {{0, 0, 1, 1}, {0, 1, 1, 0}},          // clockwise: -1
-                                     {{-0.0, 1, 1, -0.0}, {0, -0.0, 1, 1}}}; // signed zeros
+                                     {{-0.0, 1, 1, -0.0}, {0, -0.0, 1, 1}}, // signed zeros
+                                     {{-1, 0, -1, 0}, {0, 0, 0, -0.0}},     // flat, corners -0, +0, +0, +0: the first, -0
+                                     {{0, 1e6, 1e6, 0}, {0, 0, 1, 1}},      // a long rectangle: 1
+                                     {{0, 2, 1.5, 0.5}, {0, 0, 1, 1}},      // a trapezoid
+                                     {{0, 2, 0.5, 0}, {0, 0, 0.5, 2}}};     // a dart, reflex at corner 2: inverted
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> coordinate(-1, 1);
   for(double scale : {1e-150, 1e-8, 1.0, 3e5, 1e150})
@@ -335,7 +339,7 @@ TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoAndFourCornersAtATime)
     const double fast = S2::internal::scaled_jacobian(x, y), reference = S2::internal::scaled_jacobian_by_corner(x, y);
     EXPECT_EQ(std::memcmp(&fast, &reference, sizeof(double)), 0) << fast << " against " << reference;
 #ifdef CGAL_SUBMAP_2_HAS_AVX2_PATH
-    if(S2::internal::has_avx2()) { // four corners at a time, as measure_quality() takes them there
+    if(S2::internal::has_avx2()) { // four corners at a time, as measure_quality() takes the last quads
       const double four = S2::internal::scaled_jacobian_avx2(x, y);
       EXPECT_EQ(std::memcmp(&four, &reference, sizeof(double)), 0) << four << " against " << reference;
     }
@@ -350,5 +354,37 @@ TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoAndFourCornersAtATime)
   EXPECT_EQ(S2::internal::scaled_jacobian(quads[3].first, quads[3].second), -1.0);
   EXPECT_EQ(S2::internal::scaled_jacobian(quads[4].first, quads[4].second), 0.0);
   EXPECT_EQ(S2::internal::scaled_jacobian(quads[5].first, quads[5].second), -1.0);
+  EXPECT_TRUE(std::signbit(S2::internal::scaled_jacobian_by_corner(quads[7].first, quads[7].second)));
+  EXPECT_EQ(S2::internal::scaled_jacobian(quads[8].first, quads[8].second), 1.0);
+  EXPECT_LT(S2::internal::scaled_jacobian(quads[10].first, quads[10].second), 0.0);
   EXPECT_GT(inverted, 1000u); // random corners: most quads have an inverted corner
+
+  // The same quads as a mesh, each on four nodes of its own (10,011 of them: four at a time, and
+  // three one at a time after), measured by measure_quality(): the same bits for each, and the
+  // least, mean and histogram of a plain loop over the definition.
+  S2::Quad_mesh_2<K> mesh;
+  for(const auto& [x, y] : quads) {
+    const auto first = static_cast<std::uint32_t>(mesh.points.size());
+    for(int c = 0; c < 4; ++c) mesh.points.emplace_back(x[c], y[c]);
+    mesh.quads.push_back({{first, first + 1, first + 2, first + 3}});
+  }
+  mesh.logical.resize(mesh.points.size());
+  mesh.on_boundary.assign(mesh.points.size(), 1);
+  mesh.boundary_vertex.assign(mesh.points.size(), -1);
+  mesh.neighbors.resize(mesh.quads.size());
+  const S2::Quality_report quality = S2::measure_quality(mesh);
+  ASSERT_EQ(quads.size() % 4, 3u);
+  ASSERT_EQ(quality.scaled_jacobian.size(), quads.size());
+  double least = 1, sum = 0;
+  std::array<std::size_t, 10> histogram{};
+  for(std::size_t q = 0; q < quads.size(); ++q) {
+    const double reference = S2::internal::scaled_jacobian_by_corner(quads[q].first, quads[q].second);
+    EXPECT_EQ(std::memcmp(&quality.scaled_jacobian[q], &reference, sizeof(double)), 0) << q << ": " << quality.scaled_jacobian[q] << " against " << reference;
+    least = std::min(least, reference);
+    sum += reference;
+    ++histogram[std::min<std::size_t>(9, static_cast<std::size_t>(std::max(0.0, reference) * 10))];
+  }
+  EXPECT_EQ(quality.min, least);
+  EXPECT_EQ(quality.mean, sum / double(quads.size()));
+  EXPECT_EQ(quality.histogram, histogram);
 }

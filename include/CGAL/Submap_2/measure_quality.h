@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <array>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -31,28 +32,36 @@ struct Quality_report
 
 namespace internal {
 
-// The pass over the quads, with `sj` the scaled Jacobian of a quad's corners. Inlined into
-// each caller, so that the AVX2 one is compiled for AVX2 with its scaled Jacobian inside.
-template <class K, class ScaledJacobian>
-[[gnu::always_inline]] inline void measure_quads(const Quad_mesh_2<K>& mesh, Quality_report& r, ScaledJacobian sj)
+// The minimum, mean and histogram of the measured Jacobians, in a pass of their own: the loops
+// that measure are bound by how many quads the processor keeps in flight, and run faster without
+// this work. The running values are locals: members of the report might alias the stores of
+// the Jacobians, and went to memory at each quad (a chain of stores and loads).
+inline void summarize_quality(Quality_report& r)
 {
-  // The running values are locals: a member of `r` might alias the stores of the Jacobians, and
-  // went to memory at each quad (a chain of stores and loads, 1 ms in 8.6 at 10^6 quads).
   double min = 1, sum = 0;
   std::array<std::size_t, 10> histogram{};
-  double* const jacobians = r.scaled_jacobian.data();
-  for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
-    std::array<double, 4> x, y;
-    quad_coordinates(mesh, q, x, y);
-    const double j = sj(x, y);
-    jacobians[q] = j;
+  for(const double j : r.scaled_jacobian) {
     min = std::min(min, j);
     sum += j;
     ++histogram[std::min<std::size_t>(9, static_cast<std::size_t>(std::max(0.0, j) * 10))];
   }
   r.min = min;
-  r.mean = mesh.number_of_quads() ? sum / mesh.number_of_quads() : 0;
+  r.mean = r.scaled_jacobian.empty() ? 0 : sum / r.scaled_jacobian.size();
   r.histogram = histogram;
+}
+
+// The scaled Jacobians of the quads from `first` on, one at a time, with `sj` that of a quad's
+// corners. Inlined into each caller, so that the AVX2 one is compiled for AVX2 with its scaled
+// Jacobian inside.
+template <class K, class ScaledJacobian>
+[[gnu::always_inline]] inline void measure_quads(const Quad_mesh_2<K>& mesh, Quality_report& r, std::size_t first, ScaledJacobian sj)
+{
+  double* const jacobians = r.scaled_jacobian.data();
+  for(std::size_t q = first; q < mesh.number_of_quads(); ++q) {
+    std::array<double, 4> x, y;
+    quad_coordinates(mesh, q, x, y);
+    jacobians[q] = sj(x, y);
+  }
 }
 
 #ifdef CGAL_SUBMAP_2_HAS_AVX2_PATH
@@ -61,10 +70,27 @@ struct Scaled_jacobian_avx2
   [[gnu::target("avx2")]] double operator()(const std::array<double, 4>& x, const std::array<double, 4>& y) const { return scaled_jacobian_avx2(x, y); }
 };
 
+// Four quads at a time where the coordinates are doubles, the rest one at a time.
 template <class K>
 [[gnu::target("avx2")]] void measure_quads_avx2(const Quad_mesh_2<K>& mesh, Quality_report& r)
 {
-  measure_quads(mesh, r, Scaled_jacobian_avx2());
+  std::size_t batched = 0;
+  if constexpr(std::is_same_v<typename K::FT, double>) {
+    batched = mesh.number_of_quads() / 4 * 4;
+    const auto& points = mesh.points;
+    const auto& quads = mesh.quads;
+    double* const jacobians = r.scaled_jacobian.data();
+    for(std::size_t q = 0; q < batched; q += 4) {
+      __m256d x[4], y[4];
+      for(int c = 0; c < 4; ++c) {
+        const auto &p0 = points[quads[q][c]], &p1 = points[quads[q + 1][c]], &p2 = points[quads[q + 2][c]], &p3 = points[quads[q + 3][c]];
+        x[c] = _mm256_set_pd(p3.x(), p2.x(), p1.x(), p0.x());
+        y[c] = _mm256_set_pd(p3.y(), p2.y(), p1.y(), p0.y());
+      }
+      _mm256_storeu_pd(jacobians + q, scaled_jacobians_of_four_avx2(x, y));
+    }
+  }
+  measure_quads(mesh, r, batched, Scaled_jacobian_avx2());
 }
 #endif
 
@@ -72,8 +98,8 @@ template <class K>
 
 /// \ingroup PkgSubmap2Stages
 /// Scaled Jacobian of every quad (the Verdict definition: the worst corner's cross product over
-/// the product of its edge lengths), its minimum, mean and histogram. On x86-64 with AVX2 the
-/// corners are taken four at a time, with the same bits as two at a time.
+/// the product of its edge lengths), its minimum, mean and histogram. On x86-64 with AVX2, four
+/// quads are measured at a time, with the same bits as one at a time.
 template <class K>
 Quality_report measure_quality(const Quad_mesh_2<K>& mesh)
 {
@@ -81,12 +107,12 @@ Quality_report measure_quality(const Quad_mesh_2<K>& mesh)
   Quality_report r;
   internal::assign_in_huge_pages(r.scaled_jacobian, mesh.number_of_quads(), 0.0);
 #ifdef CGAL_SUBMAP_2_HAS_AVX2_PATH
-  if(internal::has_avx2()) {
+  if(internal::has_avx2())
     internal::measure_quads_avx2(mesh, r);
-    return r;
-  }
+  else
 #endif
-  internal::measure_quads(mesh, r, [](const std::array<double, 4>& x, const std::array<double, 4>& y) { return internal::scaled_jacobian(x, y); });
+    internal::measure_quads(mesh, r, 0, [](const std::array<double, 4>& x, const std::array<double, 4>& y) { return internal::scaled_jacobian(x, y); });
+  internal::summarize_quality(r);
   return r;
 }
 

@@ -45,8 +45,9 @@ inline double scaled_jacobian_by_corner(const std::array<double, 4>& x, const st
 
 #ifdef __SSE2__
 // The same operations two corners at a time, so the same bits: IEEE rounds a square root,
-// product or quotient alike in any lane, x[p] - x[c] is exactly -(x[c] - x[p]), and the
-// corners are taken in the same order for the least. The scalar square roots (which also test
+// product or quotient alike in any lane, and the corners are taken in the same order for the
+// least. Each side is a difference of its own, x[p] - x[c] too: 0 - (x[c] - x[p]), the same
+// number otherwise, is +0 where x[p] is -0 and x[c] is +0 (a flat corner's sign, until session 26). The scalar square roots (which also test
 // for errno) were most of the quality's time; measure_quality() is 1.5x faster for this.
 inline double scaled_jacobian(const std::array<double, 4>& x, const std::array<double, 4>& y)
 {
@@ -57,10 +58,10 @@ inline double scaled_jacobian(const std::array<double, 4>& x, const std::array<d
   const __m128d dy01 = _mm_sub_pd(_mm_shuffle_pd(y01, y23, 1), y01), dy23 = _mm_sub_pd(_mm_shuffle_pd(y23, y01, 1), y23);
   const __m128d l01 = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(dx01, dx01), _mm_mul_pd(dy01, dy01)));
   const __m128d l23 = _mm_sqrt_pd(_mm_add_pd(_mm_mul_pd(dx23, dx23), _mm_mul_pd(dy23, dy23)));
-  // Corner c's other side is side c - 1, from c to c - 1 reversed: sides (3, 0) and (1, 2).
+  // Corner c's other side runs to corner c - 1: corners (3, 0) and (1, 2) minus the lanes.
   const __m128d zero = _mm_setzero_pd();
-  const __m128d bx01 = _mm_sub_pd(zero, _mm_shuffle_pd(dx23, dx01, 1)), bx23 = _mm_sub_pd(zero, _mm_shuffle_pd(dx01, dx23, 1));
-  const __m128d by01 = _mm_sub_pd(zero, _mm_shuffle_pd(dy23, dy01, 1)), by23 = _mm_sub_pd(zero, _mm_shuffle_pd(dy01, dy23, 1));
+  const __m128d bx01 = _mm_sub_pd(_mm_shuffle_pd(x23, x01, 1), x01), bx23 = _mm_sub_pd(_mm_shuffle_pd(x01, x23, 1), x23);
+  const __m128d by01 = _mm_sub_pd(_mm_shuffle_pd(y23, y01, 1), y01), by23 = _mm_sub_pd(_mm_shuffle_pd(y01, y23, 1), y23);
   const __m128d lb01 = _mm_shuffle_pd(l23, l01, 1), lb23 = _mm_shuffle_pd(l01, l23, 1);
   const __m128d j01 = _mm_div_pd(_mm_sub_pd(_mm_mul_pd(dx01, by01), _mm_mul_pd(dy01, bx01)), _mm_mul_pd(l01, lb01));
   const __m128d j23 = _mm_div_pd(_mm_sub_pd(_mm_mul_pd(dx23, by23), _mm_mul_pd(dy23, bx23)), _mm_mul_pd(l23, lb23));
@@ -94,9 +95,9 @@ inline double scaled_jacobian(const std::array<double, 4>& x, const std::array<d
   // Side c runs from corner c to c + 1: lanes (1, 2, 3, 0) minus lanes (0, 1, 2, 3).
   const __m256d dx = _mm256_sub_pd(_mm256_permute4x64_pd(xs, 0x39), xs), dy = _mm256_sub_pd(_mm256_permute4x64_pd(ys, 0x39), ys);
   const __m256d l = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
-  // Corner c's other side is side c - 1 reversed: lanes (3, 0, 1, 2), negated.
+  // Corner c's other side runs to corner c - 1: lanes (3, 0, 1, 2) minus lanes (0, 1, 2, 3).
   const __m256d zero = _mm256_setzero_pd();
-  const __m256d bx = _mm256_sub_pd(zero, _mm256_permute4x64_pd(dx, 0x93)), by = _mm256_sub_pd(zero, _mm256_permute4x64_pd(dy, 0x93));
+  const __m256d bx = _mm256_sub_pd(_mm256_permute4x64_pd(xs, 0x93), xs), by = _mm256_sub_pd(_mm256_permute4x64_pd(ys, 0x93), ys);
   const __m256d lb = _mm256_permute4x64_pd(l, 0x93);
   const __m256d j = _mm256_div_pd(_mm256_sub_pd(_mm256_mul_pd(dx, by), _mm256_mul_pd(dy, bx)), _mm256_mul_pd(l, lb));
   const __m256d ok = _mm256_and_pd(_mm256_cmp_pd(l, zero, _CMP_GT_OQ), _mm256_cmp_pd(lb, zero, _CMP_GT_OQ));
@@ -104,6 +105,31 @@ inline double scaled_jacobian(const std::array<double, 4>& x, const std::array<d
   _mm256_store_pd(js, _mm256_blendv_pd(_mm256_set1_pd(-1.0), j, ok));
   double worst = 1.0;
   for(int c = 0; c < 4; ++c) worst = std::min(worst, js[c]);
+  return worst;
+}
+
+// The scaled Jacobians of four quads at once, a quad a lane: `x[c]` and `y[c]` hold corner c of
+// each. Corner by corner, the operations of scaled_jacobian_by_corner() (the least by
+// _mm256_min_pd(j, worst), which is j < worst ? j : worst, as std::min(worst, j)), so again the
+// same bits, and no operation across lanes: half the instructions a quad of
+// scaled_jacobian_avx2(), whose loop is bound by how many quads the processor keeps in flight.
+[[gnu::target("avx2")]] inline __m256d scaled_jacobians_of_four_avx2(const __m256d (&x)[4], const __m256d (&y)[4])
+{
+  __m256d dx[4], dy[4], l[4];
+  for(int c = 0; c < 4; ++c) {
+    dx[c] = _mm256_sub_pd(x[(c + 1) % 4], x[c]);
+    dy[c] = _mm256_sub_pd(y[(c + 1) % 4], y[c]);
+    l[c] = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx[c], dx[c]), _mm256_mul_pd(dy[c], dy[c])));
+  }
+  const __m256d zero = _mm256_setzero_pd(), minus_one = _mm256_set1_pd(-1.0);
+  __m256d worst = _mm256_set1_pd(1.0);
+  for(int c = 0; c < 4; ++c) {
+    const int p = (c + 3) % 4;
+    const __m256d bx = _mm256_sub_pd(x[p], x[c]), by = _mm256_sub_pd(y[p], y[c]);
+    const __m256d j = _mm256_div_pd(_mm256_sub_pd(_mm256_mul_pd(dx[c], by), _mm256_mul_pd(dy[c], bx)), _mm256_mul_pd(l[c], l[p]));
+    const __m256d ok = _mm256_and_pd(_mm256_cmp_pd(l[c], zero, _CMP_GT_OQ), _mm256_cmp_pd(l[p], zero, _CMP_GT_OQ));
+    worst = _mm256_min_pd(_mm256_blendv_pd(minus_one, j, ok), worst);
+  }
   return worst;
 }
 
