@@ -46,9 +46,9 @@ inline double scaled_jacobian_by_corner(const std::array<double, 4>& x, const st
 #ifdef __SSE2__
 // The same operations two corners at a time, so the same bits: IEEE rounds a square root,
 // product or quotient alike in any lane, and the corners are taken in the same order for the
-// least. Each side is a difference of its own, x[p] - x[c] too: 0 - (x[c] - x[p]), the same
-// number otherwise, is +0 where x[p] is -0 and x[c] is +0 (a flat corner's sign, until session 26). The scalar square roots (which also test
-// for errno) were most of the quality's time; measure_quality() is 1.5x faster for this.
+// least. Each side is a difference of its own, x[p] - x[c] too: 0 - (x[c] - x[p]) is the same
+// number but where x[p] is -0 and x[c] is +0, and gave a flat corner +0 for -0 until session 26.
+// The scalar square roots (which also test for errno) were most of the quality's time.
 inline double scaled_jacobian(const std::array<double, 4>& x, const std::array<double, 4>& y)
 {
   const __m128d x01 = _mm_loadu_pd(&x[0]), x23 = _mm_loadu_pd(&x[2]);
@@ -133,10 +133,11 @@ inline double scaled_jacobian(const std::array<double, 4>& x, const std::array<d
   return worst;
 }
 
-// Whether the processor and the system run AVX2 (the compiler runtime's probe at start-up).
+// Whether the processor and the system run AVX2, asked once. The compiler runtime probes at
+// start-up; the explicit probe covers a call from a static constructor that runs before it.
 inline bool has_avx2()
 {
-  static const bool avx2 = __builtin_cpu_supports("avx2");
+  static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
   return avx2;
 }
 #endif
