@@ -307,11 +307,11 @@ TEST(FillInterior, TheUntanglersCornerHessianIsTheClampedSecondDerivative)
   EXPECT_GT(most_negative, -1e-12);
 }
 
-TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoCornersFourCornersAndFourQuadsAtATime)
+TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoCornersAndFourQuadsAtATime)
 {
-  // scaled_jacobian() works two corners at a time where SSE2 is there, scaled_jacobian_avx2()
-  // four, and measure_quality() four quads at a time where AVX2 is; every mesh's quality and
-  // every smoothing move rest on them giving scaled_jacobian_by_corner()'s bits exactly. Random
+  // scaled_jacobian() works two corners at a time where SSE2 is there, and measure_quality()
+  // four quads at a time where AVX2 is; every mesh's quality and every smoothing move rest on
+  // them giving scaled_jacobian_by_corner()'s bits exactly. Random
   // quads at scales from 1e-150 to 1e150, inverted and bow-tied ones among them, and the
   // special ones: a side of no length, a flat corner, a corner whose cross product is -0.
   using Q = std::array<double, 4>;
@@ -338,12 +338,6 @@ TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoCornersFourCornersAndFourQua
   for(const auto& [x, y] : quads) {
     const double fast = S2::internal::scaled_jacobian(x, y), reference = S2::internal::scaled_jacobian_by_corner(x, y);
     EXPECT_EQ(std::memcmp(&fast, &reference, sizeof(double)), 0) << fast << " against " << reference;
-#ifdef CGAL_SUBMAP_2_HAS_AVX2_PATH
-    if(S2::internal::has_avx2()) { // four corners at a time, as measure_quality() takes the last quads
-      const double four = S2::internal::scaled_jacobian_avx2(x, y);
-      EXPECT_EQ(std::memcmp(&four, &reference, sizeof(double)), 0) << four << " against " << reference;
-    }
-#endif
     EXPECT_GE(fast, -1.0);
     EXPECT_LE(fast, 1.0);
     inverted += fast <= 0;

@@ -751,8 +751,6 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Options& paramet
   try {
     classify_and_match(plain, without, np);
     if(with) own_corners = best_corners<MIPTraits>(plain.boundary, without, traits);
-  } catch(const Cancelled&) {
-    throw;
   } catch(const Time_limit_reached&) { // the templates' mesh passed the self-check, and is kept
     if(!with) throw;
     with->warnings.push_back("the time limit was reached before the face's own corners were compared with the feature templates'");
@@ -766,8 +764,6 @@ Submap_result_2<K> submap_validated(Submap_result_2<K> r, const Options& paramet
   std::string own_error;
   try {
     own = Stage_timer(own_time)("mesh_without_templates", [&] { return submap_with_retries<MIPTraits>(plain, without, traits, &own_fold); });
-  } catch(const Cancelled&) {
-    throw;
   } catch(const Time_limit_reached&) {
     if(!with) throw;
     with->warnings.push_back("the time limit was reached meshing with the face's own corners, to compare with the feature templates'");
@@ -976,7 +972,7 @@ Submap_result_2<K> submap_2(const CGAL::Polygon_with_holes_2<K, Container>& poly
   for(auto& v : r.boundary.vertices) v.point = frame.to_local(v.point);
   r = parameters.composite_tolerance > 0 ? internal::submap_composite<MIPTraits>(std::move(r), parameters, np)
                                          : internal::submap_validated<MIPTraits>(std::move(r), parameters, np);
-  internal::check_cancelled("submap_2()");
+  internal::check_cancelled();
   internal::to_input_frame(r, frame);
   r.work = internal::work_done();
   return r;
@@ -1067,7 +1063,7 @@ Submap_result_2<K> submap_2(const Curve_polygon_2<K>& face, const NamedParameter
     if(widened && (!best || widened->quality.min > best->quality.min)) best = std::move(widened);
   }
   if(!best) throw Not_submappable(first_error->what());
-  internal::check_cancelled("submap_2()");
+  internal::check_cancelled();
   if(internal::out_of_time())
     best->warnings.push_back("the time limit ended the comparison of arc samplings; the best mesh found is kept");
   internal::to_input_frame(*best, frame);

@@ -50,26 +50,19 @@ inline void summarize_quality(Quality_report& r)
   r.histogram = histogram;
 }
 
-// The scaled Jacobians of the quads from `first` on, one at a time, with `sj` that of a quad's
-// corners. Inlined into each caller, so that the AVX2 one is compiled for AVX2 with its scaled
-// Jacobian inside.
-template <class K, class ScaledJacobian>
-[[gnu::always_inline]] inline void measure_quads(const Quad_mesh_2<K>& mesh, Quality_report& r, std::size_t first, ScaledJacobian sj)
+// The scaled Jacobians of the quads from `first` on, one at a time.
+template <class K>
+void measure_quads(const Quad_mesh_2<K>& mesh, Quality_report& r, std::size_t first)
 {
   double* const jacobians = r.scaled_jacobian.data();
   for(std::size_t q = first; q < mesh.number_of_quads(); ++q) {
     std::array<double, 4> x, y;
     quad_coordinates(mesh, q, x, y);
-    jacobians[q] = sj(x, y);
+    jacobians[q] = scaled_jacobian(x, y);
   }
 }
 
 #ifdef CGAL_SUBMAP_2_HAS_AVX2_PATH
-struct Scaled_jacobian_avx2
-{
-  [[gnu::target("avx2")]] double operator()(const std::array<double, 4>& x, const std::array<double, 4>& y) const { return scaled_jacobian_avx2(x, y); }
-};
-
 // Four quads at a time where the coordinates are doubles, the rest one at a time.
 template <class K>
 [[gnu::target("avx2")]] void measure_quads_avx2(const Quad_mesh_2<K>& mesh, Quality_report& r)
@@ -90,7 +83,7 @@ template <class K>
       _mm256_storeu_pd(jacobians + q, scaled_jacobians_of_four_avx2(x, y));
     }
   }
-  measure_quads(mesh, r, batched, Scaled_jacobian_avx2());
+  measure_quads(mesh, r, batched);
 }
 #endif
 
@@ -111,7 +104,7 @@ Quality_report measure_quality(const Quad_mesh_2<K>& mesh)
     internal::measure_quads_avx2(mesh, r);
   else
 #endif
-    internal::measure_quads(mesh, r, 0, [](const std::array<double, 4>& x, const std::array<double, 4>& y) { return internal::scaled_jacobian(x, y); });
+    internal::measure_quads(mesh, r, 0);
   internal::summarize_quality(r);
   return r;
 }

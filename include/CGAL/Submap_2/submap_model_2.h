@@ -529,7 +529,7 @@ Submap_model_result_2<internal::Range_kernel<PolygonRange>> submap_model_2(const
   internal::Stage_timer time(r.seconds);
   r.model = time("planar_model", [&] { return build_planar_model<K>(polygons); });
   internal::mesh_planar_model<MIPTraits>(r, time, "polygon", sm, np, parameters);
-  internal::check_cancelled("submap_model_2()");
+  internal::check_cancelled();
   return r;
 }
 
@@ -571,7 +571,7 @@ Submap_model_result_2<K> submap_model_2(const CGAL::Arrangement_2<Traits, Dcel>&
     }
   }
   internal::mesh_planar_model<MIPTraits>(r, time, "region", sm, np, parameters);
-  internal::check_cancelled("submap_model_2()");
+  internal::check_cancelled();
   return r;
 }
 

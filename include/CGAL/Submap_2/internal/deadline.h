@@ -28,6 +28,7 @@ struct Progress
 {
   Progress_function callback;
   std::mutex mutex;
+  std::string stopped_in; // the stage at which the callback said stop: written once, before `cancelled`
   std::atomic<bool> cancelled{false};
 };
 
@@ -127,19 +128,20 @@ inline Cancelled cancelled_error(const std::string& stage)
   return Cancelled("the run was cancelled by its progress callback in " + stage);
 }
 
-// Throws Cancelled, naming `stage`, once the progress callback said stop: at the end of a run
-// too, as a stage that keeps an earlier mesh at its time limit may have caught the cancel.
-inline void check_cancelled(const char* stage)
+// Throws Cancelled, naming the stage at which the progress callback said stop, once it has: at
+// the end of a run too, as a stage that keeps an earlier mesh at its time limit may have caught
+// the cancel.
+inline void check_cancelled()
 {
   const Deadline* d = Deadline::current();
-  if(d && d->progress && d->progress->cancelled) throw cancelled_error(stage);
+  if(d && d->progress && d->progress->cancelled) throw cancelled_error(d->progress->stopped_in);
 }
 
 // Throws Time_limit_reached, naming `stage`, once the deadline has passed (Cancelled once the
 // progress callback said stop).
 inline void check_time(const char* stage)
 {
-  check_cancelled(stage);
+  check_cancelled();
   if(out_of_time()) throw time_limit_error(stage);
 }
 
@@ -152,9 +154,12 @@ inline void report_progress(const char* stage, double fraction)
   Progress& p = *d->progress;
   {
     const std::lock_guard<std::mutex> lock(p.mutex);
-    if(!p.cancelled && !p.callback(stage, std::clamp(fraction, 0.0, 1.0))) p.cancelled = true;
+    if(!p.cancelled && !p.callback(stage, std::clamp(fraction, 0.0, 1.0))) {
+      p.stopped_in = stage;
+      p.cancelled = true;
+    }
   }
-  check_cancelled(stage);
+  check_cancelled();
 }
 
 } // namespace internal

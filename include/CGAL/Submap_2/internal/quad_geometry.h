@@ -85,34 +85,14 @@ inline double scaled_jacobian(const std::array<double, 4>& x, const std::array<d
 
 #if defined(__GNUC__) && defined(__x86_64__)
 #define CGAL_SUBMAP_2_HAS_AVX2_PATH 1
-// The same operations four corners at a time, with AVX2, so again the same bits (no FMA: AVX2
-// does not enable it, and a fused multiply-add would round once where the definition rounds
-// twice). Compiled for AVX2 whatever the build's flags, and called only where the processor has
-// it (has_avx2()), from a loop compiled for AVX2 too, so that it is inlined there.
-[[gnu::target("avx2")]] inline double scaled_jacobian_avx2(const std::array<double, 4>& x, const std::array<double, 4>& y)
-{
-  const __m256d xs = _mm256_loadu_pd(x.data()), ys = _mm256_loadu_pd(y.data());
-  // Side c runs from corner c to c + 1: lanes (1, 2, 3, 0) minus lanes (0, 1, 2, 3).
-  const __m256d dx = _mm256_sub_pd(_mm256_permute4x64_pd(xs, 0x39), xs), dy = _mm256_sub_pd(_mm256_permute4x64_pd(ys, 0x39), ys);
-  const __m256d l = _mm256_sqrt_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)));
-  // Corner c's other side runs to corner c - 1: lanes (3, 0, 1, 2) minus lanes (0, 1, 2, 3).
-  const __m256d zero = _mm256_setzero_pd();
-  const __m256d bx = _mm256_sub_pd(_mm256_permute4x64_pd(xs, 0x93), xs), by = _mm256_sub_pd(_mm256_permute4x64_pd(ys, 0x93), ys);
-  const __m256d lb = _mm256_permute4x64_pd(l, 0x93);
-  const __m256d j = _mm256_div_pd(_mm256_sub_pd(_mm256_mul_pd(dx, by), _mm256_mul_pd(dy, bx)), _mm256_mul_pd(l, lb));
-  const __m256d ok = _mm256_and_pd(_mm256_cmp_pd(l, zero, _CMP_GT_OQ), _mm256_cmp_pd(lb, zero, _CMP_GT_OQ));
-  alignas(32) double js[4];
-  _mm256_store_pd(js, _mm256_blendv_pd(_mm256_set1_pd(-1.0), j, ok));
-  double worst = 1.0;
-  for(int c = 0; c < 4; ++c) worst = std::min(worst, js[c]);
-  return worst;
-}
-
-// The scaled Jacobians of four quads at once, a quad a lane: `x[c]` and `y[c]` hold corner c of
-// each. Corner by corner, the operations of scaled_jacobian_by_corner() (the least by
+// The scaled Jacobians of four quads at once with AVX2, a quad a lane: `x[c]` and `y[c]` hold
+// corner c of each. Corner by corner, the operations of scaled_jacobian_by_corner() (the least by
 // _mm256_min_pd(j, worst), which is j < worst ? j : worst, as std::min(worst, j)), so again the
-// same bits, and no operation across lanes: half the instructions a quad of
-// scaled_jacobian_avx2(), whose loop is bound by how many quads the processor keeps in flight.
+// same bits (no FMA: AVX2 does not enable it, and a fused multiply-add would round once where the
+// definition rounds twice), and no operation across lanes: a loop over quads is bound by how
+// many the processor keeps in flight, so by the instructions a quad. Compiled for AVX2 whatever
+// the build's flags, and called only where the processor has it (has_avx2()), from a loop
+// compiled for AVX2 too, so that it is inlined there.
 [[gnu::target("avx2")]] inline __m256d scaled_jacobians_of_four_avx2(const __m256d (&x)[4], const __m256d (&y)[4])
 {
   __m256d dx[4], dy[4], l[4];
