@@ -50,19 +50,22 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
   Quad_mesh_2<K> mesh;
   // Interior nodes: the nearest boundary node along each of the four logical directions
   // (+i, +k, -i, -k), how many steps away read off the logical coordinates. Nodes are made row
-  // by row, so -i and -k come from the nodes one step back as each node is made. Quads come in
-  // the same order, corners counter-clockwise from the lower left: every interior node is the
-  // lower left corner of one quad, whose right and upper corners a backward pass over the quads
-  // completes first; there +i and +k come, and the node is placed.
+  // by row, so -i and -k come from the nodes one step back as each node is made, and `hit` holds
+  // them. Quads come in the same order, corners counter-clockwise from the lower left: every
+  // interior node is the lower left corner of one quad, whose right and upper corners a backward
+  // pass over the quads completes first; there +i and +k come, the node is placed, and its -k
+  // entry of `hit` takes its +k, which the node one step below reads. A boundary node's entry is
+  // itself, both ways.
   const bool rows = period <= 0; // an O-grid's rows may run round the hole: columns only
-  std::vector<std::array<std::uint32_t, 4>> hit;
+  std::vector<std::array<std::uint32_t, 2>> hit;
   internal::reserve_in_huge_pages(hit, internal::lattice_nodes_bound(loops, period));
   internal::lattice_topology(
     loops, period, mesh, [](const std::array<int, 2>& ik) { return internal::overlap_error(ik[0], ik[1]); },
-    [&](std::uint32_t n, std::uint32_t left, std::uint32_t below) {
-      auto& h = hit.emplace_back(); // entry by entry: a 16-byte temporary would stall the store
-      if(n == below) { h[0] = n; h[1] = n; h[2] = n; h[3] = n; }
-      else { h[2] = hit[left][2]; h[3] = hit[below][3]; }
+    [&](std::uint32_t n) { hit.push_back({{n, n}}); },
+    [&](std::uint32_t first, std::uint32_t count, std::uint32_t left, const typename Quad_mesh_2<K>::Quad* below) {
+      const std::uint32_t row_end = rows ? hit[left][0] : internal::no_node;
+      hit.resize(first + count);
+      for(std::uint32_t j = 0; j < count; ++j) hit[first + j] = {{row_end, hit[below[j][0]][1]}};
     });
   const std::size_t n_nodes = mesh.logical.size();
   internal::reserve_in_huge_pages(mesh.points, n_nodes);
@@ -78,22 +81,26 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
     return FT(std::abs(mesh.logical[to][axis] - mesh.logical[from][axis]));
   };
   const std::size_t n_quads = mesh.quads.size();
+  std::uint32_t row_end = 0; // +i of the node placed last
   for(std::size_t back = 0; back < n_quads; ++back) {
     if(back % (1 << 18) == 0) internal::report_progress("fill", double(back) / double(n_quads)); // about every 10 ms
     const auto& q = mesh.quads[n_quads - 1 - back];
     const std::uint32_t n = q[0];
     if(mesh.on_boundary[n]) continue;
-    if(rows) hit[n][0] = hit[q[1]][0];
-    hit[n][1] = hit[q[3]][1];
-    const Point& c = mesh.points[hit[n][3]]; const Point& d = mesh.points[hit[n][1]]; // column ends
-    const FT dc = steps(hit[n][3], n, 1), dd = steps(n, hit[n][1], 1), sc = dc + dd;
+    // An interior right corner is the lower left one of the quad just before: its +i is held
+    // in a register, as reading it back from `hit` would wait on the store of each node.
+    const std::uint32_t ai = hit[n][0], bi = mesh.on_boundary[q[1]] ? q[1] : row_end, ci = hit[n][1], di = hit[q[3]][1];
+    row_end = bi;
+    hit[n][1] = di;
+    const Point& c = mesh.points[ci]; const Point& d = mesh.points[di]; // column ends (-k, +k)
+    const FT dc = steps(ci, n, 1), dd = steps(n, di, 1), sc = dc + dd;
     if(!rows) {
       const FT w = FT(1) / sc;
       mesh.points[n] = Point((dd * c.x() + dc * d.x()) * w, (dd * c.y() + dc * d.y()) * w);
       continue;
     }
-    const Point& a = mesh.points[hit[n][2]]; const Point& b = mesh.points[hit[n][0]]; // row ends (-i, +i)
-    const FT da = steps(hit[n][2], n, 0), db = steps(n, hit[n][0], 0), sr = da + db;
+    const Point& a = mesh.points[ai]; const Point& b = mesh.points[bi]; // row ends (-i, +i)
+    const FT da = steps(ai, n, 0), db = steps(n, bi, 0), sr = da + db;
     // The row's and the column's interpolations, (db a + da b) / sr and (dd c + dc d) / sc,
     // weighted 1 / sr^2 and 1 / sc^2, with the denominators multiplied out: one division, not eight.
     const FT wr = sc * sc * sc, wc = sr * sr * sr, w = FT(1) / (sr * sc * (sr * sr + sc * sc));

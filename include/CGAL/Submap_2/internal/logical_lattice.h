@@ -182,15 +182,21 @@ std::size_t lattice_nodes_bound(const Loops& loops, int period)
 // each one unit step from the next, the face on the left), without positions: nodes (one per
 // group of inside cells glued around a lattice point), quads (one per inside cell, row by row),
 // neighbours, the boundary loops and `on_boundary`. Node `n` of loop `l` is
-// `mesh.boundary_loops[l][n]`. Nodes are made row by row, and `made(n, left, below)` is told of
-// each as it is, n = 0, 1, ...: for an interior node (four glued cells, no boundary step),
-// `left` and `below` are the nodes one step along -i and -k, made before it; for a boundary
-// node both are n, and so is `left` in a periodic lattice, whose rows may run round without
-// meeting the boundary. The fill meshes the real lattice with it; the interval stage runs it on
-// a compressed one, so that it finds an overlapping embedding before the fill does.
+// `mesh.boundary_loops[l][n]`. Nodes are made row by row, n = 0, 1, ..., and each is told as
+// it is made: a boundary node by `made_boundary(n)`; interior nodes (four glued cells, no
+// boundary step) by `made_interior(first, count, left, below)`, for the run of `count` nodes
+// side by side in a row from node `first` on, where `left` is the node one step along -i of
+// the first (made before it; in a periodic lattice, whose rows may run round without meeting
+// the boundary, `no_node`), and the node one step along -k of node first + j is `below[j][0]`
+// (a quad of the row below, made before). The fill meshes the real lattice with it; the
+// interval stage runs it on a compressed one, so that it finds an overlapping embedding before
+// the fill does.
 // \throws Not_submappable (overlap_error, at `location(i, k)`) if the loops bound no valid region.
-template <class K, class Loops, class Location, class Made>
-void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Location location, Made made)
+constexpr std::uint32_t no_node = UINT32_MAX;
+
+template <class K, class Loops, class Location, class MadeBoundary, class MadeInterior>
+void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Location location,
+                      MadeBoundary made_boundary, MadeInterior made_interior)
 {
   const Logical_lattice L = rasterize(loops, period, location);
   const int W = L.width, H = L.height;
@@ -241,25 +247,35 @@ void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Loca
     } else
       std::fill(fast.begin(), fast.end(), std::uint8_t(0));
     for(int i = 0; i <= last_i; ++i) {
+      if(fast[std::size_t(i)]) { // a run of them: consecutive nodes, corners of consecutive quads
+        int end = i + 1;
+        while(fast[std::size_t(end)]) ++end; // fast[W] is 0
+        const std::uint32_t first = static_cast<std::uint32_t>(mesh.logical.size()), count = std::uint32_t(end - i);
+        const std::size_t c = std::size_t(k) * W + i; // 0 < i < W: no wrap
+        const std::int32_t q = quad_of[c], qb = quad_of[c - W];
+        mesh.logical.resize(first + count);
+        std::array<int, 2>* logical = mesh.logical.data() + first;
+        typename Quad_mesh_2<K>::Quad *above = mesh.quads.data() + q, *below = mesh.quads.data() + qb;
+        for(std::uint32_t j = 0; j < count; ++j) {
+          const std::uint32_t n = first + j;
+          logical[j] = {{i + int(j) + L.min_i, k + L.min_k}};
+          above[j][0] = n; above[std::ptrdiff_t(j) - 1][1] = n; below[std::ptrdiff_t(j) - 1][2] = n; below[j][3] = n;
+        }
+        made_interior(first, count, L.periodic ? no_node : above[-1][0], below);
+        i = end - 1;
+        continue;
+      }
       const auto new_node = [&] {
         mesh.logical.push_back({{i + L.min_i, k + L.min_k}});
         return static_cast<std::uint32_t>(mesh.logical.size() - 1);
       };
-      if(fast[std::size_t(i)]) { // inside cells side by side in a row are consecutive quads
-        const std::uint32_t n = new_node();
-        const std::size_t c = std::size_t(k) * W + i; // 0 < i < W: no wrap
-        const std::int32_t q = quad_of[c], qb = quad_of[c - W];
-        mesh.quads[q][0] = n; mesh.quads[q - 1][1] = n; mesh.quads[qb - 1][2] = n; mesh.quads[qb][3] = n;
-        made(n, L.periodic ? n : mesh.quads[q - 1][0], mesh.quads[qb][0]);
-        continue;
-      }
       const Around a = around_point(i, k);
       if(!(a.in[0] || a.in[1] || a.in[2] || a.in[3])) continue;
       const std::array<std::array<int, 2>, 4> cell{{{i, k}, {i - 1, k}, {i - 1, k - 1}, {i, k - 1}}};
       if(a.glue[0] && a.glue[1] && a.glue[2] && a.glue[3]) {
         const std::uint32_t n = new_node();
         for(int c = 0; c < 4; ++c) corner(cell[c][0], cell[c][1], c) = n;
-        made(n, L.periodic ? n : corner(i - 1, k, 0), corner(i, k - 1, 0));
+        made_interior(n, 1, L.periodic ? no_node : corner(i - 1, k, 0), &mesh.quads[quad_of[L.cell(i, k - 1)]]);
         continue;
       }
       int start = 0;
@@ -270,7 +286,7 @@ void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Loca
         if(c == start || !a.glue[(c + 3) % 4]) {
           current = new_node();
           ++boundary_nodes;
-          made(current, current, current);
+          made_boundary(current);
         }
         corner(cell[c][0], cell[c][1], c) = current;
       }
@@ -294,11 +310,19 @@ void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Loca
       const std::size_t c = L.cell(i, k);
       const std::int32_t q = quad_of[c];
       if(q < 0) continue;
-      auto& across = mesh.neighbors.emplace_back(); // entry by entry: a 16-byte temporary would stall the store
-      if(fast[std::size_t(i)]) { // no wrap, and cells side by side are consecutive quads
-        across[0] = quad_of[c - W]; across[1] = q + 1; across[2] = quad_of[c + W]; across[3] = q - 1;
+      if(fast[std::size_t(i)]) { // a run of them: no wrap, and the cells of a row are consecutive quads
+        int end = i + 1;
+        while(fast[std::size_t(end)]) ++end; // fast[W - 1] is 0
+        const std::int32_t count = end - i, qb = quad_of[c - W], qa = quad_of[c + W];
+        mesh.neighbors.resize(std::size_t(q + count));
+        auto* across = mesh.neighbors.data() + q;
+        for(std::int32_t j = 0; j < count; ++j) {
+          across[j][0] = qb + j; across[j][1] = q + j + 1; across[j][2] = qa + j; across[j][3] = q + j - 1;
+        }
+        i = end - 1;
         continue;
       }
+      auto& across = mesh.neighbors.emplace_back(); // entry by entry: a 16-byte temporary would stall the store
       const auto quad_across = [&](int ci, int ck, bool boundary) {
         return L.in(ci, ck) && !boundary ? quad_of[L.cell(ci, ck)] : Quad_mesh_2<K>::no_neighbor;
       };
