@@ -49,23 +49,24 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
   using Point = typename K::Point_2;
   Quad_mesh_2<K> mesh;
   // Interior nodes: the nearest boundary node along each of the four logical directions
-  // (+i, +k, -i, -k), how many steps away read off the logical coordinates. Nodes are made row
-  // by row, so -i and -k come from the nodes one step back as each node is made, and `hit` holds
-  // them. Quads come in the same order, corners counter-clockwise from the lower left: every
-  // interior node is the lower left corner of one quad, whose right and upper corners a backward
-  // pass over the quads completes first; there +i and +k come, the node is placed, and its -k
-  // entry of `hit` takes its +k, which the node one step below reads. A boundary node's entry is
-  // itself, both ways.
+  // (+i, +k, -i, -k), how many steps away read off the logical coordinates. Along a row, they
+  // are the boundary nodes at the two ends of the node's run (lattice_topology()). Along a
+  // column, they come from the nodes one step away: nodes are made row by row, so -k from the
+  // node below as each node is made, kept in `column_end`; a backward pass over the runs then
+  // completes the nodes above first, takes +k from the node above, places the node, and leaves
+  // its +k in `column_end` for the node below. A boundary node's entry is itself.
+  struct Run { std::uint32_t first, count, quad, row_start; };
   const bool rows = period <= 0; // an O-grid's rows may run round the hole: columns only
-  std::vector<std::array<std::uint32_t, 2>> hit;
-  internal::reserve_in_huge_pages(hit, internal::lattice_nodes_bound(loops, period));
+  std::vector<std::uint32_t> column_end;
+  std::vector<Run> runs;
+  internal::reserve_in_huge_pages(column_end, internal::lattice_nodes_bound(loops, period));
   internal::lattice_topology(
     loops, period, mesh, [](const std::array<int, 2>& ik) { return internal::overlap_error(ik[0], ik[1]); },
-    [&](std::uint32_t n) { hit.push_back({{n, n}}); },
-    [&](std::uint32_t first, std::uint32_t count, std::uint32_t left, const typename Quad_mesh_2<K>::Quad* below) {
-      const std::uint32_t row_end = rows ? hit[left][0] : internal::no_node;
-      hit.resize(first + count);
-      for(std::uint32_t j = 0; j < count; ++j) hit[first + j] = {{row_end, hit[below[j][0]][1]}};
+    [&](std::uint32_t n) { column_end.push_back(n); },
+    [&](std::uint32_t first, std::uint32_t count, std::uint32_t left, std::uint32_t quad, std::uint32_t below) {
+      runs.push_back({first, count, quad, left});
+      column_end.resize(first + count);
+      for(std::uint32_t j = 0; j < count; ++j) column_end[first + j] = column_end[mesh.quads[below + j][0]];
     });
   const std::size_t n_nodes = mesh.logical.size();
   internal::reserve_in_huge_pages(mesh.points, n_nodes);
@@ -80,32 +81,36 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
   const auto steps = [&](std::uint32_t from, std::uint32_t to, int axis) {
     return FT(std::abs(mesh.logical[to][axis] - mesh.logical[from][axis]));
   };
-  const std::size_t n_quads = mesh.quads.size();
-  std::uint32_t row_end = 0; // +i of the node placed last
-  for(std::size_t back = 0; back < n_quads; ++back) {
-    if(back % (1 << 18) == 0) internal::report_progress("fill", double(back) / double(n_quads)); // about every 10 ms
-    const auto& q = mesh.quads[n_quads - 1 - back];
-    const std::uint32_t n = q[0];
-    if(mesh.on_boundary[n]) continue;
-    // An interior right corner is the lower left one of the quad just before: its +i is held
-    // in a register, as reading it back from `hit` would wait on the store of each node.
-    const std::uint32_t ai = hit[n][0], bi = mesh.on_boundary[q[1]] ? q[1] : row_end, ci = hit[n][1], di = hit[q[3]][1];
-    row_end = bi;
-    hit[n][1] = di;
-    const Point& c = mesh.points[ci]; const Point& d = mesh.points[di]; // column ends (-k, +k)
-    const FT dc = steps(ci, n, 1), dd = steps(n, di, 1), sc = dc + dd;
-    if(!rows) {
-      const FT w = FT(1) / sc;
-      mesh.points[n] = Point((dd * c.x() + dc * d.x()) * w, (dd * c.y() + dc * d.y()) * w);
-      continue;
+  const std::size_t interior_nodes = n_nodes - std::size_t(std::count(mesh.on_boundary.begin(), mesh.on_boundary.end(), 1));
+  std::size_t placed = 0, next_report = 0;
+  for(std::size_t r = runs.size(); r-- > 0;) {
+    if(placed >= next_report) { // about every 10 ms
+      internal::report_progress("fill", double(placed) / double(interior_nodes));
+      next_report += 1 << 18;
     }
-    const Point& a = mesh.points[ai]; const Point& b = mesh.points[bi]; // row ends (-i, +i)
-    const FT da = steps(ai, n, 0), db = steps(n, bi, 0), sr = da + db;
-    // The row's and the column's interpolations, (db a + da b) / sr and (dd c + dc d) / sc,
-    // weighted 1 / sr^2 and 1 / sc^2, with the denominators multiplied out: one division, not eight.
-    const FT wr = sc * sc * sc, wc = sr * sr * sr, w = FT(1) / (sr * sc * (sr * sr + sc * sc));
-    mesh.points[n] = Point((wr * (db * a.x() + da * b.x()) + wc * (dd * c.x() + dc * d.x())) * w,
-                           (wr * (db * a.y() + da * b.y()) + wc * (dd * c.y() + dc * d.y())) * w);
+    const Run& run = runs[r];
+    placed += run.count;
+    const typename Quad_mesh_2<K>::Quad* quad = mesh.quads.data() + run.quad;
+    const std::uint32_t ai = run.row_start, bi = quad[run.count - 1][1]; // row ends (-i, +i)
+    CGAL_assertion(!rows || (mesh.on_boundary[ai] && mesh.on_boundary[bi]));
+    for(std::uint32_t j = run.count; j-- > 0;) {
+      const std::uint32_t n = run.first + j, ci = column_end[n], di = column_end[quad[j][3]];
+      column_end[n] = di;
+      const Point& c = mesh.points[ci]; const Point& d = mesh.points[di]; // column ends (-k, +k)
+      const FT dc = steps(ci, n, 1), dd = steps(n, di, 1), sc = dc + dd;
+      if(!rows) {
+        const FT w = FT(1) / sc;
+        mesh.points[n] = Point((dd * c.x() + dc * d.x()) * w, (dd * c.y() + dc * d.y()) * w);
+        continue;
+      }
+      const Point& a = mesh.points[ai]; const Point& b = mesh.points[bi];
+      const FT da = steps(ai, n, 0), db = steps(n, bi, 0), sr = da + db;
+      // The row's and the column's interpolations, (db a + da b) / sr and (dd c + dc d) / sc,
+      // weighted 1 / sr^2 and 1 / sc^2, with the denominators multiplied out: one division, not eight.
+      const FT wr = sc * sc * sc, wc = sr * sr * sr, w = FT(1) / (sr * sc * (sr * sr + sc * sc));
+      mesh.points[n] = Point((wr * (db * a.x() + da * b.x()) + wc * (dd * c.x() + dc * d.x())) * w,
+                             (wr * (db * a.y() + da * b.y()) + wc * (dd * c.y() + dc * d.y())) * w);
+    }
   }
   internal::add_work(double(n_nodes) * internal::fill_seconds_per_node);
   return mesh;

@@ -184,13 +184,14 @@ std::size_t lattice_nodes_bound(const Loops& loops, int period)
 // neighbours, the boundary loops and `on_boundary`. Node `n` of loop `l` is
 // `mesh.boundary_loops[l][n]`. Nodes are made row by row, n = 0, 1, ..., and each is told as
 // it is made: a boundary node by `made_boundary(n)`; interior nodes (four glued cells, no
-// boundary step) by `made_interior(first, count, left, below)`, for the run of `count` nodes
-// side by side in a row from node `first` on, where `left` is the node one step along -i of
-// the first (made before it; in a periodic lattice, whose rows may run round without meeting
-// the boundary, `no_node`), and the node one step along -k of node first + j is `below[j][0]`
-// (a quad of the row below, made before). The fill meshes the real lattice with it; the
-// interval stage runs it on a compressed one, so that it finds an overlapping embedding before
-// the fill does.
+// boundary step) by `made_interior(first, count, left, quad, below)`, for a run of `count`
+// nodes side by side in a row from node `first` on. Node first + j is the lower left corner of
+// quad `quad + j` and the upper left one of quad `below + j`, whose lower left corner (one step
+// along -k) was made before; `left`, one step along -i of the first, too, or it is `no_node`
+// in a periodic lattice, whose rows may run round without meeting the boundary. Elsewhere a
+// run is all the interior nodes between two boundary nodes of a row, `left` the first of them.
+// The fill meshes the real lattice with it; the interval stage runs it on a compressed one, so
+// that it finds an overlapping embedding before the fill does.
 // \throws Not_submappable (overlap_error, at `location(i, k)`) if the loops bound no valid region.
 constexpr std::uint32_t no_node = UINT32_MAX;
 
@@ -261,7 +262,7 @@ void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Loca
           logical[j] = {{i + int(j) + L.min_i, k + L.min_k}};
           above[j][0] = n; above[std::ptrdiff_t(j) - 1][1] = n; below[std::ptrdiff_t(j) - 1][2] = n; below[j][3] = n;
         }
-        made_interior(first, count, L.periodic ? no_node : above[-1][0], below);
+        made_interior(first, count, L.periodic ? no_node : above[-1][0], std::uint32_t(q), std::uint32_t(qb));
         i = end - 1;
         continue;
       }
@@ -275,7 +276,8 @@ void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Loca
       if(a.glue[0] && a.glue[1] && a.glue[2] && a.glue[3]) {
         const std::uint32_t n = new_node();
         for(int c = 0; c < 4; ++c) corner(cell[c][0], cell[c][1], c) = n;
-        made_interior(n, 1, L.periodic ? no_node : corner(i - 1, k, 0), &mesh.quads[quad_of[L.cell(i, k - 1)]]);
+        made_interior(n, 1, L.periodic ? no_node : corner(i - 1, k, 0), std::uint32_t(quad_of[L.cell(i, k)]),
+                      std::uint32_t(quad_of[L.cell(i, k - 1)]));
         continue;
       }
       int start = 0;
