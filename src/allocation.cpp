@@ -2,9 +2,9 @@
 // The CLI's allocation. A mesh of 10^6 quads allocates some 280 MB of arrays that live for one
 // stage or two, and fresh memory is expensive: the kernel zeroes and maps every page on its first
 // touch (on the development VM a third of a run's time was that zeroing, doc/benchmarks.md).
-// - Every block of 4 MiB or more is asked for in transparent huge pages before anything writes
-//   it, as the library asks for its own arrays (internal/huge_pages.h): the Surface_mesh's and the
-//   standard library's arrays are out of the library's reach.
+// - Every block with a whole 2 MiB page inside is asked for in transparent huge pages before
+//   anything writes it, as the library asks for its own arrays (internal/huge_pages.h): the
+//   Surface_mesh's and the standard library's arrays are out of the library's reach.
 // - glibc gives blocks above its mmap threshold back to the kernel when they are freed, so the
 //   next stage's arrays are fresh again; with the threshold at its largest (32 MiB) and no
 //   trimming below 2 GiB, blocks up to 32 MiB are kept and reused. Larger ones (meshes past

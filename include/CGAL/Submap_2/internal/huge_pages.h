@@ -26,7 +26,7 @@ constexpr std::size_t huge_page_bytes = std::size_t(2) << 20;
 inline void advise_huge_pages(const void* data, std::size_t bytes)
 {
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
-  if(bytes < 2 * huge_page_bytes) return; // no whole huge page inside, or one at most
+  if(bytes < huge_page_bytes) return; // no whole huge page inside
   const std::uintptr_t first = (reinterpret_cast<std::uintptr_t>(data) + huge_page_bytes - 1) & ~(huge_page_bytes - 1);
   const std::uintptr_t last = (reinterpret_cast<std::uintptr_t>(data) + bytes) & ~(huge_page_bytes - 1);
   if(last > first) ::madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE); // a refusal changes nothing
