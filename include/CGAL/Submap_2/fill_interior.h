@@ -55,16 +55,18 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
   // node below as each node is made, kept in `column_end`; a backward pass over the runs then
   // completes the nodes above first, takes +k from the node above, places the node, and leaves
   // its +k in `column_end` for the node below. A boundary node's entry is itself.
-  struct Run { std::uint32_t first, count, quad, row_start; };
+  struct Run { std::uint32_t first, count, quad, row_start; }; // its nodes, its first quad, its -i end
   const bool rows = period <= 0; // an O-grid's rows may run round the hole: columns only
   std::vector<std::uint32_t> column_end;
   std::vector<Run> runs;
+  std::size_t interior_nodes = 0;
   internal::reserve_in_huge_pages(column_end, internal::lattice_nodes_bound(loops, period));
   internal::lattice_topology(
     loops, period, mesh, [](const std::array<int, 2>& ik) { return internal::overlap_error(ik[0], ik[1]); },
     [&](std::uint32_t n) { column_end.push_back(n); },
     [&](std::uint32_t first, std::uint32_t count, std::uint32_t left, std::uint32_t quad, std::uint32_t below) {
       runs.push_back({first, count, quad, left});
+      interior_nodes += count;
       column_end.resize(first + count);
       for(std::uint32_t j = 0; j < count; ++j) column_end[first + j] = column_end[mesh.quads[below + j][0]];
     });
@@ -81,7 +83,6 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
   const auto steps = [&](std::uint32_t from, std::uint32_t to, int axis) {
     return FT(std::abs(mesh.logical[to][axis] - mesh.logical[from][axis]));
   };
-  const std::size_t interior_nodes = n_nodes - std::size_t(std::count(mesh.on_boundary.begin(), mesh.on_boundary.end(), 1));
   std::size_t placed = 0, next_report = 0;
   for(std::size_t r = runs.size(); r-- > 0;) {
     if(placed >= next_report) { // about every 10 ms

@@ -178,6 +178,9 @@ std::size_t lattice_nodes_bound(const Loops& loops, int period)
   return std::size_t(std::max<std::int64_t>(cells, 0) + steps);
 }
 
+// No node: lattice_topology()'s `left` in a periodic lattice.
+constexpr std::uint32_t no_node = UINT32_MAX;
+
 // The structured mesh of the logical region bounded by `loops` (sequences of lattice points,
 // each one unit step from the next, the face on the left), without positions: nodes (one per
 // group of inside cells glued around a lattice point), quads (one per inside cell, row by row),
@@ -187,14 +190,13 @@ std::size_t lattice_nodes_bound(const Loops& loops, int period)
 // boundary step) by `made_interior(first, count, left, quad, below)`, for a run of `count`
 // nodes side by side in a row from node `first` on. Node first + j is the lower left corner of
 // quad `quad + j` and the upper left one of quad `below + j`, whose lower left corner (one step
-// along -k) was made before; `left`, one step along -i of the first, too, or it is `no_node`
-// in a periodic lattice, whose rows may run round without meeting the boundary. Elsewhere a
-// run is all the interior nodes between two boundary nodes of a row, `left` the first of them.
+// along -k) was made before. `left` is the node one step along -i of the first, made before it
+// too (`no_node` in a periodic lattice, whose rows may run round without meeting the boundary);
+// elsewhere a run is all the interior nodes between two boundary nodes of a row, `left` the
+// first of them.
 // The fill meshes the real lattice with it; the interval stage runs it on a compressed one, so
 // that it finds an overlapping embedding before the fill does.
 // \throws Not_submappable (overlap_error, at `location(i, k)`) if the loops bound no valid region.
-constexpr std::uint32_t no_node = UINT32_MAX;
-
 template <class K, class Loops, class Location, class MadeBoundary, class MadeInterior>
 void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Location location,
                       MadeBoundary made_boundary, MadeInterior made_interior)
