@@ -307,10 +307,10 @@ TEST(FillInterior, TheUntanglersCornerHessianIsTheClampedSecondDerivative)
   EXPECT_GT(most_negative, -1e-12);
 }
 
-TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoCornersAndFourQuadsAtATime)
+TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoCornersAndFourOrEightQuadsAtATime)
 {
   // scaled_jacobian() works two corners at a time where SSE2 is there, and measure_quality()
-  // four quads at a time where AVX2 is; every mesh's quality and every smoothing move rest on
+  // four or eight quads at a time where AVX2 or AVX-512 is; every mesh's quality and every smoothing move rest on
   // them giving scaled_jacobian_by_corner()'s bits exactly. Random
   // quads at scales from 1e-150 to 1e150, inverted and bow-tied ones among them, and the
   // special ones: a side of no length, a flat corner, a corner whose cross product is -0.
@@ -353,8 +353,8 @@ TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoCornersAndFourQuadsAtATime)
   EXPECT_LT(S2::internal::scaled_jacobian(quads[10].first, quads[10].second), 0.0);
   EXPECT_GT(inverted, 1000u); // random corners: most quads have an inverted corner
 
-  // The same quads as a mesh, each on four nodes of its own (10,011 of them: four at a time, and
-  // three one at a time after), measured by measure_quality(): the same bits for each, and the
+  // The same quads as a mesh, each on four nodes of its own (10,011 of them: four or eight at a
+  // time, and three one at a time after), measured by measure_quality(): the same bits for each, and the
   // least, mean and histogram of a plain loop over the definition.
   S2::Quad_mesh_2<K> mesh;
   for(const auto& [x, y] : quads) {
@@ -381,4 +381,14 @@ TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoCornersAndFourQuadsAtATime)
   EXPECT_EQ(quality.min, least);
   EXPECT_EQ(quality.mean, sum / double(quads.size()));
   EXPECT_EQ(quality.histogram, histogram);
+#ifdef CGAL_SUBMAP_2_HAS_X86_SIMD_PATHS
+  // measure_quality() takes the widest path the processor has; where it has AVX-512, the AVX2
+  // path must give the same bits too.
+  if(S2::internal::has_avx2()) {
+    S2::Quality_report four;
+    four.scaled_jacobian.assign(quads.size(), 2.0);
+    S2::internal::measure_quads_avx2(mesh, four);
+    EXPECT_EQ(std::memcmp(four.scaled_jacobian.data(), quality.scaled_jacobian.data(), quads.size() * sizeof(double)), 0);
+  }
+#endif
 }

@@ -11,7 +11,6 @@
 
 #include <algorithm>
 #include <array>
-#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -62,25 +61,54 @@ void measure_quads(const Quad_mesh_2<K>& mesh, Quality_report& r, std::size_t fi
   }
 }
 
-#ifdef CGAL_SUBMAP_2_HAS_AVX2_PATH
-// Four quads at a time where the coordinates are doubles, the rest one at a time.
+#ifdef CGAL_SUBMAP_2_HAS_X86_SIMD_PATHS
+// Four quads at a time, the rest one at a time. A quad a lane: corner c's (x, y) of quads 0 and
+// 2 and of quads 1 and 3 in two registers, whose low and high halves are then corner c's x
+// and y of the four in order.
 template <class K>
 [[gnu::target("avx2")]] void measure_quads_avx2(const Quad_mesh_2<K>& mesh, Quality_report& r)
 {
   std::size_t batched = 0;
-  if constexpr(std::is_same_v<typename K::FT, double>) {
+  if constexpr(has_packed_points<K>()) {
     batched = mesh.number_of_quads() / 4 * 4;
-    const auto& points = mesh.points;
     const auto& quads = mesh.quads;
     double* const jacobians = r.scaled_jacobian.data();
     for(std::size_t q = 0; q < batched; q += 4) {
       __m256d x[4], y[4];
       for(int c = 0; c < 4; ++c) {
-        const auto &p0 = points[quads[q][c]], &p1 = points[quads[q + 1][c]], &p2 = points[quads[q + 2][c]], &p3 = points[quads[q + 3][c]];
-        x[c] = _mm256_set_pd(p3.x(), p2.x(), p1.x(), p0.x());
-        y[c] = _mm256_set_pd(p3.y(), p2.y(), p1.y(), p0.y());
+        __m128d corner[4];
+        for(int k = 0; k < 4; ++k) corner[k] = _mm_loadu_pd(packed_point(mesh, quads[q + k][c]));
+        const __m256d even = _mm256_insertf128_pd(_mm256_castpd128_pd256(corner[0]), corner[2], 1);
+        const __m256d odd = _mm256_insertf128_pd(_mm256_castpd128_pd256(corner[1]), corner[3], 1);
+        x[c] = _mm256_unpacklo_pd(even, odd);
+        y[c] = _mm256_unpackhi_pd(even, odd);
       }
       _mm256_storeu_pd(jacobians + q, scaled_jacobians_of_four_avx2(x, y));
+    }
+  }
+  measure_quads(mesh, r, batched);
+}
+
+// Eight quads at a time, loaded as above, the rest one at a time.
+template <class K>
+[[gnu::target("avx512f,avx512dq")]] void measure_quads_avx512(const Quad_mesh_2<K>& mesh, Quality_report& r)
+{
+  std::size_t batched = 0;
+  if constexpr(has_packed_points<K>()) {
+    batched = mesh.number_of_quads() / 8 * 8;
+    const auto& quads = mesh.quads;
+    double* const jacobians = r.scaled_jacobian.data();
+    for(std::size_t q = 0; q < batched; q += 8) {
+      __m512d x[4], y[4];
+      for(int c = 0; c < 4; ++c) {
+        __m128d corner[8];
+        for(int k = 0; k < 8; ++k) corner[k] = _mm_loadu_pd(packed_point(mesh, quads[q + k][c]));
+        const __m512d even = _mm512_insertf64x2(_mm512_insertf64x2(_mm512_insertf64x2(_mm512_castpd128_pd512(corner[0]), corner[2], 1), corner[4], 2), corner[6], 3);
+        const __m512d odd = _mm512_insertf64x2(_mm512_insertf64x2(_mm512_insertf64x2(_mm512_castpd128_pd512(corner[1]), corner[3], 1), corner[5], 2), corner[7], 3);
+        x[c] = _mm512_maskz_unpacklo_pd(every_lane, even, odd);
+        y[c] = _mm512_maskz_unpackhi_pd(every_lane, even, odd);
+      }
+      _mm512_storeu_pd(jacobians + q, scaled_jacobians_of_eight_avx512(x, y));
     }
   }
   measure_quads(mesh, r, batched);
@@ -91,16 +119,18 @@ template <class K>
 
 /// \ingroup PkgSubmap2Stages
 /// Scaled Jacobian of every quad (the Verdict definition: the worst corner's cross product over
-/// the product of its edge lengths), its minimum, mean and histogram. On x86-64 with AVX2, four
-/// quads are measured at a time, with the same bits as one at a time.
+/// the product of its edge lengths), its minimum, mean and histogram. On x86-64 with AVX-512 or
+/// AVX2, eight or four quads are measured at a time, with the same bits as one at a time.
 template <class K>
 Quality_report measure_quality(const Quad_mesh_2<K>& mesh)
 {
   CGAL_precondition(mesh.has_consistent_arrays());
   Quality_report r;
   internal::assign_in_huge_pages(r.scaled_jacobian, mesh.number_of_quads(), 0.0);
-#ifdef CGAL_SUBMAP_2_HAS_AVX2_PATH
-  if(internal::has_avx2())
+#ifdef CGAL_SUBMAP_2_HAS_X86_SIMD_PATHS
+  if(internal::has_avx512())
+    internal::measure_quads_avx512(mesh, r);
+  else if(internal::has_avx2())
     internal::measure_quads_avx2(mesh, r);
   else
 #endif

@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <type_traits>
+#include <utility>
 
 #ifdef __SSE2__
 #include <emmintrin.h>
@@ -84,7 +87,7 @@ inline double scaled_jacobian(const std::array<double, 4>& x, const std::array<d
 #endif
 
 #if defined(__GNUC__) && defined(__x86_64__)
-#define CGAL_SUBMAP_2_HAS_AVX2_PATH 1
+#define CGAL_SUBMAP_2_HAS_X86_SIMD_PATHS 1
 // The scaled Jacobians of four quads at once with AVX2, a quad a lane: `x[c]` and `y[c]` hold
 // corner c of each. Corner by corner, the operations of scaled_jacobian_by_corner() (the least by
 // _mm256_min_pd(j, worst), which is j < worst ? j : worst, as std::min(worst, j)), so again the
@@ -113,12 +116,66 @@ inline double scaled_jacobian(const std::array<double, 4>& x, const std::array<d
   return worst;
 }
 
-// Whether the processor and the system run AVX2, asked once. The compiler runtime probes at
-// start-up; the explicit probe covers a call from a static constructor that runs before it.
+// The same eight quads at once with AVX-512, a quad a lane, for the same bits. The products go
+// through the rounding-mode intrinsics (the current mode, so the plain instruction): AVX-512
+// enables FMA, and the compiler would fuse a plain product into the sum or difference after it.
+// GCC 12's plain AVX-512 intrinsics of a product, a root, a least and an unpacking pass an
+// undefined vector that -Wmaybe-uninitialized reports; their zero-masked forms keeping every
+// lane (`every_lane`) are the same instructions.
+constexpr __mmask8 every_lane = 0xFF;
+
+[[gnu::target("avx512f")]] inline __m512d product_avx512(__m512d a, __m512d b)
+{
+  return _mm512_maskz_mul_round_pd(every_lane, a, b, _MM_FROUND_CUR_DIRECTION);
+}
+
+[[gnu::target("avx512f")]] inline __m512d scaled_jacobians_of_eight_avx512(const __m512d (&x)[4], const __m512d (&y)[4])
+{
+  const auto mul = product_avx512;
+  __m512d dx[4], dy[4], l[4];
+  for(int c = 0; c < 4; ++c) {
+    dx[c] = _mm512_sub_pd(x[(c + 1) % 4], x[c]);
+    dy[c] = _mm512_sub_pd(y[(c + 1) % 4], y[c]);
+    l[c] = _mm512_maskz_sqrt_pd(every_lane, _mm512_add_pd(mul(dx[c], dx[c]), mul(dy[c], dy[c])));
+  }
+  const __m512d zero = _mm512_setzero_pd(), minus_one = _mm512_set1_pd(-1.0);
+  __m512d worst = _mm512_set1_pd(1.0);
+  for(int c = 0; c < 4; ++c) {
+    const int p = (c + 3) % 4;
+    const __m512d bx = _mm512_sub_pd(x[p], x[c]), by = _mm512_sub_pd(y[p], y[c]);
+    const __m512d j = _mm512_div_pd(_mm512_sub_pd(mul(dx[c], by), mul(dy[c], bx)), mul(l[c], l[p]));
+    const __mmask8 ok = _mm512_cmp_pd_mask(l[c], zero, _CMP_GT_OQ) & _mm512_cmp_pd_mask(l[p], zero, _CMP_GT_OQ);
+    worst = _mm512_maskz_min_pd(every_lane, _mm512_mask_blend_pd(ok, minus_one, j), worst);
+  }
+  return worst;
+}
+
+// Whether a mesh's points are two doubles side by side, x then y, as in CGAL's Cartesian
+// kernels (an array of two): each point is then one 16-byte load.
+template <class K>
+constexpr bool has_packed_points()
+{
+  using Point = typename K::Point_2;
+  return std::is_same_v<typename K::FT, double> && sizeof(Point) == 2 * sizeof(double) &&
+         std::is_lvalue_reference_v<decltype(std::declval<const Point&>().x())>;
+}
+
+template <class Mesh>
+const double* packed_point(const Mesh& mesh, std::uint32_t n) { return &mesh.points[n].x(); }
+
+// Whether the processor and the system run AVX2, or AVX-512 F and DQ, asked once. The compiler
+// runtime probes at start-up; the explicit probe covers a call from a static constructor that
+// runs before it.
 inline bool has_avx2()
 {
   static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
   return avx2;
+}
+
+inline bool has_avx512()
+{
+  static const bool avx512 = (__builtin_cpu_init(), __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq"));
+  return avx512;
 }
 #endif
 
