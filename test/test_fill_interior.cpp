@@ -310,8 +310,8 @@ TEST(FillInterior, TheUntanglersCornerHessianIsTheClampedSecondDerivative)
 TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoCornersAndFourOrEightQuadsAtATime)
 {
   // scaled_jacobian() works two corners at a time where SSE2 is there, and measure_quality()
-  // four or eight quads at a time where AVX2 or AVX-512 is; every mesh's quality and every smoothing move rest on
-  // them giving scaled_jacobian_by_corner()'s bits exactly. Random
+  // four or eight quads at a time where AVX2 or AVX-512 is; every mesh's quality and every
+  // smoothing move rest on them giving scaled_jacobian_by_corner()'s bits exactly. Random
   // quads at scales from 1e-150 to 1e150, inverted and bow-tied ones among them, and the
   // special ones: a side of no length, a flat corner, a corner whose cross product is -0.
   using Q = std::array<double, 4>;
@@ -354,8 +354,8 @@ TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoCornersAndFourOrEightQuadsAt
   EXPECT_GT(inverted, 1000u); // random corners: most quads have an inverted corner
 
   // The same quads as a mesh, each on four nodes of its own (10,011 of them: four or eight at a
-  // time, and three one at a time after), measured by measure_quality(): the same bits for each, and the
-  // least, mean and histogram of a plain loop over the definition.
+  // time, and three one at a time after), measured by measure_quality(): the same bits for
+  // each, and the least, mean and histogram of a plain loop over the definition.
   S2::Quad_mesh_2<K> mesh;
   for(const auto& [x, y] : quads) {
     const auto first = static_cast<std::uint32_t>(mesh.points.size());
