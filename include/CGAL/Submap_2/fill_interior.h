@@ -80,9 +80,6 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
       mesh.points[n] = loops[l][s].point;
       mesh.boundary_vertex[n] = loops[l][s].vertex;
     }
-  const auto steps = [&](std::uint32_t from, std::uint32_t to, int axis) {
-    return FT(std::abs(mesh.logical[to][axis] - mesh.logical[from][axis]));
-  };
   std::size_t placed = 0, next_report = 0;
   for(std::size_t r = runs.size(); r-- > 0;) {
     if(placed >= next_report) { // about every 10 ms
@@ -94,18 +91,23 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
     const typename Quad_mesh_2<K>::Quad* quad = mesh.quads.data() + run.quad;
     const std::uint32_t ai = run.row_start, bi = quad[run.count - 1][1]; // row ends (-i, +i)
     CGAL_assertion(!rows || (mesh.on_boundary[ai] && mesh.on_boundary[bi]));
+    // Read once a run (stores into mesh.points could alias them, for all the compiler knows):
+    // the run's nodes are one row, node first + j at i0 + j, and its row ends (none in an O-grid).
+    const int i0 = mesh.logical[run.first][0], k = mesh.logical[run.first][1];
+    const int ia = rows ? mesh.logical[ai][0] : 0, ib = rows ? mesh.logical[bi][0] : 0;
+    const Point a = rows ? mesh.points[ai] : Point(FT(0), FT(0)), b = rows ? mesh.points[bi] : Point(FT(0), FT(0));
     for(std::uint32_t j = run.count; j-- > 0;) {
       const std::uint32_t n = run.first + j, ci = column_end[n], di = column_end[quad[j][3]];
       column_end[n] = di;
       const Point& c = mesh.points[ci]; const Point& d = mesh.points[di]; // column ends (-k, +k)
-      const FT dc = steps(ci, n, 1), dd = steps(n, di, 1), sc = dc + dd;
+      const FT dc = FT(std::abs(k - mesh.logical[ci][1])), dd = FT(std::abs(mesh.logical[di][1] - k)), sc = dc + dd;
       if(!rows) {
         const FT w = FT(1) / sc;
         mesh.points[n] = Point((dd * c.x() + dc * d.x()) * w, (dd * c.y() + dc * d.y()) * w);
         continue;
       }
-      const Point& a = mesh.points[ai]; const Point& b = mesh.points[bi];
-      const FT da = steps(ai, n, 0), db = steps(n, bi, 0), sr = da + db;
+      const int i = i0 + int(j);
+      const FT da = FT(std::abs(i - ia)), db = FT(std::abs(ib - i)), sr = da + db;
       // The row's and the column's interpolations, (db a + da b) / sr and (dd c + dc d) / sc,
       // weighted 1 / sr^2 and 1 / sc^2, with the denominators multiplied out: one division, not eight.
       const FT wr = sc * sc * sc, wc = sr * sr * sr, w = FT(1) / (sr * sc * (sr * sr + sc * sc));

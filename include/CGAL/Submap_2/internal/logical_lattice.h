@@ -14,6 +14,8 @@
 #include <array>
 #include <climits>
 #include <cstdint>
+#include <cstring>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -178,6 +180,33 @@ std::size_t lattice_nodes_bound(const Loops& loops, int period)
   return std::size_t(std::max<std::int64_t>(cells, 0) + steps);
 }
 
+// A random-access iterator over f(j), j = 0, 1, ...: enough for vector::insert().
+template <class T, class F>
+struct Generated_iterator
+{
+  using iterator_category = std::random_access_iterator_tag;
+  using value_type = T;
+  using difference_type = std::ptrdiff_t;
+  using pointer = const T*;
+  using reference = T;
+  const F* generator;
+  std::uint32_t j;
+  T operator*() const { return (*generator)(j); }
+  Generated_iterator& operator++() { ++j; return *this; }
+  Generated_iterator& operator--() { --j; return *this; }
+  Generated_iterator& operator+=(difference_type d) { j = std::uint32_t(difference_type(j) + d); return *this; }
+  difference_type operator-(const Generated_iterator& o) const { return difference_type(j) - difference_type(o.j); }
+  bool operator==(const Generated_iterator& o) const { return j == o.j; }
+  bool operator!=(const Generated_iterator& o) const { return j != o.j; }
+};
+
+// v.insert(v.end(), f(0), ..., f(count - 1)), each written once: resize() would write zeros first.
+template <class T, class F>
+void append_generated(std::vector<T>& v, std::uint32_t count, F f)
+{
+  v.insert(v.end(), Generated_iterator<T, F>{&f, 0}, Generated_iterator<T, F>{&f, count});
+}
+
 // No node: lattice_topology()'s `left` in a periodic lattice.
 constexpr std::uint32_t no_node = UINT32_MAX;
 
@@ -251,17 +280,14 @@ void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Loca
       std::fill(fast.begin(), fast.end(), std::uint8_t(0));
     for(int i = 0; i <= last_i; ++i) {
       if(fast[std::size_t(i)]) { // a run of them: consecutive nodes, corners of consecutive quads
-        int end = i + 1;
-        while(fast[std::size_t(end)]) ++end; // fast[W] is 0
+        const int end = int(static_cast<const std::uint8_t*>(std::memchr(&fast[std::size_t(i)], 0, fast.size() - std::size_t(i))) - fast.data()); // fast[W] is 0
         const std::uint32_t first = static_cast<std::uint32_t>(mesh.logical.size()), count = std::uint32_t(end - i);
         const std::size_t c = std::size_t(k) * W + i; // 0 < i < W: no wrap
         const std::int32_t q = quad_of[c], qb = quad_of[c - W];
-        mesh.logical.resize(first + count);
-        std::array<int, 2>* logical = mesh.logical.data() + first;
+        append_generated(mesh.logical, count, [i, k, &L](std::uint32_t j) { return std::array<int, 2>{{i + int(j) + L.min_i, k + L.min_k}}; });
         typename Quad_mesh_2<K>::Quad *above = mesh.quads.data() + q, *below = mesh.quads.data() + qb;
         for(std::uint32_t j = 0; j < count; ++j) {
           const std::uint32_t n = first + j;
-          logical[j] = {{i + int(j) + L.min_i, k + L.min_k}};
           above[j][0] = n; above[std::ptrdiff_t(j) - 1][1] = n; below[std::ptrdiff_t(j) - 1][2] = n; below[j][3] = n;
         }
         made_interior(first, count, L.periodic ? no_node : above[-1][0], std::uint32_t(q), std::uint32_t(qb));
@@ -315,14 +341,12 @@ void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Loca
       const std::int32_t q = quad_of[c];
       if(q < 0) continue;
       if(fast[std::size_t(i)]) { // a run of them: no wrap, and the cells of a row are consecutive quads
-        int end = i + 1;
-        while(fast[std::size_t(end)]) ++end; // fast[W - 1] is 0
+        const int end = int(static_cast<const std::uint8_t*>(std::memchr(&fast[std::size_t(i)], 0, fast.size() - std::size_t(i))) - fast.data()); // fast[W - 1] is 0
         const std::int32_t count = end - i, qb = quad_of[c - W], qa = quad_of[c + W];
-        mesh.neighbors.resize(std::size_t(q + count));
-        auto* across = mesh.neighbors.data() + q;
-        for(std::int32_t j = 0; j < count; ++j) {
-          across[j][0] = qb + j; across[j][1] = q + j + 1; across[j][2] = qa + j; across[j][3] = q + j - 1;
-        }
+        append_generated(mesh.neighbors, std::uint32_t(count), [q, qb, qa](std::uint32_t u) {
+          const std::int32_t j = std::int32_t(u);
+          return std::array<std::int32_t, 4>{{qb + j, q + j + 1, qa + j, q + j - 1}};
+        });
         i = end - 1;
         continue;
       }
