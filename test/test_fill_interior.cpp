@@ -2,10 +2,13 @@
 // Stages 5-7: fill, untangling, smoothing and the self-check, on every kind of shape.
 #include "test_support.h"
 
+#include <CGAL/Exact_rational.h>
+
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <random>
 
 using namespace submap_test;
@@ -100,6 +103,51 @@ TEST(FillInterior, SmoothingNeverInvertsAndUntanglingRepairsFolds)
     S2::smooth_mesh(r.mesh, SP::element_size(0.4));
     EXPECT_TRUE(S2::check_mesh(r.mesh, r.boundary).valid()) << name;
     EXPECT_GE(S2::measure_quality(r.mesh).min, std::min(before, S2::poor_quality)) << name;
+  }
+}
+
+TEST(FillInterior, TheSelfCheckFindsABrokenNeighbourhood)
+{
+  // The check trusts no stage: a mesh whose neighbours lie about the boundary, or with a quad
+  // laid over another, fails it, whatever the quality says. Letter E at size 0.4, unsmoothed.
+  const auto r = mesh(read_corpus("letter_E"), 0.4, false);
+  ASSERT_TRUE(r.check.valid());
+  using Mesh = S2::Quad_mesh_2<K>;
+  const auto check = [&](const Mesh& m) { return S2::check_mesh(m, r.boundary); };
+  // The first quad with a free side (side `free_side`), and the first with none.
+  const std::size_t none = r.mesh.number_of_quads();
+  std::size_t on_boundary = none, inside = none;
+  int free_side = 0;
+  for(std::size_t q = 0; q < r.mesh.number_of_quads(); ++q) {
+    const auto& n = r.mesh.neighbors[q];
+    const auto side = std::find(n.begin(), n.end(), Mesh::no_neighbor);
+    if(side != n.end() && on_boundary == none) { on_boundary = q; free_side = int(side - n.begin()); }
+    if(side == n.end() && inside == none) inside = q;
+  }
+  ASSERT_LT(on_boundary, r.mesh.number_of_quads());
+  ASSERT_LT(inside, r.mesh.number_of_quads());
+  {
+    Mesh m = r.mesh; // a side on the boundary given a neighbour
+    m.neighbors[on_boundary][free_side] = std::uint32_t(inside);
+    const auto c = check(m);
+    EXPECT_FALSE(c.valid());
+    EXPECT_GE(c.nonconforming_edges, 1u);
+  }
+  {
+    Mesh m = r.mesh; // an inner side said to be on the boundary
+    m.neighbors[inside][0] = Mesh::no_neighbor;
+    const auto c = check(m);
+    EXPECT_FALSE(c.valid());
+    EXPECT_GE(c.nonconforming_edges, 1u);
+  }
+  {
+    Mesh m = r.mesh; // the boundary quad laid over the inner one, with its neighbours
+    m.quads[inside] = m.quads[on_boundary];
+    m.neighbors[inside] = m.neighbors[on_boundary];
+    const auto c = check(m);
+    EXPECT_FALSE(c.valid());
+    EXPECT_GE(c.nonconforming_edges, 1u); // its boundary side taken twice
+    EXPECT_GE(c.irregular_interior_nodes + c.wrong_vertex_types, 1u);
   }
 }
 
@@ -355,7 +403,9 @@ TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoCornersAndFourOrEightQuadsAt
 
   // The same quads as a mesh, each on four nodes of its own (10,011 of them: four or eight at a
   // time, and three one at a time after), measured by measure_quality(): the same bits for
-  // each, and the least, mean and histogram of a plain loop over the definition.
+  // each; the least, mean, histogram and inverted quads of a plain loop over the definition,
+  // quad q into lane q mod 8 of the sums; and the area within a few roundings of the exact sum
+  // of the quads' areas (rational).
   S2::Quad_mesh_2<K> mesh;
   for(const auto& [x, y] : quads) {
     const auto first = static_cast<std::uint32_t>(mesh.points.size());
@@ -367,28 +417,57 @@ TEST(FillInterior, TheScaledJacobianIsTheSameBitsTwoCornersAndFourOrEightQuadsAt
   mesh.boundary_vertex.assign(mesh.points.size(), -1);
   mesh.neighbors.resize(mesh.quads.size());
   const S2::Quality_report quality = S2::measure_quality(mesh);
-  ASSERT_EQ(quads.size() % 4, 3u);
+  ASSERT_EQ(quads.size() % 8, 3u);
   ASSERT_EQ(quality.scaled_jacobian.size(), quads.size());
-  double least = 1, sum = 0;
+  double least = 1;
+  std::array<double, 8> sums{};
   std::array<std::size_t, 10> histogram{};
+  CGAL::Exact_rational exact_area = 0;
+  double magnitudes = 0;
   for(std::size_t q = 0; q < quads.size(); ++q) {
-    const double reference = S2::internal::scaled_jacobian_by_corner(quads[q].first, quads[q].second);
+    const auto& [x, y] = quads[q];
+    const double reference = S2::internal::scaled_jacobian_by_corner(x, y);
     EXPECT_EQ(std::memcmp(&quality.scaled_jacobian[q], &reference, sizeof(double)), 0) << q << ": " << quality.scaled_jacobian[q] << " against " << reference;
     least = std::min(least, reference);
-    sum += reference;
+    sums[q % 8] += reference;
     ++histogram[std::min<std::size_t>(9, static_cast<std::size_t>(std::max(0.0, reference) * 10))];
+    const double a = 0.5 * S2::internal::twice_area(x, y);
+    exact_area += a;
+    magnitudes += std::abs(a);
   }
+  double sum = 0;
+  for(const double lane : sums) sum += lane;
   EXPECT_EQ(quality.min, least);
   EXPECT_EQ(quality.mean, sum / double(quads.size()));
   EXPECT_EQ(quality.histogram, histogram);
+  EXPECT_EQ(quality.inverted, inverted);
+  const double area = CGAL::to_double(exact_area);
+  EXPECT_LE(std::abs(quality.area - area), 4 * std::numeric_limits<double>::epsilon() * std::abs(area) + 1e-25 * magnitudes)
+      << quality.area << " against " << area;
 #ifdef CGAL_SUBMAP_2_HAS_X86_SIMD_PATHS
   // measure_quality() takes the widest path the processor has; where it has AVX-512, the AVX2
-  // path must give the same bits too.
+  // path must give the same bits too, for the Jacobians, the area and the summary; and the
+  // summary taken one quad at a time, the same.
   if(S2::internal::has_avx2()) {
     S2::Quality_report four;
     four.scaled_jacobian.assign(quads.size(), 2.0);
-    S2::internal::measure_quads_avx2(mesh, four);
+    S2::internal::Area_sum four_area;
+    S2::internal::measure_quads_avx2(mesh, four, four_area);
     EXPECT_EQ(std::memcmp(four.scaled_jacobian.data(), quality.scaled_jacobian.data(), quads.size() * sizeof(double)), 0);
+    const double by_four = four_area.area();
+    EXPECT_EQ(std::memcmp(&by_four, &quality.area, sizeof(double)), 0) << by_four << " against " << quality.area;
+    S2::internal::Quality_sums by_avx2, by_one;
+    std::size_t q = S2::internal::summarize_avx2(quality.scaled_jacobian.data(), quads.size(), by_avx2);
+    for(; q < quads.size(); ++q) by_avx2.add(q, quality.scaled_jacobian[q]);
+    for(q = 0; q < quads.size(); ++q) by_one.add(q, quality.scaled_jacobian[q]);
+    for(const auto* summed : {&by_avx2, &by_one}) {
+      S2::Quality_report summary = quality;
+      summed->summarize(summary);
+      EXPECT_EQ(std::memcmp(&summary.min, &quality.min, sizeof(double)), 0);
+      EXPECT_EQ(std::memcmp(&summary.mean, &quality.mean, sizeof(double)), 0);
+      EXPECT_EQ(summary.histogram, quality.histogram);
+      EXPECT_EQ(summary.inverted, quality.inverted);
+    }
   }
 #endif
 }

@@ -6,7 +6,6 @@
 #include <CGAL/Submap_2/Quad_mesh_2.h>
 #include <CGAL/Submap_2/Submap_boundary_2.h>
 #include <CGAL/Submap_2/internal/huge_pages.h>
-#include <CGAL/Submap_2/internal/quad_geometry.h>
 #include <CGAL/Submap_2/measure_quality.h>
 
 #include <CGAL/assertions.h>
@@ -57,15 +56,15 @@ struct Mesh_check
 /// \ingroup PkgSubmap2Stages
 /// Checks `mesh` against `boundary` without trusting the stages that made it: all quads
 /// counter-clockwise and not inverted, every interior node in exactly 4 quads, every polygon
-/// vertex in `2 - alpha` quads and every other boundary node in 2, each boundary step a free
-/// side of exactly one quad, boundary nodes on their edges (on their circle, for the chords of
-/// a sampled arc) (to `1e-12` of the polygon's size,
-/// plus four units of rounding at the polygon's coordinates), and the mesh area equal to the
-/// polygon area (to `1e-9`, relative; summed with compensation), or, where chords of circles
-/// carry nodes, the area inside the boundary nodes. Positive quads whose
-/// areas add up to the face's, with a conforming boundary, cannot overlap. A quad's inversion is
-/// read from `quality`, which `measure_quality()` measured on `mesh` as it is: `submap_2()`
-/// measures it anyway, and the scaled Jacobians are most of the check's arithmetic.
+/// vertex in `2 - alpha` quads and every other boundary node in 2, each free quad side a
+/// boundary step and each boundary step the free side of exactly one quad, boundary nodes on
+/// their edges (on their circle, for the chords of a sampled arc) (to `1e-12` of the polygon's
+/// size, plus four units of rounding at the polygon's coordinates), and the mesh area equal to
+/// the polygon area (to `1e-9`, relative), or, where chords of circles carry nodes, the area
+/// inside the boundary nodes. Positive quads whose areas add up to the face's, with a
+/// conforming boundary, cannot overlap. The quads' inversions and their area are read from
+/// `quality`, which `measure_quality()` measured on `mesh` as it is: `submap_2()` measures it
+/// anyway, and the pass that loads every corner of every quad is most of the check's work.
 template <class K>
 Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& boundary, const Quality_report& quality);
 
@@ -93,24 +92,23 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
   for(const auto& loop : mesh.boundary_loops)
     for(std::size_t s = 0; s < loop.size(); ++s) next_on_boundary[loop[s]] = loop[(s + 1) % loop.size()];
 
-  // Neumaier's compensated sum: 10^8 quad areas summed naively drift by more than 1e-9.
-  double mesh_area = 0, compensation = 0;
+  r.inverted = quality.inverted;
+  // Each free side must be a boundary step, and each boundary step the free side of one quad.
+  // A side with a neighbour is not looked up on the boundary (most of this loop's loads until
+  // session 30): were it a boundary step, either no free side takes that step (found below) or
+  // two quads overlap along it. Only a boundary node starts a boundary step: its flag, a byte,
+  // is read before the node after it on its loop.
   for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
-    std::array<double, 4> x, y;
-    internal::quad_coordinates(mesh, q, x, y);
-    if(quality.scaled_jacobian[q] <= 0) ++r.inverted;
-    const double area = 0.5 * internal::twice_area(x, y), t = mesh_area + area;
-    compensation += std::abs(mesh_area) >= std::abs(area) ? (mesh_area - t) + area : (area - t) + mesh_area;
-    mesh_area = t;
+    const auto& quad = mesh.quads[q];
+    const auto& neighbors = mesh.neighbors[q];
+    for(int c = 0; c < 4; ++c) ++count[quad[c]];
     for(int c = 0; c < 4; ++c) {
-      const std::uint32_t a = mesh.quads[q][c], b = mesh.quads[q][(c + 1) % 4];
-      ++count[a];
-      const bool boundary_step = next_on_boundary[a] == b;
-      if(boundary_step) { if(used[a]++) ++r.nonconforming_edges; }
-      if(boundary_step != (mesh.neighbors[q][c] == Quad_mesh_2<K>::no_neighbor)) ++r.nonconforming_edges;
+      if(neighbors[c] != Quad_mesh_2<K>::no_neighbor) continue;
+      const std::uint32_t a = quad[c], b = quad[(c + 1) % 4];
+      if(mesh.on_boundary[a] && next_on_boundary[a] == b) { if(used[a]++) ++r.nonconforming_edges; }
+      else ++r.nonconforming_edges;
     }
   }
-  mesh_area += compensation;
   for(const auto& loop : mesh.boundary_loops)
     for(std::uint32_t a : loop) if(!used[a]) ++r.nonconforming_edges;
 
@@ -169,7 +167,7 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
       if(t < 0 || t > 1 || off > tolerance + (c < 0 ? 0.0 : 1e-12 * boundary.circles[c].r)) ++r.nodes_off_boundary;
     }
   }
-  r.area_relative_error = polygon_area > 0 ? std::abs(mesh_area - polygon_area) / polygon_area : 1.0;
+  r.area_relative_error = polygon_area > 0 ? std::abs(quality.area - polygon_area) / polygon_area : 1.0;
   return r;
 }
 

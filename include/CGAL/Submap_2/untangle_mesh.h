@@ -369,9 +369,8 @@ std::vector<std::uint8_t> nodes_near_inverted(const Grid_stencil<K>& g, std::siz
 /// `smooth_mesh()` around any quad still inverted. The untangler moves the interior nodes
 /// within a few rings of the inverted quads first, then, if some remain, every interior node
 /// connected to them: a fold is usually local, and a Newton step costs as much as the region
-/// is large. Does nothing to a mesh without inverted quads, so a valid
-/// fill costs one pass over its quads, nor to one where an inverted corner has three boundary
-/// nodes (`Untangling_report::pinned_by_boundary`). The mesh may remain folded (no valid
+/// is large. Does nothing to a mesh without inverted quads (`Quality_report::inverted`), nor to
+/// one where an inverted corner has three boundary nodes (`Untangling_report::pinned_by_boundary`). The mesh may remain folded (no valid
 /// placement with this topology, or the time limit); the self-check then refuses it. Inside
 /// `submap_2()`, it stops when the run's time limit is reached. The inverted quads are counted
 /// from `quality`, which `measure_quality()` measured on `mesh` as it is: `submap_2()` measures
@@ -381,7 +380,7 @@ Untangling_report untangle_mesh(Quad_mesh_2<K>& mesh, const Quality_report& qual
 {
   CGAL_precondition(mesh.has_consistent_arrays() && quality.scaled_jacobian.size() == mesh.number_of_quads());
   Untangling_report report;
-  for(const double sj : quality.scaled_jacobian) report.inverted_before += sj <= 0;
+  report.inverted_before = quality.inverted;
   report.inverted_after = report.inverted_before;
   if(report.inverted_before == 0) return report;
   internal::Grid_stencil<K> g(mesh);

@@ -150,6 +150,20 @@ constexpr __mmask8 every_lane = 0xFF;
   return worst;
 }
 
+// Twice the signed areas of four quads, and of eight, a quad a lane: the operations of
+// twice_area() below, so its bits (the AVX-512 products unfused, as above).
+[[gnu::target("avx2")]] inline __m256d twice_areas_of_four_avx2(const __m256d (&x)[4], const __m256d (&y)[4])
+{
+  return _mm256_sub_pd(_mm256_mul_pd(_mm256_sub_pd(x[0], x[2]), _mm256_sub_pd(y[1], y[3])),
+                       _mm256_mul_pd(_mm256_sub_pd(x[1], x[3]), _mm256_sub_pd(y[0], y[2])));
+}
+
+[[gnu::target("avx512f")]] inline __m512d twice_areas_of_eight_avx512(const __m512d (&x)[4], const __m512d (&y)[4])
+{
+  return _mm512_sub_pd(product_avx512(_mm512_sub_pd(x[0], x[2]), _mm512_sub_pd(y[1], y[3])),
+                       product_avx512(_mm512_sub_pd(x[1], x[3]), _mm512_sub_pd(y[0], y[2])));
+}
+
 // Whether a mesh's points are two doubles side by side, x then y, as in CGAL's Cartesian
 // kernels (an array of two): each point is then one 16-byte load.
 template <class K>
