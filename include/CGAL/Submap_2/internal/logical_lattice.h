@@ -10,6 +10,8 @@
 #include <CGAL/Submap_2/discretize_boundary.h>
 #include <CGAL/Submap_2/internal/huge_pages.h>
 
+#include <CGAL/assertions.h>
+
 #include <algorithm>
 #include <array>
 #include <climits>
@@ -207,6 +209,14 @@ void append_generated(std::vector<T>& v, std::uint32_t count, F f)
   v.insert(v.end(), Generated_iterator<T, F>{&f, 0}, Generated_iterator<T, F>{&f, count});
 }
 
+// The end of the run of set flags from `flags[i]` on: the first 0 at or after it, which the
+// caller knows is there. memchr() reads the row many bytes at a time.
+inline int run_end(const std::vector<std::uint8_t>& flags, int i)
+{
+  const void* zero = std::memchr(&flags[std::size_t(i)], 0, flags.size() - std::size_t(i));
+  return int(static_cast<const std::uint8_t*>(zero) - flags.data());
+}
+
 // No node: lattice_topology()'s `left` in a periodic lattice.
 constexpr std::uint32_t no_node = UINT32_MAX;
 
@@ -280,7 +290,7 @@ void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Loca
       std::fill(fast.begin(), fast.end(), std::uint8_t(0));
     for(int i = 0; i <= last_i; ++i) {
       if(fast[std::size_t(i)]) { // a run of them: consecutive nodes, corners of consecutive quads
-        const int end = int(static_cast<const std::uint8_t*>(std::memchr(&fast[std::size_t(i)], 0, fast.size() - std::size_t(i))) - fast.data()); // fast[W] is 0
+        const int end = run_end(fast, i); // fast[W] is 0
         const std::uint32_t first = static_cast<std::uint32_t>(mesh.logical.size()), count = std::uint32_t(end - i);
         const std::size_t c = std::size_t(k) * W + i; // 0 < i < W: no wrap
         const std::int32_t q = quad_of[c], qb = quad_of[c - W];
@@ -341,8 +351,9 @@ void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Loca
       const std::int32_t q = quad_of[c];
       if(q < 0) continue;
       if(fast[std::size_t(i)]) { // a run of them: no wrap, and the cells of a row are consecutive quads
-        const int end = int(static_cast<const std::uint8_t*>(std::memchr(&fast[std::size_t(i)], 0, fast.size() - std::size_t(i))) - fast.data()); // fast[W - 1] is 0
+        const int end = run_end(fast, i); // fast[W - 1] is 0
         const std::int32_t count = end - i, qb = quad_of[c - W], qa = quad_of[c + W];
+        CGAL_assertion(mesh.neighbors.size() == std::size_t(q)); // every earlier quad has its entry
         append_generated(mesh.neighbors, std::uint32_t(count), [q, qb, qa](std::uint32_t u) {
           const std::int32_t j = std::int32_t(u);
           return std::array<std::int32_t, 4>{{qb + j, q + j + 1, qa + j, q + j - 1}};
