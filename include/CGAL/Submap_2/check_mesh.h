@@ -96,8 +96,7 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
   // Each free side must be a boundary step, and each boundary step the free side of one quad.
   // A side with a neighbour is not looked up on the boundary (most of this loop's loads until
   // session 30): were it a boundary step, either no free side takes that step (found below) or
-  // two quads overlap along it. Only a boundary node starts a boundary step: its flag, a byte,
-  // is read before the node after it on its loop.
+  // two quads overlap along it.
   for(std::size_t q = 0; q < mesh.number_of_quads(); ++q) {
     const auto& quad = mesh.quads[q];
     const auto& neighbors = mesh.neighbors[q];
@@ -105,7 +104,7 @@ Mesh_check check_mesh(const Quad_mesh_2<K>& mesh, const Submap_boundary_2<K>& bo
     for(int c = 0; c < 4; ++c) {
       if(neighbors[c] != Quad_mesh_2<K>::no_neighbor) continue;
       const std::uint32_t a = quad[c], b = quad[(c + 1) % 4];
-      if(mesh.on_boundary[a] && next_on_boundary[a] == b) { if(used[a]++) ++r.nonconforming_edges; }
+      if(next_on_boundary[a] == b) { if(used[a]++) ++r.nonconforming_edges; }
       else ++r.nonconforming_edges;
     }
   }
