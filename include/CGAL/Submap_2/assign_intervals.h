@@ -449,7 +449,7 @@ std::optional<std::array<int, 2>> compressed_lattice_overlap(const Submap_bounda
   try {
     Quad_mesh_2<K> topology;
     lattice_topology(loops, compressed_period, topology, [](const std::array<int, 2>& at) { return Overlap{at}; },
-                     [](std::uint32_t) {}, [](std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t) {});
+                     [](std::uint32_t) {}, [](std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t, const void*) {});
   } catch(const Overlap& o) {
     std::array<int, 2> at;
     for(int a = 0; a < 2; ++a) {

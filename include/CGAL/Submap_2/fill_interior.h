@@ -64,11 +64,13 @@ Quad_mesh_2<K> fill_interior(const std::vector<std::vector<Boundary_node_2<K>>>&
   internal::lattice_topology(
     loops, period, mesh, [](const std::array<int, 2>& ik) { return internal::overlap_error(ik[0], ik[1]); },
     [&](std::uint32_t n) { column_end.push_back(n); },
-    [&](std::uint32_t first, std::uint32_t count, std::uint32_t left, std::uint32_t quad, std::uint32_t below) {
+    [&](std::uint32_t first, std::uint32_t count, std::uint32_t left, std::uint32_t quad, const typename Quad_mesh_2<K>::Quad* below) {
       runs.push_back({first, count, quad, left});
       interior_nodes += count;
-      column_end.resize(first + count);
-      for(std::uint32_t j = 0; j < count; ++j) column_end[first + j] = column_end[mesh.quads[below + j][0]];
+      // Appended without zeroing first; the generator reads entries before `first`, so the array
+      // must not move meanwhile (the bound reserved above holds for valid loops).
+      if(column_end.capacity() < std::size_t(first) + count) column_end.reserve(2 * (std::size_t(first) + count));
+      internal::append_generated(column_end, count, [&column_end, below](std::uint32_t j) { return column_end[below[j][0]]; });
     });
   const std::size_t n_nodes = mesh.logical.size();
   internal::reserve_in_huge_pages(mesh.points, n_nodes);

@@ -126,17 +126,26 @@ Logical_lattice rasterize(const Loops& loops, int period, Location location)
   // row by row. Where a winding number is not 0 or 1, the first such cell column by column is
   // named, as the region's lowest-leftmost fault.
   assign_in_huge_pages(L.inside, std::size_t(L.width) * L.height, std::uint8_t(0));
-  std::vector<int> winding(std::size_t(L.width), 0);
+  // The width and the arrays are locals: a byte store may alias anything, and the loop would
+  // read them again at each cell, one cell at a time, instead of many a vector.
+  const int W = L.width, H = L.height;
+  std::vector<int> winding(std::size_t(W), 0);
+  int* const wind = winding.data();
   bool faulty = false;
-  for(int k = 0; k <= L.height; ++k) {
+  for(int k = 0; k <= H; ++k) {
     const std::uint8_t* plus = &L.h_plus[L.h_edge(0, k)];
     const std::uint8_t* minus = &L.h_minus[L.h_edge(0, k)];
-    std::uint8_t* inside = k < L.height ? &L.inside[L.cell(0, k)] : nullptr;
-    for(int i = 0; i < L.width; ++i) {
-      const int w = winding[std::size_t(i)] += plus[i] - minus[i];
-      if(inside) { faulty |= w != 0 && w != 1; inside[i] = static_cast<std::uint8_t>(w); }
-      else faulty |= w != 0;
-    }
+    unsigned bad = 0;
+    if(k < H) {
+      std::uint8_t* inside = &L.inside[L.cell(0, k)];
+      for(int i = 0; i < W; ++i) {
+        const int w = wind[i] += plus[i] - minus[i];
+        bad |= static_cast<unsigned>(w) > 1u; // neither 0 nor 1
+        inside[i] = static_cast<std::uint8_t>(w);
+      }
+    } else
+      for(int i = 0; i < W; ++i) bad |= (wind[i] += plus[i] - minus[i]) != 0;
+    faulty |= bad != 0;
   }
   for(int i = 0; faulty && i < L.width; ++i) {
     int w = 0;
@@ -203,6 +212,7 @@ struct Generated_iterator
 };
 
 // v.insert(v.end(), f(0), ..., f(count - 1)), each written once: resize() would write zeros first.
+// insert() copies the range front to back, so f is called for 0, 1, ... in turn, once each.
 template <class T, class F>
 void append_generated(std::vector<T>& v, std::uint32_t count, F f)
 {
@@ -228,8 +238,9 @@ constexpr std::uint32_t no_node = UINT32_MAX;
 // it is made: a boundary node by `made_boundary(n)`; interior nodes (four glued cells, no
 // boundary step) by `made_interior(first, count, left, quad, below)`, for a run of `count`
 // nodes side by side in a row from node `first` on. Node first + j is the lower left corner of
-// quad `quad + j` and the upper left one of quad `below + j`, whose lower left corner (one step
-// along -k) was made before. `left` is the node one step along -i of the first, made before it
+// quad `quad + j` and the upper left one of the quad whose corners are `below[j]`, in the row
+// below, its lower left corner (one step along -k) made before; that row is not yet in
+// mesh.quads, and `below` holds only during the call. `left` is the node one step along -i of the first, made before it
 // too (`no_node` in a periodic lattice, whose rows may run round without meeting the boundary);
 // elsewhere a run is all the interior nodes between two boundary nodes of a row, `left` the
 // first of them.
@@ -242,18 +253,30 @@ void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Loca
 {
   const Logical_lattice L = rasterize(loops, period, location);
   const int W = L.width, H = L.height;
-  // Quads are numbered before the nodes are made, so that each node is written into the
-  // corners of its cells' quads at once.
-  std::vector<std::int32_t> quad_of;
-  assign_in_huge_pages(quad_of, std::size_t(W) * H, std::int32_t(-1));
+  // Quads are numbered before the nodes are made, row by row, so that each node is written into
+  // the corners of its cells' quads at once.
+  std::vector<std::int32_t> quad_of, row_first(std::size_t(H) + 1); // a row's first quad; the count last
+  reserve_in_huge_pages(quad_of, std::size_t(W) * H);
   std::int32_t cells = 0;
-  for(std::size_t c = 0; c < L.inside.size(); ++c)
-    if(L.inside[c]) quad_of[c] = cells++;
+  for(int k = 0; k < H; ++k) {
+    row_first[std::size_t(k)] = cells;
+    const std::uint8_t* in = &L.inside[L.cell(0, k)];
+    append_generated(quad_of, std::uint32_t(W), [in, &cells](std::uint32_t i) { return in[i] ? cells++ : std::int32_t(-1); });
+  }
+  row_first[std::size_t(H)] = cells;
   std::size_t steps = 0;
   for(const auto& loop : loops) steps += loop.size();
+  // The quads of two rows of cells: row k, whose lower corners are the nodes of lattice row k,
+  // and row k - 1, whose upper ones are. Row k - 1 is complete once lattice row k is made, and
+  // goes into mesh.quads in one copy: writing the corners there would zero the array first,
+  // and spread four small stores a node over memory, not over a row that stays in cache.
+  using Quad = typename Quad_mesh_2<K>::Quad;
+  std::vector<Quad> pending[2] = {std::vector<Quad>(std::size_t(W)), std::vector<Quad>(std::size_t(W))};
   reserve_in_huge_pages(mesh.quads, std::size_t(cells));
-  mesh.quads.resize(std::size_t(cells)); // every corner is written by the node at it
-  const auto corner = [&](int i, int k, int slot) -> std::uint32_t& { return mesh.quads[quad_of[L.cell(i, k)]][slot]; };
+  const auto quad_at = [&](int i, int k) -> Quad& { // every corner is written by the node at it
+    return pending[k & 1][std::size_t(quad_of[L.cell(i, k)] - row_first[std::size_t(k)])];
+  };
+  const auto corner = [&](int i, int k, int slot) -> std::uint32_t& { return quad_at(i, k)[slot]; };
 
   // Nodes: at each lattice point, one per group of inside cells glued around it. Its four
   // cells, counter-clockwise from the one above right, and whether each is glued to the next
@@ -293,14 +316,14 @@ void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Loca
         const int end = run_end(fast, i); // fast[W] is 0
         const std::uint32_t first = static_cast<std::uint32_t>(mesh.logical.size()), count = std::uint32_t(end - i);
         const std::size_t c = std::size_t(k) * W + i; // 0 < i < W: no wrap
-        const std::int32_t q = quad_of[c], qb = quad_of[c - W];
+        const std::int32_t q = quad_of[c];
         append_generated(mesh.logical, count, [i, k, &L](std::uint32_t j) { return std::array<int, 2>{{i + int(j) + L.min_i, k + L.min_k}}; });
-        typename Quad_mesh_2<K>::Quad *above = mesh.quads.data() + q, *below = mesh.quads.data() + qb;
+        Quad *above = &quad_at(i, k), *below = &quad_at(i, k - 1);
         for(std::uint32_t j = 0; j < count; ++j) {
           const std::uint32_t n = first + j;
           above[j][0] = n; above[std::ptrdiff_t(j) - 1][1] = n; below[std::ptrdiff_t(j) - 1][2] = n; below[j][3] = n;
         }
-        made_interior(first, count, L.periodic ? no_node : above[-1][0], std::uint32_t(q), std::uint32_t(qb));
+        made_interior(first, count, L.periodic ? no_node : above[-1][0], std::uint32_t(q), below);
         i = end - 1;
         continue;
       }
@@ -315,7 +338,7 @@ void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Loca
         const std::uint32_t n = new_node();
         for(int c = 0; c < 4; ++c) corner(cell[c][0], cell[c][1], c) = n;
         made_interior(n, 1, L.periodic ? no_node : corner(i - 1, k, 0), std::uint32_t(quad_of[L.cell(i, k)]),
-                      std::uint32_t(quad_of[L.cell(i, k - 1)]));
+                      &quad_at(i, k - 1));
         continue;
       }
       int start = 0;
@@ -330,6 +353,10 @@ void lattice_topology(const Loops& loops, int period, Quad_mesh_2<K>& mesh, Loca
         }
         corner(cell[c][0], cell[c][1], c) = current;
       }
+    }
+    if(k > 0) {
+      const auto& done = pending[(k - 1) & 1];
+      mesh.quads.insert(mesh.quads.end(), done.begin(), done.begin() + (row_first[std::size_t(k)] - row_first[std::size_t(k) - 1]));
     }
   }
   const std::size_t n_nodes = mesh.logical.size();
