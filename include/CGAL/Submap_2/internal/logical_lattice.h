@@ -212,7 +212,8 @@ struct Generated_iterator
 };
 
 // v.insert(v.end(), f(0), ..., f(count - 1)), each written once: resize() would write zeros first.
-// insert() copies the range front to back, so f is called for 0, 1, ... in turn, once each.
+// insert() copies a forward range front to back, each element once (libstdc++ and libc++ do),
+// so a generator with state, such as a counter, is called for 0, 1, ... in turn.
 template <class T, class F>
 void append_generated(std::vector<T>& v, std::uint32_t count, F f)
 {
@@ -240,10 +241,11 @@ constexpr std::uint32_t no_node = UINT32_MAX;
 // nodes side by side in a row from node `first` on. Node first + j is the lower left corner of
 // quad `quad + j` and the upper left one of the quad whose corners are `below[j]`, in the row
 // below, its lower left corner (one step along -k) made before; that row is not yet in
-// mesh.quads, and `below` holds only during the call. `left` is the node one step along -i of the first, made before it
-// too (`no_node` in a periodic lattice, whose rows may run round without meeting the boundary);
-// elsewhere a run is all the interior nodes between two boundary nodes of a row, `left` the
-// first of them.
+// mesh.quads (a row of quads goes in once the lattice row above it is made), and `below`
+// holds only during the call. `left` is the node one step along -i of the first, made before
+// it too (`no_node` in a periodic lattice, whose rows may run round without meeting the
+// boundary); elsewhere a run is all the interior nodes between two boundary nodes of a row,
+// `left` the first of them.
 // The fill meshes the real lattice with it; the interval stage runs it on a compressed one, so
 // that it finds an overlapping embedding before the fill does.
 // \throws Not_submappable (overlap_error, at `location(i, k)`) if the loops bound no valid region.
